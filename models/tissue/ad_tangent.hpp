@@ -1,0 +1,73 @@
+#pragma once
+// Tangents by forward-mode automatic differentiation (Eigen's AutoDiffScalar): a model writes
+// its stress S(E) once, as a template over the scalar type, and gets the exact dS/dE.
+// This removes the hand-derived tangent as a source of error; tests still compare it with
+// finite differences.
+#include <Eigen/Dense>
+#include <unsupported/Eigen/AutoDiff>
+
+#include "models/tissue_model.hpp"
+
+namespace poroheart {
+
+using AD = Eigen::AutoDiffScalar<Vec6>;
+template <class T>
+using Mat3T = Eigen::Matrix<T, 3, 3>;
+
+// Evaluates stress(E) for Voigt-seeded E and fills S and dS/dE.
+template <class StressFn>
+void stress_and_tangent(const Mat3& E, StressFn&& stress, TissueResponse& out) {
+  Mat3T<AD> Ead;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      const int v = voigt_index(i, j);
+      // Engineering shear: E_ij = gamma_ij / 2, so dE_ij/dgamma_ij = 1/2.
+      Ead(i, j) = AD(E(i, j), Vec6::Unit(v) * (i == j ? 1.0 : 0.5));
+    }
+  const Mat3T<AD> S = stress(Ead);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) out.S(i, j) = S(i, j).value();
+  for (int i = 0; i < 3; ++i)
+    for (int j = i; j < 3; ++j) out.dS_dE.row(voigt_index(i, j)) = S(i, j).derivatives().transpose();
+}
+
+// Right Cauchy–Green tensor, its determinant's square root J and inverse, from E.
+template <class T>
+struct Kinematics {
+  Mat3T<T> C, Cinv;
+  T J;
+  explicit Kinematics(const Mat3T<T>& E) {
+    using std::sqrt;
+    C = 2.0 * E + Mat3T<T>::Identity();
+    const T detC = C.determinant();
+    J = sqrt(detC);
+    Cinv = C.inverse();
+  }
+};
+
+// Isochoric projection (Holzapfel 2000, eq. 6.89): S_iso = J^(-2/3) Dev(S_bar),
+// Dev(A) = A - 1/3 (A : C) C^-1, where S_bar = dW/dE_bar and E_bar = (J^(-2/3) C - I) / 2.
+template <class T>
+Mat3T<T> isochoric_projection(const Kinematics<T>& k, const Mat3T<T>& S_bar) {
+  using std::pow;
+  const T Jm23 = pow(k.J, -2.0 / 3.0);
+  const T trace_SC = (S_bar.cwiseProduct(k.C)).sum();
+  return Jm23 * (S_bar - (trace_SC / 3.0) * k.Cinv);
+}
+
+template <class T>
+Mat3T<T> isochoric_green_strain(const Kinematics<T>& k) {
+  using std::pow;
+  return 0.5 * (pow(k.J, -2.0 / 3.0) * k.C - Mat3T<T>::Identity());
+}
+
+// Rotation into the fiber frame: R = [f s n] (columns), E_frame = R^T E R.
+inline Mat3 frame_rotation(const FiberFrame& fr) {
+  Mat3 R;
+  R.col(0) = fr.f;
+  R.col(1) = fr.s;
+  R.col(2) = fr.n;
+  return R;
+}
+
+}  // namespace poroheart

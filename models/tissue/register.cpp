@@ -1,0 +1,12 @@
+#include "models/tissue/register.hpp"
+
+namespace poroheart {
+
+void register_tissue_models(Registry<TissueModel>& r) {
+  register_guccione(r);
+  register_neo_hooke(r);
+  register_volumetric_penalty(r);
+  register_volumetric_st91(r);
+}
+
+}  // namespace poroheart

@@ -1,0 +1,11 @@
+#pragma once
+#include "core/registry.hpp"
+#include "models/tissue_model.hpp"
+
+namespace poroheart {
+void register_guccione(Registry<TissueModel>& r);
+void register_neo_hooke(Registry<TissueModel>& r);
+void register_volumetric_penalty(Registry<TissueModel>& r);
+void register_volumetric_st91(Registry<TissueModel>& r);
+void register_tissue_models(Registry<TissueModel>& r);
+}  // namespace poroheart

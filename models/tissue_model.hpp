@@ -1,0 +1,53 @@
+#pragma once
+// The tissue contract: a pointwise, stateless (const) constitutive law in the reference
+// configuration. Given F and the fiber frame it returns the 2nd Piola–Kirchhoff stress S and
+// its tangent dS/dE (Chaste, 4C and svMultiPhysics return the same pair). History lives in
+// explicit spans (state_n: last committed, state: being computed), so Newton may re-evaluate.
+//
+// Voigt order used for dS_dE: (11, 22, 33, 12, 23, 13); the strain side uses engineering
+// shears (2 E12, 2 E23, 2 E13), so dS = dS_dE * dE_voigt.
+#include <Eigen/Dense>
+#include <span>
+
+namespace poroheart {
+
+using Vec3 = Eigen::Vector3d;
+using Mat3 = Eigen::Matrix3d;
+using Vec6 = Eigen::Matrix<double, 6, 1>;
+using Mat6 = Eigen::Matrix<double, 6, 6>;
+
+struct FiberFrame {  // orthonormal, reference configuration
+  Vec3 f = Vec3::UnitX(), s = Vec3::UnitY(), n = Vec3::UnitZ();
+};
+
+struct TissuePoint {
+  Mat3 F = Mat3::Identity();
+  FiberFrame frame;
+  double Ta = 0.0;  // active tension from an activation model (kPa)
+  double p = 0.0;   // pore / Lagrange pressure (kPa), for models that need it
+  double t = 0.0, dt = 0.0;
+  std::span<const double> state_n;
+  std::span<double> state;
+};
+
+struct TissueResponse {
+  Mat3 S = Mat3::Zero();     // 2nd Piola–Kirchhoff stress (kPa)
+  Mat6 dS_dE = Mat6::Zero();  // tangent (kPa)
+  double psi = 0.0;           // stored energy density (kPa = mJ/mm^3·1e3), 0 where not defined
+};
+
+class TissueModel {
+ public:
+  virtual ~TissueModel() = default;
+  virtual void evaluate(const TissuePoint& point, TissueResponse& out) const = 0;
+  virtual int state_size() const { return 0; }
+  // True for parts that only penalise volume change (J); the mixed formulation drops them.
+  virtual bool volumetric() const { return false; }
+};
+
+// Voigt index of tensor component (i, j).
+constexpr int voigt_index(int i, int j) {
+  return i == j ? i : (i + j == 1 ? 3 : (i + j == 3 ? 4 : 5));
+}
+
+}  // namespace poroheart

@@ -1,0 +1,156 @@
+#include "app/commands.hpp"
+
+#include <mpi.h>
+
+#include <cstdio>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "core/errors.hpp"
+#include "core/registries.hpp"
+#include "core/suggest.hpp"
+#include "fem/dof_layout.hpp"
+#include "mesh/topology.hpp"
+#include "scene/scene.hpp"
+#include "time/time_manager.hpp"
+
+namespace poroheart {
+namespace {
+
+struct SceneArgs {
+  std::string config;
+  std::string output_dir;
+  std::vector<std::string> overrides;
+  bool quiet = false;
+};
+
+SceneArgs parse_scene_args(const std::vector<std::string>& args, bool allow_run_flags) {
+  SceneArgs a;
+  for (std::size_t i = 1; i < args.size(); ++i) {
+    const std::string& s = args[i];
+    auto value = [&](const std::string& flag) {
+      if (i + 1 >= args.size()) throw InputError("option " + flag + " needs a value");
+      return args[++i];
+    };
+    if (s == "--set") {
+      a.overrides.push_back(value(s));
+    } else if (s.rfind("--set=", 0) == 0) {
+      a.overrides.push_back(s.substr(6));
+    } else if (allow_run_flags && (s == "-o" || s == "--output")) {
+      a.output_dir = value(s);
+    } else if (allow_run_flags && s == "--quiet") {
+      a.quiet = true;
+    } else if (!s.empty() && s[0] == '-') {
+      const std::vector<std::string> known =
+          allow_run_flags ? std::vector<std::string>{"--set", "-o", "--output", "--quiet"}
+                          : std::vector<std::string>{"--set"};
+      throw InputError("unknown option '" + s + "'" + did_you_mean(s, known) + " for '" + args[0] +
+                       "'; options: " + join(known));
+    } else if (a.config.empty()) {
+      a.config = s;
+    } else {
+      throw InputError("unexpected argument '" + s + "': '" + args[0] + "' takes one CONFIG file");
+    }
+  }
+  if (a.config.empty()) throw InputError("'" + args[0] + "' needs a CONFIG file (a scene in YAML)");
+  return a;
+}
+
+Scene load_scene(const SceneArgs& a, const Registries& reg) {
+  Config cfg = Config::load(a.config);
+  for (const auto& o : a.overrides) cfg.apply_override(o);
+  Scene scene = build_scene(cfg, reg);
+  if (!a.output_dir.empty()) scene.output.directory = a.output_dir;
+  return scene;
+}
+
+int rank0() {
+  int r = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &r);
+  return r == 0;
+}
+
+int run(const std::vector<std::string>& args, const Registries& reg) {
+  const SceneArgs a = parse_scene_args(args, true);
+  const Scene scene = load_scene(a, reg);
+  const RunSummary s = run_scene(scene, {a.quiet});
+  if (!a.quiet && rank0()) {
+    std::printf("%s: %d steps, %d Newton iterations, %.2f s; results in %s\n", scene.name.c_str(), s.steps,
+                s.newton_iterations, s.wall_time_s, scene.output.directory.string().c_str());
+    for (std::size_t i = 0; i < s.probe_columns.size(); ++i)
+      std::printf("  %-24s %.10g\n", s.probe_columns[i].c_str(), s.probe_values[i]);
+  }
+  return 0;
+}
+
+int check(const std::vector<std::string>& args, const Registries& reg) {
+  const SceneArgs a = parse_scene_args(args, false);
+  Scene scene = load_scene(a, reg);
+  int ranks = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  const Topology topo = build_topology(scene.mesh);
+  const DofLayout d = build_dof_layout(scene.mesh, topo, scene.solid.mixed, 0, ranks);
+  if (!rank0()) return 0;
+  std::printf("config %s: valid\n", a.config.c_str());
+  std::printf("mesh: %s, %zu %s cells, %zu nodes, %zu boundary facets\n", scene.mesh_file.c_str(),
+              scene.mesh.cells.size(), std::string(cell_name(scene.mesh.cells.type)).c_str(), scene.mesh.X.size(),
+              scene.mesh.facets.size());
+  std::printf("fields: displacement (%lld dofs)", static_cast<long long>(d.n_u_global));
+  if (scene.solid.mixed) std::printf(", pressure (%lld dofs)", static_cast<long long>(d.n_p_global));
+  std::printf("; total %lld dofs\n", static_cast<long long>(d.n_global));
+  std::printf("formulation: %s, quadrature degree %d\n", scene.solid.mixed ? "mixed (Taylor-Hood)" : "displacement",
+              scene.solid.quadrature_degree);
+  for (const auto& m : scene.materials)
+    std::printf("material on region '%s': %s\n", m.region.c_str(), join(m.part_names, " + ").c_str());
+  const char* kinds[] = {"dirichlet", "pressure", "traction", "spring"};
+  for (const auto& bc : scene.bcs)
+    std::printf("boundary condition: %s on '%s'\n", kinds[static_cast<int>(bc.kind)], bc.surface.c_str());
+  std::printf("stages: solid_quasi_static; time 0 .. %g s, dt %g s\n", scene.time.t_end, scene.time.dt);
+  std::printf("linear solver: %s; probes: %zu; output: %s\n", scene.linear.type.c_str(), scene.probes.size(),
+              scene.output.directory.string().c_str());
+  return 0;
+}
+
+template <class Base>
+void describe(const Registry<Base>& r, const typename Registry<Base>::Entry& e) {
+  std::printf("%s (%s model): %s\n", e.name.c_str(), r.family().c_str(), e.doc.c_str());
+  std::printf("  %-10s %-8s %-12s %-14s %s\n", "parameter", "unit", "default", "range", "meaning");
+  for (const auto& p : e.params) {
+    std::ostringstream def;
+    if (p.required) def << "(required)";
+    else def << p.default_value;
+    std::printf("  %-10s %-8s %-12s %-14s %s\n", p.name.c_str(), p.unit.c_str(), def.str().c_str(),
+                p.range.describe().c_str(), p.doc.c_str());
+  }
+}
+
+int models(const std::vector<std::string>& args, const Registries& reg) {
+  if (args.size() == 1) {
+    if (!rank0()) return 0;
+    std::printf("tissue models:\n");
+    for (const auto& [name, e] : reg.tissue.entries()) std::printf("  %-22s %s\n", name.c_str(), e.doc.c_str());
+    return 0;
+  }
+  if (args.size() == 3 && args[1] == "--describe") {
+    const auto& e = reg.tissue.find(args[2]);
+    if (rank0()) describe(reg.tissue, e);
+    return 0;
+  }
+  throw InputError("usage: poroheart models [--describe NAME]");
+}
+
+}  // namespace
+
+int dispatch(const std::vector<std::string>& args) {
+  Registries reg;
+  register_builtin(reg);
+  const std::string& cmd = args[0];
+  if (cmd == "run") return run(args, reg);
+  if (cmd == "check") return check(args, reg);
+  if (cmd == "models") return models(args, reg);
+  throw InputError("unknown command '" + cmd + "'" + did_you_mean(cmd, {"run", "check", "models"}) +
+                   "; see poroheart --help");
+}
+
+}  // namespace poroheart

@@ -1,0 +1,67 @@
+// The `poroheart` command line: run a scene, check it, list the models.
+// Exit codes: 0 success, 1 internal error, 2 bad input, 3 the solve failed.
+#include <petscsys.h>
+
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "app/commands.hpp"
+#include "core/errors.hpp"
+
+namespace {
+
+const char* kUsage = R"(poroheart — finite-element simulator of the contracting, perfused heart
+
+usage:
+  poroheart run CONFIG [-o DIR] [--set KEY.PATH=VALUE ...] [--quiet]
+  poroheart check CONFIG [--set KEY.PATH=VALUE ...]
+  poroheart models [--describe NAME]
+  poroheart --help | --version
+
+  run      solves the scene in CONFIG (YAML) and writes DIR/<name>.pvd + VTU files,
+           DIR/probes.csv and DIR/summary.json (DIR: -o, else output.directory)
+  check    validates CONFIG and its files without solving; prints what would be built
+  models   lists the registered models of every family, or describes one
+
+exit codes: 0 success, 1 internal error, 2 bad input, 3 the solve failed
+units: mm, kPa, s, kg/mm^3
+)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+    std::fputs(kUsage, args.empty() ? stderr : stdout);
+    return args.empty() ? 2 : 0;
+  }
+  if (args[0] == "--version") {
+    std::printf("poroheart %s\n", PORO_VERSION);
+    return 0;
+  }
+  // PETSc reads no options from our command line: solver options come from the config.
+  if (PetscInitializeNoArguments()) {
+    std::fprintf(stderr, "poroheart: PETSc failed to initialise\n");
+    return 1;
+  }
+  PetscPushErrorHandler(PetscReturnErrorHandler, nullptr);
+  int rank = 0;
+  MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
+  int code = 0;
+  try {
+    code = poroheart::dispatch(args);
+  } catch (const poroheart::InputError& e) {
+    if (rank == 0) std::fprintf(stderr, "poroheart: error: %s\n", e.what());
+    code = 2;
+  } catch (const poroheart::SolveError& e) {
+    if (rank == 0) std::fprintf(stderr, "poroheart: the solve failed: %s\n", e.what());
+    code = 3;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "poroheart: internal error: %s\n", e.what());
+    code = 1;
+  }
+  PetscFinalize();
+  return code;
+}

@@ -1,0 +1,15 @@
+#pragma once
+// All model registries, owned by main (not a singleton), so tests build their own.
+#include "core/registry.hpp"
+#include "models/tissue_model.hpp"
+
+namespace poroheart {
+
+struct Registries {
+  Registry<TissueModel> tissue{"tissue"};
+};
+
+// Registers every built-in model of every family (PETSc TSRegisterAll).
+void register_builtin(Registries& r);
+
+}  // namespace poroheart

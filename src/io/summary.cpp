@@ -1,0 +1,56 @@
+#include "io/summary.hpp"
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "core/errors.hpp"
+
+namespace poroheart {
+
+void write_summary(const std::filesystem::path& file, const Scene& scene, const RunSummary& s,
+                   const std::vector<ProbeSpec>& probes, const std::vector<int>& widths) {
+  nlohmann::ordered_json j;
+  j["name"] = scene.name;
+  j["status"] = s.status;
+  if (!s.message.empty()) j["message"] = s.message;
+  j["config"] = scene.config_file.string();
+  j["mesh"] = {{"file", scene.mesh_file},
+               {"cell_type", std::string(cell_name(scene.mesh.cells.type))},
+               {"cells", scene.mesh.cells.size()},
+               {"nodes", scene.mesh.X.size()}};
+  j["wall_time_s"] = s.wall_time_s;
+  j["t_final"] = s.t_final;
+  j["steps"] = s.steps;
+  j["step_cuts"] = s.step_cuts;
+  j["newton_iterations"] = s.newton_iterations;
+  j["linear_iterations"] = s.linear_iterations;
+  nlohmann::ordered_json dofs = {{"total", s.dofs_total}, {"displacement", s.dofs_displacement}};
+  if (s.dofs_pressure > 0) dofs["pressure"] = s.dofs_pressure;
+  j["dofs"] = dofs;
+  j["fields"] = s.fields;
+  j["stages"] = s.stages;
+  j["mpi_ranks"] = s.mpi_ranks;
+  j["peak_rss_mb"] = s.peak_rss_mb;
+  j["timings"] = {{"assembly", s.assembly_s}, {"solve", s.solve_s}, {"output", s.output_s}};
+  nlohmann::ordered_json pj = nlohmann::ordered_json::object();
+  std::size_t col = 0;
+  for (std::size_t i = 0; i < probes.size() && col + widths[i] <= s.probe_values.size(); ++i) {
+    if (widths[i] == 1) {
+      pj[probes[i].name] = s.probe_values[col];
+    } else {
+      pj[probes[i].name] =
+          std::vector<double>(s.probe_values.begin() + col, s.probe_values.begin() + col + widths[i]);
+    }
+    col += widths[i];
+  }
+  j["probes"] = pj;
+  const std::filesystem::path tmp = file.string() + ".tmp";
+  {
+    std::ofstream out(tmp);
+    if (!out) throw InputError(file.string() + ": cannot write the run summary");
+    out << j.dump(2) << "\n";
+  }
+  std::filesystem::rename(tmp, file);
+}
+
+}  // namespace poroheart

@@ -1,0 +1,76 @@
+#include "mesh/mesh.hpp"
+
+namespace poroheart {
+
+int nodes_per_cell(CellType t) {
+  switch (t) {
+    case CellType::Line2: return 2;
+    case CellType::Line3: return 3;
+    case CellType::Tri3: return 3;
+    case CellType::Tri6: return 6;
+    case CellType::Quad4: return 4;
+    case CellType::Tet4: return 4;
+    case CellType::Tet10: return 10;
+    case CellType::Hex8: return 8;
+  }
+  return 0;
+}
+
+int corner_count(CellType t) {
+  switch (t) {
+    case CellType::Line2: case CellType::Line3: return 2;
+    case CellType::Tri3: case CellType::Tri6: return 3;
+    case CellType::Quad4: case CellType::Tet4: case CellType::Tet10: return 4;
+    case CellType::Hex8: return 8;
+  }
+  return 0;
+}
+
+int cell_dimension(CellType t) {
+  switch (t) {
+    case CellType::Line2: case CellType::Line3: return 1;
+    case CellType::Tri3: case CellType::Tri6: case CellType::Quad4: return 2;
+    default: return 3;
+  }
+}
+
+std::string_view cell_name(CellType t) {
+  switch (t) {
+    case CellType::Line2: return "Line2";
+    case CellType::Line3: return "Line3";
+    case CellType::Tri3: return "Tri3";
+    case CellType::Tri6: return "Tri6";
+    case CellType::Quad4: return "Quad4";
+    case CellType::Tet4: return "Tet4";
+    case CellType::Tet10: return "Tet10";
+    case CellType::Hex8: return "Hex8";
+  }
+  return "?";
+}
+
+CellType facet_type(CellType t) {
+  switch (t) {
+    case CellType::Tet4: return CellType::Tri3;
+    case CellType::Tet10: return CellType::Tri6;
+    case CellType::Hex8: return CellType::Quad4;
+    case CellType::Tri3: case CellType::Quad4: return CellType::Line2;
+    case CellType::Tri6: return CellType::Line3;
+    default: return CellType::Line2;
+  }
+}
+
+int vtk_cell_type(CellType t) {
+  switch (t) {
+    case CellType::Line2: return 3;
+    case CellType::Line3: return 21;
+    case CellType::Tri3: return 5;
+    case CellType::Tri6: return 22;
+    case CellType::Quad4: return 9;
+    case CellType::Tet4: return 10;
+    case CellType::Tet10: return 24;
+    case CellType::Hex8: return 12;
+  }
+  return 0;
+}
+
+}  // namespace poroheart

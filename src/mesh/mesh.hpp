@@ -1,0 +1,48 @@
+#pragma once
+// The mesh as read from file: node coordinates, one block of volume (3D) or area (2D) cells,
+// one block of tagged boundary facets, and the physical names of the tags.
+// Node ordering inside a cell follows VTK's convention for every cell type:
+//   Tet10: corners 0-3, then mid-edge nodes on edges (0,1) (1,2) (2,0) (0,3) (1,3) (2,3)
+//   Tri6:  corners 0-2, then edges (0,1) (1,2) (2,0);   Line3: ends 0,1 then middle.
+//   Hex8, Quad4: counter-clockwise bottom face then top face (VTK/Gmsh agree).
+#include <Eigen/Dense>
+#include <cstdint>
+#include <map>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace poroheart {
+
+enum class CellType { Line2, Line3, Tri3, Tri6, Quad4, Tet4, Tet10, Hex8 };
+
+int nodes_per_cell(CellType type);
+int corner_count(CellType type);          // vertices (the P1 nodes of a quadratic cell)
+int cell_dimension(CellType type);
+std::string_view cell_name(CellType type);
+CellType facet_type(CellType type);       // Tet10 -> Tri6, Hex8 -> Quad4, Tri3 -> Line2, ...
+int vtk_cell_type(CellType type);          // VTK_TETRA = 10, VTK_QUADRATIC_TETRA = 24, ...
+
+struct CellBlock {
+  CellType type = CellType::Tet4;
+  std::vector<std::int64_t> nodes;  // nodes_per_cell(type) entries per cell, 0-based node ids
+  std::vector<int> tags;            // one physical tag per cell
+  std::size_t size() const { return tags.size(); }
+  std::span<const std::int64_t> cell(std::size_t i) const {
+    const std::size_t n = static_cast<std::size_t>(nodes_per_cell(type));
+    return {nodes.data() + i * n, n};
+  }
+};
+
+struct Mesh {
+  int dim = 3;                                 // 3, or 2 for plane strain (z = 0)
+  std::vector<Eigen::Vector3d> X;              // reference coordinates (mm)
+  CellBlock cells;                             // the domain
+  CellBlock facets;                            // tagged boundary facets (type facet_type(cells.type))
+  std::map<std::string, int> region_names;     // physical name -> cell tag
+  std::map<std::string, int> surface_names;    // physical name -> facet tag
+  std::string source;                          // file it came from (for messages)
+};
+
+}  // namespace poroheart

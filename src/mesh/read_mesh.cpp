@@ -1,0 +1,62 @@
+#include "mesh/read_mesh.hpp"
+
+#include <gmsh.h>
+
+#include <sstream>
+
+#include "core/errors.hpp"
+#include "mesh/gmsh_reader.hpp"
+#include "mesh/vtu_reader.hpp"
+
+namespace poroheart {
+
+Mesh read_mesh(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec)) throw InputError(file.string() + ": mesh file not found");
+  const std::string ext = file.extension().string();
+  if (ext == ".msh") return read_gmsh(file.string());
+  if (ext == ".vtu") return read_vtu_mesh(file.string());
+  throw InputError(file.string() + ": unknown mesh format '" + ext + "'; expected .msh (Gmsh) or .vtu (VTK)");
+}
+
+void generate_mesh(const std::filesystem::path& geo, const std::map<std::string, double>& parameters, int order,
+                   const std::filesystem::path& out) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(geo, ec)) throw InputError(geo.string() + ": Gmsh script not found");
+  if (std::filesystem::exists(out, ec) &&
+      std::filesystem::last_write_time(out, ec) > std::filesystem::last_write_time(geo, ec))
+    return;
+  std::vector<std::string> args = {"poroheart", "-setnumber", "order", std::to_string(order)};
+  for (const auto& [name, value] : parameters) {
+    std::ostringstream v;
+    v.precision(17);
+    v << value;
+    args.insert(args.end(), {"-setnumber", name, v.str()});
+  }
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  std::filesystem::create_directories(out.parent_path(), ec);
+  const std::filesystem::path tmp = out.string() + ".tmp.msh";
+  try {
+    gmsh::initialize(static_cast<int>(argv.size()), argv.data(), false);
+    gmsh::option::setNumber("General.Terminal", 0);
+    gmsh::option::setNumber("General.NumThreads", 1);
+    gmsh::open(geo.string());
+    int dim = 3;
+    std::vector<std::pair<int, int>> volumes;
+    gmsh::model::getEntities(volumes, 3);
+    if (volumes.empty()) dim = 2;
+    gmsh::model::mesh::generate(dim);
+    if (order > 1) gmsh::model::mesh::setOrder(order);
+    gmsh::option::setNumber("Mesh.MshFileVersion", 4.1);
+    gmsh::write(tmp.string());
+    gmsh::finalize();
+  } catch (...) {
+    gmsh::finalize();
+    throw InputError(geo.string() + ": Gmsh could not mesh this script");
+  }
+  std::filesystem::rename(tmp, out, ec);
+  if (ec) throw InputError(out.string() + ": cannot write the generated mesh: " + ec.message());
+}
+
+}  // namespace poroheart

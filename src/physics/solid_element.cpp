@@ -1,0 +1,242 @@
+#include "physics/solid_element.hpp"
+
+#include "models/tissue/ad_tangent.hpp"
+
+namespace poroheart {
+namespace {
+
+// Gradient of the shape functions in the reference configuration, and the volume weight.
+// Works for 2D cells (dN has 2 columns) by treating the z direction as the identity.
+void reference_gradients(const Eigen::MatrixXd& dN, const NodeMatrix& X, Eigen::MatrixXd& grad, double& detJ) {
+  const int dim = static_cast<int>(dN.cols());
+  Mat3 jac = Mat3::Identity();
+  for (int i = 0; i < dim; ++i)
+    for (int j = 0; j < dim; ++j) jac(i, j) = X.col(i).dot(dN.col(j));
+  detJ = jac.determinant();
+  const Mat3 inv = jac.inverse();
+  grad.resize(dN.rows(), 3);
+  grad.setZero();
+  grad.leftCols(dim) = dN * inv.topLeftCorner(dim, dim);
+}
+
+// Strain-displacement matrix of node a, component k: dE_voigt = B(:, k) du_k (Bonet & Wood 9.4).
+inline void fill_B(const Mat3& F, const Eigen::Vector3d& g, Eigen::Matrix<double, 6, 3>& B) {
+  for (int k = 0; k < 3; ++k) {
+    B(0, k) = F(k, 0) * g(0);
+    B(1, k) = F(k, 1) * g(1);
+    B(2, k) = F(k, 2) * g(2);
+    B(3, k) = F(k, 0) * g(1) + F(k, 1) * g(0);
+    B(4, k) = F(k, 1) * g(2) + F(k, 2) * g(1);
+    B(5, k) = F(k, 0) * g(2) + F(k, 2) * g(0);
+  }
+}
+
+inline Vec6 to_voigt(const Mat3& S) {
+  Vec6 v;
+  v << S(0, 0), S(1, 1), S(2, 2), S(0, 1), S(1, 2), S(0, 2);
+  return v;
+}
+
+// The Lagrange-multiplier stress -p J C^-1 and its tangent, from the same AD helper as the models.
+void pressure_stress(const Mat3& F, double p, TissueResponse& out) {
+  const Mat3 E = 0.5 * (F.transpose() * F - Mat3::Identity());
+  stress_and_tangent(E, [&](const Mat3T<AD>& e) {
+    const Kinematics<AD> k(e);
+    return Mat3T<AD>((-p * k.J) * k.Cinv);
+  }, out);
+}
+
+Mat3 skew(const Eigen::Vector3d& a) {
+  Mat3 m;
+  m << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0;
+  return m;
+}
+
+}  // namespace
+
+void solid_cell(const SolidCellInput& in, bool want_tangent, SolidCellOutput& out) {
+  const Tabulation& tab = *in.u_space;
+  const int n = static_cast<int>(in.X.rows());
+  const int nc = in.ncomp;
+  const bool mixed = in.p_space != nullptr;
+  const int np = mixed ? static_cast<int>(in.p.size()) : 0;
+  const int ndof = n * nc + np;
+  out.R.setZero(ndof);
+  if (want_tangent) out.K.setZero(ndof, ndof);
+  out.min_J = 1e300;
+
+  Eigen::MatrixXd grad;
+  Eigen::Matrix<double, 6, Eigen::Dynamic> B(6, n * nc);
+  Eigen::Matrix<double, 6, 3> Ba;
+  TissuePoint pt;
+  pt.frame = in.material->frame;
+  pt.t = in.t;
+  TissueResponse resp, presp;
+
+  for (std::size_t q = 0; q < tab.rule->weights.size(); ++q) {
+    double detJ0 = 0.0;
+    reference_gradients(tab.dN[q], in.X, grad, detJ0);
+    const double w = tab.rule->weights[q] * detJ0;
+    const Mat3 F = Mat3::Identity() + in.u.transpose() * grad;
+    const double J = F.determinant();
+    out.min_J = std::min(out.min_J, J);
+    if (!(J > 0.0)) continue;  // reported through min_J; the caller rejects the state
+
+    pt.F = F;
+    in.material->evaluate(pt, mixed, resp);
+    double pq = 0.0;
+    if (mixed) {
+      pq = in.p.dot(in.p_space->N[q]);
+      pressure_stress(F, pq, presp);
+      resp.S += presp.S;
+      resp.dS_dE += presp.dS_dE;
+    }
+    const Vec6 Sv = to_voigt(resp.S);
+    for (int a = 0; a < n; ++a) {
+      fill_B(F, grad.row(a).transpose(), Ba);
+      B.middleCols(a * nc, nc) = Ba.leftCols(nc);
+    }
+    out.R.head(n * nc).noalias() += w * (B.transpose() * Sv);
+
+    // Mixed: J C^-1 couples pressure and displacement.
+    Vec6 JCinv = Vec6::Zero();
+    if (mixed) {
+      const Mat3 Cinv = (F.transpose() * F).inverse();
+      JCinv = J * to_voigt(Cinv);
+      out.R.tail(np) -= w * (J - 1.0) * in.p_space->N[q];
+    }
+    if (!want_tangent) continue;
+
+    const Eigen::Matrix<double, 6, Eigen::Dynamic> DB = resp.dS_dE * B;
+    out.K.topLeftCorner(n * nc, n * nc).noalias() += w * (B.transpose() * DB);
+    // Geometric stiffness: (grad N_a . S grad N_b) I.
+    const Eigen::MatrixXd GS = grad * resp.S * grad.transpose();
+    for (int a = 0; a < n; ++a)
+      for (int b = 0; b < n; ++b)
+        for (int k = 0; k < nc; ++k) out.K(a * nc + k, b * nc + k) += w * GS(a, b);
+    if (mixed) {
+      const Eigen::VectorXd BtJ = B.transpose() * JCinv;  // dJ/du
+      const Eigen::MatrixXd Kup = -w * BtJ * in.p_space->N[q].transpose();
+      out.K.topRightCorner(n * nc, np) += Kup;
+      out.K.bottomLeftCorner(np, n * nc) += Kup.transpose();
+    }
+  }
+}
+
+void solid_cell_stress(const SolidCellInput& in, Mat3& sigma, double& J_avg) {
+  const Tabulation& tab = *in.u_space;
+  const bool mixed = in.p_space != nullptr;
+  Eigen::MatrixXd grad;
+  TissuePoint pt;
+  pt.frame = in.material->frame;
+  pt.t = in.t;
+  TissueResponse resp;
+  sigma.setZero();
+  J_avg = 0.0;
+  double volume = 0.0;
+  for (std::size_t q = 0; q < tab.rule->weights.size(); ++q) {
+    double detJ0 = 0.0;
+    reference_gradients(tab.dN[q], in.X, grad, detJ0);
+    const double w = tab.rule->weights[q] * detJ0;
+    const Mat3 F = Mat3::Identity() + in.u.transpose() * grad;
+    const double J = F.determinant();
+    pt.F = F;
+    in.material->evaluate(pt, mixed, resp);
+    Mat3 S = resp.S;
+    if (mixed) S -= in.p.dot(in.p_space->N[q]) * J * (F.transpose() * F).inverse();
+    sigma += w * (F * S * F.transpose()) / J;
+    J_avg += w * J;
+    volume += w;
+  }
+  sigma /= volume;
+  J_avg /= volume;
+}
+
+namespace {
+// Surface tangents a1 = dx/dxi, a2 = dx/deta of a facet at a point (3D facets), or a1 for lines.
+void facet_tangents(const Eigen::MatrixXd& dN, const NodeMatrix& x, Eigen::Vector3d& a1, Eigen::Vector3d& a2) {
+  a1 = x.transpose() * dN.col(0);
+  a2 = dN.cols() > 1 ? Eigen::Vector3d(x.transpose() * dN.col(1)) : Eigen::Vector3d::UnitZ();
+}
+
+// Area-weighted outward normal n da / (dxi deta): a1 x a2 (3D), (a1_y, -a1_x) per unit thickness (2D).
+Eigen::Vector3d area_normal(const Eigen::Vector3d& a1, const Eigen::Vector3d& a2, bool line) {
+  return line ? Eigen::Vector3d(a1.y(), -a1.x(), 0.0) : Eigen::Vector3d(a1.cross(a2));
+}
+}  // namespace
+
+void follower_pressure(const FacetInput& in, double p, bool want_tangent, SolidCellOutput& out) {
+  const Tabulation& tab = *in.space;
+  const int n = static_cast<int>(in.X.rows()), nc = in.ncomp;
+  const bool line = cell_dimension(in.type) == 1;
+  out.R.setZero(n * nc);
+  if (want_tangent) out.K.setZero(n * nc, n * nc);
+  const NodeMatrix x = in.X + in.u;
+  Mat3 rot90 = Mat3::Zero();  // d(n)/d(a1) for lines
+  rot90(0, 1) = 1.0;
+  rot90(1, 0) = -1.0;
+  for (std::size_t q = 0; q < tab.rule->weights.size(); ++q) {
+    const double w = tab.rule->weights[q];
+    Eigen::Vector3d a1, a2;
+    facet_tangents(tab.dN[q], x, a1, a2);
+    const Eigen::Vector3d nda = area_normal(a1, a2, line);
+    const Eigen::VectorXd& N = tab.N[q];
+    for (int a = 0; a < n; ++a) out.R.segment(a * nc, nc) += (w * p * N(a)) * nda.head(nc);
+    if (!want_tangent) continue;
+    // d(a1 x a2) = dN_b,xi (-skew(a2)) du_b + dN_b,eta skew(a1) du_b
+    for (int b = 0; b < n; ++b) {
+      const Mat3 dn = line ? Mat3(tab.dN[q](b, 0) * rot90)
+                           : Mat3(tab.dN[q](b, 1) * skew(a1) - tab.dN[q](b, 0) * skew(a2));
+      for (int a = 0; a < n; ++a)
+        out.K.block(a * nc, b * nc, nc, nc) += (w * p * N(a)) * dn.topLeftCorner(nc, nc);
+    }
+  }
+}
+
+namespace {
+// Reference area element and unit normal at a quadrature point.
+void reference_measure(const FacetInput& in, std::size_t q, bool line, double& dA, Eigen::Vector3d& normal) {
+  Eigen::Vector3d A1, A2;
+  facet_tangents(in.space->dN[q], in.X, A1, A2);
+  const Eigen::Vector3d nA = area_normal(A1, A2, line);
+  dA = nA.norm();
+  normal = nA / dA;
+}
+}  // namespace
+
+void dead_traction(const FacetInput& in, const Vec3& t0, SolidCellOutput& out) {
+  const Tabulation& tab = *in.space;
+  const int n = static_cast<int>(in.X.rows()), nc = in.ncomp;
+  const bool line = cell_dimension(in.type) == 1;
+  out.R.setZero(n * nc);
+  out.K.setZero(n * nc, n * nc);
+  for (std::size_t q = 0; q < tab.rule->weights.size(); ++q) {
+    double dA;
+    Eigen::Vector3d N0;
+    reference_measure(in, q, line, dA, N0);
+    for (int a = 0; a < n; ++a) out.R.segment(a * nc, nc) -= (tab.rule->weights[q] * dA * tab.N[q](a)) * t0.head(nc);
+  }
+}
+
+void spring(const FacetInput& in, double k, bool normal_only, bool want_tangent, SolidCellOutput& out) {
+  const Tabulation& tab = *in.space;
+  const int n = static_cast<int>(in.X.rows()), nc = in.ncomp;
+  const bool line = cell_dimension(in.type) == 1;
+  out.R.setZero(n * nc);
+  if (want_tangent) out.K.setZero(n * nc, n * nc);
+  for (std::size_t q = 0; q < tab.rule->weights.size(); ++q) {
+    double dA;
+    Eigen::Vector3d N0;
+    reference_measure(in, q, line, dA, N0);
+    const Mat3 P = normal_only ? Mat3(N0 * N0.transpose()) : Mat3::Identity();
+    const Eigen::VectorXd& N = tab.N[q];
+    const Eigen::Vector3d uq = in.u.transpose() * N;
+    const double w = tab.rule->weights[q] * dA * k;
+    for (int a = 0; a < n; ++a) out.R.segment(a * nc, nc) += (w * N(a)) * (P * uq).head(nc);
+    if (!want_tangent) continue;
+    for (int a = 0; a < n; ++a)
+      for (int b = 0; b < n; ++b) out.K.block(a * nc, b * nc, nc, nc) += (w * N(a) * N(b)) * P.topLeftCorner(nc, nc);
+  }
+}
+
+}  // namespace poroheart

@@ -1,0 +1,56 @@
+#pragma once
+// Element kernels of total-Lagrangian finite-strain solid mechanics (Bonet & Wood 2008, ch. 9;
+// Zienkiewicz & Taylor vol. 2, ch. 10). Residual R = f_int - f_ext, tangent K = dR/du.
+//   f_int_a = int_Omega0 B_a^T S dV,      K_ab = int B_a^T D B_b + (grad N_a . S grad N_b) I dV
+// Mixed (Taylor–Hood) formulation for incompressible tissue (Pi = W - p (J - 1)):
+//   S_total = S_dev - p J C^-1,   R_p = -int q (J - 1) dV.
+// Element dofs: [u of node 0 (ncomp), u of node 1, ...] then [p of corner 0, 1, ...].
+#include <Eigen/Dense>
+
+#include "fem/reference_element.hpp"
+#include "physics/material.hpp"
+
+namespace poroheart {
+
+using NodeMatrix = Eigen::Matrix<double, Eigen::Dynamic, 3>;  // one row per node
+using ElementVector = Eigen::VectorXd;
+using ElementMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+struct SolidCellInput {
+  CellType type = CellType::Tet4;
+  int ncomp = 3;
+  const Tabulation* u_space = nullptr;  // shape functions of the displacement
+  const Tabulation* p_space = nullptr;  // shape functions of the pressure (corners), mixed only
+  const Material* material = nullptr;
+  NodeMatrix X, u;                      // reference coordinates and displacement
+  Eigen::VectorXd p;                    // corner pressures (mixed only)
+  double t = 0.0;
+};
+
+struct SolidCellOutput {
+  ElementVector R;
+  ElementMatrix K;
+  double min_J = 1.0;  // smallest det F over the quadrature points
+};
+
+// Residual (and tangent when want_tangent) of one cell.
+void solid_cell(const SolidCellInput& in, bool want_tangent, SolidCellOutput& out);
+
+// Cauchy stress sigma = J^-1 F S_total F^T and J, averaged over the cell's quadrature points.
+void solid_cell_stress(const SolidCellInput& in, Mat3& sigma, double& J);
+
+// Facet kernels, on nodes x (current positions) / X (reference). Dofs: ncomp per facet node.
+struct FacetInput {
+  CellType type = CellType::Tri3;
+  int ncomp = 3;
+  const Tabulation* space = nullptr;
+  NodeMatrix X, u;
+};
+// Follower pressure p on the deformed facet: R_a += p int N_a n da (n outward).
+void follower_pressure(const FacetInput& in, double p, bool want_tangent, SolidCellOutput& out);
+// Dead traction t0 per reference area: R_a -= int N_a t0 dA.
+void dead_traction(const FacetInput& in, const Vec3& t0, SolidCellOutput& out);
+// Robin spring: R_a += k int N_a u dA (or k (u.N) N for normal_only).
+void spring(const FacetInput& in, double k, bool normal_only, bool want_tangent, SolidCellOutput& out);
+
+}  // namespace poroheart

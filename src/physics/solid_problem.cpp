@@ -1,0 +1,293 @@
+#include "physics/solid_problem.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "core/errors.hpp"
+#include "physics/solid_element.hpp"
+
+namespace poroheart {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void check(PetscErrorCode ierr) {
+  if (ierr) throw std::runtime_error("PETSc error " + std::to_string(ierr));
+}
+
+}  // namespace
+
+SolidProblem::SolidProblem(const Mesh& mesh, const Topology& topo, const DofLayout& dofs,
+                           std::vector<Material> materials, std::vector<BoundaryCondition> bcs, SolidOptions options)
+    : mesh_(mesh), topo_(topo), dofs_(dofs), materials_(std::move(materials)), bcs_(std::move(bcs)),
+      options_(options) {
+  int max_tag = 0;
+  for (int t : mesh.cells.tags) max_tag = std::max(max_tag, t);
+  material_of_tag_.assign(max_tag + 1, nullptr);
+  for (const auto& m : materials_)
+    if (m.tag >= 0 && m.tag <= max_tag) material_of_tag_[m.tag] = &m;
+
+  u_space_ = &tabulate(mesh.cells.type, options.quadrature_degree);
+  if (options.mixed) {
+    const CellType p_type = mesh.cells.type == CellType::Tet10 ? CellType::Tet4 : CellType::Tri3;
+    p_space_ = &tabulate(p_type, options.quadrature_degree);
+  }
+  facet_space_ = &tabulate(mesh.facets.type, options.facet_quadrature_degree);
+
+  // Dirichlet rows owned here (a later condition on the same dof overrides an earlier one).
+  std::map<PetscInt, std::pair<double, int>> prescribed;
+  for (std::size_t b = 0; b < bcs_.size(); ++b) {
+    if (bcs_[b].kind != BcKind::Dirichlet) continue;
+    for (auto n : surface_nodes(mesh, bcs_[b].tag)) {
+      if (dofs.node_owner[n] != dofs.rank) continue;
+      for (int k = 0; k < dofs.ncomp; ++k)
+        if (bcs_[b].components[k]) prescribed[dofs.u_dof[n] + k] = {bcs_[b].value[k], static_cast<int>(b)};
+    }
+  }
+  for (const auto& [row, v] : prescribed) {
+    dirichlet_rows_.push_back(row);
+    dirichlet_value_.push_back(v.first);
+    dirichlet_bc_.push_back(v.second);
+  }
+  check(VecCreateGhost(PETSC_COMM_WORLD, dofs.n_owned, PETSC_DECIDE, static_cast<PetscInt>(dofs.ghosts.size()),
+                       dofs.ghosts.data(), &local_u_));
+}
+
+SolidProblem::~SolidProblem() { VecDestroy(&local_u_); }
+
+Vec SolidProblem::create_vector() const {
+  Vec v;
+  check(VecCreateMPI(PETSC_COMM_WORLD, dofs_.n_owned, dofs_.n_global, &v));
+  return v;
+}
+
+Mat SolidProblem::create_matrix() const {
+  std::vector<PetscInt> d_nnz, o_nnz;
+  count_nonzeros(mesh_, topo_, dofs_, d_nnz, o_nnz);
+  Mat A;
+  check(MatCreate(PETSC_COMM_WORLD, &A));
+  check(MatSetSizes(A, dofs_.n_owned, dofs_.n_owned, dofs_.n_global, dofs_.n_global));
+  check(MatSetType(A, MATAIJ));
+  check(MatSeqAIJSetPreallocation(A, 0, d_nnz.data()));
+  check(MatMPIAIJSetPreallocation(A, 0, d_nnz.data(), 0, o_nnz.data()));
+  check(MatSetOption(A, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE));
+  return A;
+}
+
+const Material& SolidProblem::material_of_cell(std::size_t cell) const {
+  return *material_of_tag_[mesh_.cells.tags[cell]];
+}
+
+std::vector<PetscInt> SolidProblem::cell_dofs(std::size_t cell) const {
+  const auto c = mesh_.cells.cell(cell);
+  std::vector<PetscInt> idx;
+  idx.reserve(c.size() * dofs_.ncomp + 8);
+  for (auto n : c)
+    for (int k = 0; k < dofs_.ncomp; ++k) idx.push_back(dofs_.u_dof[n] + k);
+  if (options_.mixed)
+    for (int a = 0; a < corner_count(mesh_.cells.type); ++a) idx.push_back(dofs_.p_dof[c[a]]);
+  return idx;
+}
+
+std::vector<PetscInt> SolidProblem::facet_dofs(std::size_t facet) const {
+  std::vector<PetscInt> idx;
+  for (auto n : mesh_.facets.cell(facet))
+    for (int k = 0; k < dofs_.ncomp; ++k) idx.push_back(dofs_.u_dof[n] + k);
+  return idx;
+}
+
+template <class Sink>
+void SolidProblem::assemble(Vec U, double t, bool want_tangent, Sink&& sink) {
+  check(VecCopy(U, local_u_));
+  check(VecGhostUpdateBegin(local_u_, INSERT_VALUES, SCATTER_FORWARD));
+  check(VecGhostUpdateEnd(local_u_, INSERT_VALUES, SCATTER_FORWARD));
+  Vec loc;
+  check(VecGhostGetLocalForm(local_u_, &loc));
+  const PetscScalar* lu;
+  check(VecGetArrayRead(loc, &lu));
+  auto value = [&](PetscInt g) { return lu[dofs_.local(g)]; };
+
+  worst_J_ = 1e300;
+  worst_cell_ = -1;
+  SolidCellInput in;
+  in.type = mesh_.cells.type;
+  in.ncomp = dofs_.ncomp;
+  in.u_space = u_space_;
+  in.p_space = p_space_;
+  in.t = t;
+  SolidCellOutput out;
+  const int nn = nodes_per_cell(mesh_.cells.type), nc = corner_count(mesh_.cells.type);
+  in.X.resize(nn, 3);
+  in.u.resize(nn, 3);
+  if (options_.mixed) in.p.resize(nc);
+  for (auto cell : dofs_.my_cells) {
+    const auto c = mesh_.cells.cell(cell);
+    in.u.setZero();
+    for (int a = 0; a < nn; ++a) {
+      in.X.row(a) = mesh_.X[c[a]].transpose();
+      for (int k = 0; k < dofs_.ncomp; ++k) in.u(a, k) = value(dofs_.u_dof[c[a]] + k);
+    }
+    if (options_.mixed)
+      for (int a = 0; a < nc; ++a) in.p(a) = value(dofs_.p_dof[c[a]]);
+    in.material = &material_of_cell(cell);
+    solid_cell(in, want_tangent, out);
+    if (out.min_J < worst_J_) worst_J_ = out.min_J, worst_cell_ = static_cast<std::int64_t>(cell);
+    sink(cell_dofs(cell), out);
+  }
+
+  FacetInput fin;
+  fin.type = mesh_.facets.type;
+  fin.ncomp = dofs_.ncomp;
+  fin.space = facet_space_;
+  const int nf = nodes_per_cell(mesh_.facets.type);
+  fin.X.resize(nf, 3);
+  fin.u.resize(nf, 3);
+  for (const auto& bc : bcs_) {
+    if (bc.kind == BcKind::Dirichlet) continue;
+    const double s = bc.scale(t);
+    for (auto k : dofs_.my_facets) {
+      if (mesh_.facets.tags[k] != bc.tag) continue;
+      const auto f = mesh_.facets.cell(k);
+      fin.u.setZero();
+      for (int a = 0; a < nf; ++a) {
+        fin.X.row(a) = mesh_.X[f[a]].transpose();
+        for (int j = 0; j < dofs_.ncomp; ++j) fin.u(a, j) = value(dofs_.u_dof[f[a]] + j);
+      }
+      switch (bc.kind) {
+        case BcKind::Pressure: follower_pressure(fin, s * bc.magnitude, want_tangent, out); break;
+        case BcKind::Traction: dead_traction(fin, s * bc.value, out); break;
+        case BcKind::Spring: spring(fin, s * bc.magnitude, bc.normal_only, want_tangent, out); break;
+        case BcKind::Dirichlet: break;
+      }
+      sink(facet_dofs(k), out);
+    }
+  }
+  check(VecRestoreArrayRead(loc, &lu));
+  check(VecGhostRestoreLocalForm(local_u_, &loc));
+}
+
+bool SolidProblem::residual(Vec U, double t, Vec R, bool raw) {
+  const auto t0 = std::chrono::steady_clock::now();
+  check(VecZeroEntries(R));
+  assemble(U, t, false, [&](const std::vector<PetscInt>& idx, const SolidCellOutput& out) {
+    check(VecSetValues(R, static_cast<PetscInt>(idx.size()), idx.data(), out.R.data(), ADD_VALUES));
+  });
+  check(VecAssemblyBegin(R));
+  check(VecAssemblyEnd(R));
+  if (!raw && !dirichlet_rows_.empty()) {
+    const PetscScalar* u;
+    PetscScalar* r;
+    check(VecGetArrayRead(U, &u));
+    check(VecGetArray(R, &r));
+    for (std::size_t i = 0; i < dirichlet_rows_.size(); ++i) {
+      const PetscInt row = dirichlet_rows_[i] - dofs_.first_owned;
+      r[row] = u[row] - dirichlet_value_[i] * bcs_[dirichlet_bc_[i]].scale(t);
+    }
+    check(VecRestoreArray(R, &r));
+    check(VecRestoreArrayRead(U, &u));
+  }
+  // Every rank must agree on whether the state is admissible.
+  double local_min = worst_J_, global_min = 0.0;
+  MPI_Allreduce(&local_min, &global_min, 1, MPI_DOUBLE, MPI_MIN, PETSC_COMM_WORLD);
+  timings_.residual_s += seconds_since(t0);
+  return global_min > options_.min_jacobian;
+}
+
+void SolidProblem::jacobian(Vec U, double t, Mat J) {
+  const auto t0 = std::chrono::steady_clock::now();
+  check(MatZeroEntries(J));
+  assemble(U, t, true, [&](const std::vector<PetscInt>& idx, const SolidCellOutput& out) {
+    const PetscInt n = static_cast<PetscInt>(idx.size());
+    check(MatSetValues(J, n, idx.data(), n, idx.data(), out.K.data(), ADD_VALUES));
+  });
+  check(MatAssemblyBegin(J, MAT_FINAL_ASSEMBLY));
+  check(MatAssemblyEnd(J, MAT_FINAL_ASSEMBLY));
+  check(MatZeroRowsColumns(J, static_cast<PetscInt>(dirichlet_rows_.size()), dirichlet_rows_.data(), 1.0,
+                           nullptr, nullptr));
+  timings_.jacobian_s += seconds_since(t0);
+}
+
+void SolidProblem::apply_dirichlet(Vec U, double t) const {
+  PetscScalar* u;
+  check(VecGetArray(U, &u));
+  for (std::size_t i = 0; i < dirichlet_rows_.size(); ++i)
+    u[dirichlet_rows_[i] - dofs_.first_owned] = dirichlet_value_[i] * bcs_[dirichlet_bc_[i]].scale(t);
+  check(VecRestoreArray(U, &u));
+}
+
+void SolidProblem::field_rows(std::vector<PetscInt>& u_rows, std::vector<PetscInt>& p_rows) const {
+  u_rows.clear();
+  p_rows.clear();
+  for (std::size_t n = 0; n < mesh_.X.size(); ++n) {
+    if (dofs_.node_owner[n] != dofs_.rank) continue;
+    for (int k = 0; k < dofs_.ncomp; ++k) u_rows.push_back(dofs_.u_dof[n] + k);
+    if (dofs_.p_dof[n] >= 0) p_rows.push_back(dofs_.p_dof[n]);
+  }
+  std::sort(u_rows.begin(), u_rows.end());
+  std::sort(p_rows.begin(), p_rows.end());
+}
+
+void SolidProblem::node_fields(const std::vector<double>& U, std::vector<double>& u, std::vector<double>& p) const {
+  const std::size_t n_nodes = mesh_.X.size();
+  u.assign(3 * n_nodes, 0.0);
+  for (std::size_t n = 0; n < n_nodes; ++n)
+    if (dofs_.u_dof[n] >= 0)
+      for (int k = 0; k < dofs_.ncomp; ++k) u[3 * n + k] = U[dofs_.u_dof[n] + k];
+  p.clear();
+  if (!options_.mixed) return;
+  p.assign(n_nodes, 0.0);
+  std::vector<char> done(n_nodes, 0);
+  for (std::size_t n = 0; n < n_nodes; ++n)
+    if (dofs_.p_dof[n] >= 0) p[n] = U[dofs_.p_dof[n]], done[n] = 1;
+  // Mid-edge nodes: the linear pressure at the middle of the edge.
+  static const int tet_edges[6][2] = {{0, 1}, {1, 2}, {2, 0}, {0, 3}, {1, 3}, {2, 3}};
+  static const int tri_edges[3][2] = {{0, 1}, {1, 2}, {2, 0}};
+  const bool tet = mesh_.cells.type == CellType::Tet10;
+  const int n_edges = tet ? 6 : 3, first_mid = tet ? 4 : 3;
+  for (std::size_t i = 0; i < mesh_.cells.size(); ++i) {
+    const auto c = mesh_.cells.cell(i);
+    for (int e = 0; e < n_edges; ++e) {
+      const auto m = c[first_mid + e];
+      if (done[m]) continue;
+      const int* ed = tet ? tet_edges[e] : tri_edges[e];
+      p[m] = 0.5 * (p[c[ed[0]]] + p[c[ed[1]]]);
+      done[m] = 1;
+    }
+  }
+}
+
+void SolidProblem::cell_fields(const std::vector<double>& U, double t, std::vector<double>& J,
+                               std::vector<double>& sigma) const {
+  const std::size_t n_cells = mesh_.cells.size();
+  J.assign(n_cells, 1.0);
+  sigma.assign(9 * n_cells, 0.0);
+  SolidCellInput in;
+  in.type = mesh_.cells.type;
+  in.ncomp = dofs_.ncomp;
+  in.u_space = u_space_;
+  in.p_space = p_space_;
+  in.t = t;
+  const int nn = nodes_per_cell(mesh_.cells.type), nc = corner_count(mesh_.cells.type);
+  in.X.resize(nn, 3);
+  in.u.resize(nn, 3);
+  if (options_.mixed) in.p.resize(nc);
+  for (std::size_t i = 0; i < n_cells; ++i) {
+    const auto c = mesh_.cells.cell(i);
+    in.u.setZero();
+    for (int a = 0; a < nn; ++a) {
+      in.X.row(a) = mesh_.X[c[a]].transpose();
+      for (int k = 0; k < dofs_.ncomp; ++k) in.u(a, k) = U[dofs_.u_dof[c[a]] + k];
+    }
+    if (options_.mixed)
+      for (int a = 0; a < nc; ++a) in.p(a) = U[dofs_.p_dof[c[a]]];
+    in.material = &material_of_cell(i);
+    Mat3 s;
+    solid_cell_stress(in, s, J[i]);
+    for (int r = 0; r < 3; ++r)
+      for (int q = 0; q < 3; ++q) sigma[9 * i + 3 * r + q] = s(r, q);
+  }
+}
+
+}  // namespace poroheart

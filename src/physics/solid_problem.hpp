@@ -1,0 +1,91 @@
+#pragma once
+// The finite-strain solid on a partitioned mesh: assembles the global residual and Jacobian
+// (PETSc Vec/Mat, distributed), applies the boundary conditions, and evaluates output fields.
+#include <petscmat.h>
+#include <petscvec.h>
+
+#include <vector>
+
+#include "fem/dof_layout.hpp"
+#include "fem/reference_element.hpp"
+#include "physics/boundary_conditions.hpp"
+#include "physics/material.hpp"
+
+namespace poroheart {
+
+struct SolidOptions {
+  bool mixed = false;            // Taylor–Hood u/p (Tet10/Tet4); else displacement only
+  int quadrature_degree = 2;     // cells
+  int facet_quadrature_degree = 4;
+  double min_jacobian = 1e-3;    // det F below this rejects a Newton iterate (inverted element)
+};
+
+struct AssemblyTimings {
+  double residual_s = 0.0, jacobian_s = 0.0;
+};
+
+class SolidProblem {
+ public:
+  SolidProblem(const Mesh& mesh, const Topology& topo, const DofLayout& dofs, std::vector<Material> materials,
+               std::vector<BoundaryCondition> bcs, SolidOptions options);
+  ~SolidProblem();
+  SolidProblem(const SolidProblem&) = delete;
+  SolidProblem& operator=(const SolidProblem&) = delete;
+
+  Vec create_vector() const;   // distributed, this layout
+  Mat create_matrix() const;   // preallocated MPIAIJ
+
+  // R(U) at time t. Dirichlet rows hold U_i - g_i(t) unless raw (then the assembled
+  // f_int - f_ext, used for reaction forces). Returns false if an element is inverted
+  // (det F <= min_jacobian) — the caller must reject the state.
+  bool residual(Vec U, double t, Vec R, bool raw = false);
+  void jacobian(Vec U, double t, Mat J);
+  // Writes g_i(t) into the Dirichlet entries of U.
+  void apply_dirichlet(Vec U, double t) const;
+
+  // Where the last residual found the worst element: cell index and its min det F.
+  std::int64_t worst_cell() const { return worst_cell_; }
+  double worst_jacobian() const { return worst_J_; }
+
+  // Output on a full (gathered) solution vector, for all cells: cell-averaged J and Cauchy
+  // stress (9 components, row-major).
+  void cell_fields(const std::vector<double>& U_full, double t, std::vector<double>& J,
+                   std::vector<double>& sigma) const;
+  // Per-node displacement (3 per node) and pressure (NaN-free: mid-edge nodes interpolate).
+  void node_fields(const std::vector<double>& U_full, std::vector<double>& u, std::vector<double>& p) const;
+
+  const DofLayout& dofs() const { return dofs_; }
+  const std::vector<Material>& materials() const { return materials_; }
+  const std::vector<BoundaryCondition>& bcs() const { return bcs_; }
+  const SolidOptions& options() const { return options_; }
+  const AssemblyTimings& timings() const { return timings_; }
+  // Global rows of the displacement and pressure fields (for fieldsplit).
+  void field_rows(std::vector<PetscInt>& u_rows, std::vector<PetscInt>& p_rows) const;
+
+ private:
+  const Mesh& mesh_;
+  const Topology& topo_;
+  const DofLayout& dofs_;
+  std::vector<Material> materials_;
+  std::vector<const Material*> material_of_tag_;  // indexed by cell tag
+  std::vector<BoundaryCondition> bcs_;
+  SolidOptions options_;
+  const Tabulation* u_space_ = nullptr;
+  const Tabulation* p_space_ = nullptr;
+  const Tabulation* facet_space_ = nullptr;
+  std::vector<PetscInt> dirichlet_rows_;   // owned rows with a prescribed value
+  std::vector<double> dirichlet_value_;    // value at scale 1
+  std::vector<int> dirichlet_bc_;          // which bc scales it
+  Vec local_u_ = nullptr;                  // ghosted copy of U
+  std::int64_t worst_cell_ = -1;
+  double worst_J_ = 1.0;
+  AssemblyTimings timings_;
+
+  const Material& material_of_cell(std::size_t cell) const;
+  template <class Sink>
+  void assemble(Vec U, double t, bool want_tangent, Sink&& sink);
+  std::vector<PetscInt> cell_dofs(std::size_t cell) const;
+  std::vector<PetscInt> facet_dofs(std::size_t facet) const;
+};
+
+}  // namespace poroheart

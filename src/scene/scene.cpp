@@ -1,0 +1,273 @@
+#include "scene/scene.hpp"
+
+#include <mpi.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "core/errors.hpp"
+#include "core/suggest.hpp"
+#include "mesh/read_mesh.hpp"
+#include "mesh/topology.hpp"
+
+namespace poroheart {
+namespace {
+
+int mpi_rank() {
+  int r = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &r);
+  return r;
+}
+
+// mesh: {file: PATH} or {geo: PATH, parameters: {N: 40}, order: 2}
+Mesh read_scene_mesh(const ConfigNode& node, std::string& mesh_file) {
+  std::filesystem::path file;
+  if (node.has("geo")) {
+    const std::filesystem::path geo = node.existing_file("geo");
+    std::map<std::string, double> params;
+    std::string suffix;
+    if (auto p = node.optional_child("parameters")) {
+      for (const auto& k : p->keys()) {
+        params[k] = p->child(k).as_number();
+        std::ostringstream s;
+        s << "_" << k << params[k];
+        suffix += s.str();
+      }
+    }
+    const int order = node.integer("order", 1, Range::closed(1, 2));
+    file = geo.parent_path() / "generated" / (geo.stem().string() + suffix + "_o" + std::to_string(order) + ".msh");
+    // One rank meshes, the others wait and read the same file.
+    std::string error;
+    if (mpi_rank() == 0) {
+      try {
+        generate_mesh(geo, params, order, file);
+      } catch (const InputError& e) {
+        error = e.what();
+      }
+    }
+    int failed = error.empty() ? 0 : 1;
+    MPI_Bcast(&failed, 1, MPI_INT, 0, MPI_COMM_WORLD);
+    if (failed) node.child("geo").fail(error.empty() ? "Gmsh could not mesh this script" : error);
+  } else {
+    file = node.existing_file("file");
+  }
+  mesh_file = file.string();
+  return read_mesh(file);
+}
+
+FiberFrame read_frame(const ConfigNode& node) {
+  FiberFrame fr;
+  const auto fv = node.child("f").as_numbers(3);
+  Vec3 f(fv[0], fv[1], fv[2]);
+  if (f.norm() < 1e-12) node.child("f").fail("the fiber direction must not be zero");
+  f.normalize();
+  Vec3 s = f.unitOrthogonal();
+  if (node.has("s")) {
+    const auto sv = node.child("s").as_numbers(3);
+    s = Vec3(sv[0], sv[1], sv[2]);
+    s -= s.dot(f) * f;  // Gram–Schmidt: the sheet is made orthogonal to the fiber
+    if (s.norm() < 1e-12) node.child("s").fail("the sheet direction must not be parallel to the fiber");
+    s.normalize();
+  }
+  fr.f = f;
+  fr.s = s;
+  fr.n = f.cross(s);
+  return fr;
+}
+
+TimeFunction read_scale(const ConfigNode& bc, double t_end) {
+  TimeFunction fn;
+  auto node = bc.optional_child("scale");
+  if (!node) return fn;
+  if (node->is_scalar()) {
+    node->as_choice({"linear"});
+    fn.table = {{0.0, 0.0}, {t_end, 1.0}};
+    return fn;
+  }
+  double last_t = -1e300;
+  for (const auto& row : node->items()) {
+    const auto v = row.as_numbers(2);
+    if (v[0] <= last_t) row.fail("times in a scale table must increase");
+    last_t = v[0];
+    fn.table.emplace_back(v[0], v[1]);
+  }
+  if (fn.table.empty()) node->fail("expected 'linear' or a list of [t, factor] pairs");
+  return fn;
+}
+
+std::array<bool, 3> read_components(const ConfigNode& bc, int dim) {
+  std::array<bool, 3> c{true, true, dim == 3};
+  auto node = bc.optional_child("components");
+  if (!node) return c;
+  c = {false, false, false};
+  const std::vector<std::string> names = dim == 3 ? std::vector<std::string>{"x", "y", "z"}
+                                                  : std::vector<std::string>{"x", "y"};
+  for (const auto& item : node->items()) {
+    const std::string s = item.as_choice(names);
+    c[s[0] - 'x'] = true;
+  }
+  return c;
+}
+
+Vec3 read_vector(const ConfigNode& node, int dim) {
+  const auto v = node.as_numbers(static_cast<std::size_t>(dim));
+  return Vec3(v[0], v[1], dim == 3 ? v[2] : 0.0);
+}
+
+}  // namespace
+
+Scene build_scene(const Config& config, const Registries& registries) {
+  Scene sc;
+  const ConfigNode root = config.root();
+  sc.config_file = config.file();
+  sc.name = root.string("name", std::filesystem::path(config.file()).stem().string());
+
+  sc.mesh = read_scene_mesh(root.child("mesh"), sc.mesh_file);
+  Mesh& mesh = sc.mesh;
+
+  // Time first: ramps refer to t_end.
+  const ConfigNode time = root.child("time");
+  sc.time.t_end = time.number("t_end", Range::positive());
+  sc.time.dt = time.number("dt", Range::positive());
+  sc.time.dt_min = time.number("dt_min", sc.time.dt * 1e-4, Range::positive());
+  sc.time.cut_factor = time.number("cut_factor", 0.5, {0.0, 1.0, true, true});
+  sc.time.growth = time.number("growth", 1.5, Range::closed(1.0, 10.0));
+  if (sc.time.dt > sc.time.t_end) time.child("dt").fail("dt is larger than t_end");
+
+  // Solid formulation.
+  const auto solid = root.optional_child("solid");
+  const std::string formulation =
+      solid ? solid->choice("formulation", "displacement", {"displacement", "mixed"}) : "displacement";
+  sc.solid.mixed = formulation == "mixed";
+  if (sc.solid.mixed && mesh.cells.type != CellType::Tet10)
+    solid->child("formulation")
+        .fail("the mixed (Taylor-Hood) formulation needs Tet10 cells (quadratic displacement, linear pressure); "
+              "the mesh " + sc.mesh_file + " has " + std::string(cell_name(mesh.cells.type)) + " cells");
+  const int default_degree = mesh.cells.type == CellType::Tet10 ? 4 : (mesh.cells.type == CellType::Hex8 ? 3 : 1);
+  sc.solid.quadrature_degree = solid ? solid->integer("quadrature_degree", default_degree, Range::closed(1, 8))
+                                     : default_degree;
+  sc.solid.facet_quadrature_degree = sc.solid.quadrature_degree;
+
+  // Materials by region.
+  std::set<int> covered;
+  for (const auto& m : root.child("materials").items()) {
+    Material mat;
+    mat.region = m.string("region");
+    try {
+      mat.tag = region_tag(mesh, mat.region);
+    } catch (const InputError& e) {
+      m.child("region").fail(e.what());
+    }
+    if (!covered.insert(mat.tag).second) m.child("region").fail("region '" + mat.region + "' has two materials");
+    mat.density = m.number("density", 0.0, Range::non_negative());
+    if (auto f = m.optional_child("fibers")) mat.frame = read_frame(*f);
+    for (const auto& part : m.child("tissue").items()) {
+      mat.parts.push_back(registries.tissue.create(part));
+      mat.part_names.push_back(part.string("type"));
+    }
+    if (mat.parts.empty()) m.child("tissue").fail("expected at least one tissue model");
+    sc.materials.push_back(std::move(mat));
+  }
+  for (const auto& [name, tag] : mesh.region_names)
+    if (!covered.count(tag) && std::count(mesh.cells.tags.begin(), mesh.cells.tags.end(), tag))
+      root.child("materials").fail("region '" + name + "' of the mesh has no material");
+
+  build_topology(mesh);
+  // Boundary conditions on named surfaces.
+  if (auto bcs = root.optional_child("boundary_conditions")) {
+    for (const auto& b : bcs->items()) {
+      BoundaryCondition bc;
+      bc.surface = b.string("surface");
+      try {
+        bc.tag = surface_tag(mesh, bc.surface);
+      } catch (const InputError& e) {
+        b.child("surface").fail(e.what());
+      }
+      const std::string type = b.child("type").as_choice({"dirichlet", "pressure", "traction", "spring"});
+      if (type == "dirichlet") {
+        bc.kind = BcKind::Dirichlet;
+        bc.components = read_components(b, mesh.dim);
+        if (auto v = b.optional_child("value")) bc.value = read_vector(*v, mesh.dim);
+      } else if (type == "pressure") {
+        bc.kind = BcKind::Pressure;
+        bc.magnitude = b.number("value");
+      } else if (type == "traction") {
+        bc.kind = BcKind::Traction;
+        bc.value = read_vector(b.child("value"), mesh.dim);
+      } else {
+        bc.kind = BcKind::Spring;
+        bc.magnitude = b.number("stiffness", Range::non_negative());
+        bc.normal_only = b.choice("direction", "all", {"all", "normal"}) == "normal";
+      }
+      bc.scale = read_scale(b, sc.time.t_end);
+      sc.bcs.push_back(std::move(bc));
+    }
+  }
+
+  // Solver.
+  if (auto s = root.optional_child("solver")) {
+    if (auto n = s->optional_child("newton")) {
+      sc.newton.rtol = n->number("rtol", sc.newton.rtol, Range::positive());
+      sc.newton.atol = n->number("atol", sc.newton.atol, Range::positive());
+      sc.newton.stol = n->number("stol", sc.newton.stol, Range::non_negative());
+      sc.newton.max_iterations = n->integer("max_iterations", sc.newton.max_iterations, Range::closed(1, 1000));
+      sc.newton.line_search = n->choice("line_search", sc.newton.line_search, {"bt", "basic", "l2", "cp"});
+    }
+    if (auto l = s->optional_child("linear")) {
+      sc.linear.type = l->choice("type", sc.linear.type, {"direct", "gamg", "hypre", "fieldsplit"});
+      sc.linear.rtol = l->number("rtol", sc.linear.rtol, {0.0, 1.0, true, true});
+      sc.linear.petsc_options = l->string("petsc_options", "");
+      if (sc.linear.type == "fieldsplit" && !sc.solid.mixed)
+        l->child("type").fail("fieldsplit needs the mixed formulation (a pressure field to split off)");
+      if (sc.linear.type == "gamg" && sc.solid.mixed)
+        l->child("type").fail("gamg is for displacement-only systems; use fieldsplit or direct with 'mixed'");
+    }
+    sc.solid.min_jacobian = s->number("min_jacobian", sc.solid.min_jacobian, {0.0, 1.0, false, true});
+  }
+
+  // Output.
+  const auto out = root.optional_child("output");
+  sc.output.directory = out ? std::filesystem::path(out->string("directory", "out/" + sc.name))
+                            : std::filesystem::path("out/" + sc.name);
+  sc.output.every = out ? out->integer("every", 1, Range::closed(1, 1e9)) : 1;
+  sc.output.vtu = out ? out->flag("vtu", true) : true;
+  const std::vector<std::string> all_fields = {"displacement", "pressure", "J", "cauchy_stress", "fibers", "region"};
+  if (out && out->has("fields")) {
+    for (const auto& f : out->child("fields").items()) sc.output.fields.insert(f.as_choice(all_fields));
+  } else {
+    sc.output.fields = {all_fields.begin(), all_fields.end()};
+  }
+  if (!sc.solid.mixed) sc.output.fields.erase("pressure");
+
+  // Probes.
+  if (auto probes = root.optional_child("probes")) {
+    std::set<std::string> names;
+    for (const auto& p : probes->items()) {
+      ProbeSpec spec;
+      spec.name = p.string("name");
+      if (!names.insert(spec.name).second) p.child("name").fail("two probes named '" + spec.name + "'");
+      const std::string type =
+          p.child("type").as_choice({"position", "displacement", "pressure", "reaction_force", "cavity_volume"});
+      if (type == "position" || type == "displacement" || type == "pressure") {
+        spec.kind = type == "position" ? ProbeKind::Position
+                                       : (type == "displacement" ? ProbeKind::Displacement : ProbeKind::Pressure);
+        spec.point = read_vector(p.child("point"), mesh.dim);
+        if (spec.kind == ProbeKind::Pressure && !sc.solid.mixed)
+          p.child("type").fail("this scene has no pressure field (solid.formulation is not 'mixed')");
+      } else {
+        spec.kind = type == "reaction_force" ? ProbeKind::ReactionForce : ProbeKind::CavityVolume;
+        spec.surface = p.string("surface");
+        try {
+          spec.tag = surface_tag(mesh, spec.surface);
+        } catch (const InputError& e) {
+          p.child("surface").fail(e.what());
+        }
+      }
+      sc.probes.push_back(spec);
+    }
+  }
+  config.reject_unknown_keys();
+  return sc;
+}
+
+}  // namespace poroheart

@@ -1,0 +1,62 @@
+#pragma once
+// A scene: everything a run needs, built from the config by build_scene() — the only place
+// that turns names into objects. What the config does not name is not built.
+#include <filesystem>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "core/config.hpp"
+#include "core/registries.hpp"
+#include "mesh/mesh.hpp"
+#include "physics/solid_problem.hpp"
+#include "solve/newton.hpp"
+
+namespace poroheart {
+
+struct TimeOptions {
+  double t_end = 1.0;
+  double dt = 1.0;
+  double dt_min = 1e-6;     // smallest step after cuts (s)
+  double cut_factor = 0.5;  // dt multiplier after a failed step
+  double growth = 1.5;      // dt multiplier after an easy step, up to dt
+  int easy_iterations = 4;  // a step that took at most this many Newton iterations is easy
+};
+
+struct OutputOptions {
+  std::filesystem::path directory;
+  int every = 1;                 // output every N accepted steps (the last step always)
+  std::set<std::string> fields;  // of: displacement, pressure, J, cauchy_stress, fibers, region
+  bool vtu = true;
+};
+
+enum class ProbeKind { Position, Displacement, Pressure, ReactionForce, CavityVolume };
+
+struct ProbeSpec {
+  std::string name;
+  ProbeKind kind = ProbeKind::Position;
+  Vec3 point = Vec3::Zero();
+  std::string surface;
+  int tag = 0;
+};
+
+struct Scene {
+  std::string name;
+  std::filesystem::path config_file;
+  Mesh mesh;
+  std::string mesh_file;
+  std::vector<Material> materials;
+  std::vector<BoundaryCondition> bcs;
+  SolidOptions solid;
+  NewtonOptions newton;
+  LinearSolverOptions linear;
+  TimeOptions time;
+  OutputOptions output;
+  std::vector<ProbeSpec> probes;
+};
+
+// Reads the config (and the mesh it names) into a Scene; InputError on anything wrong.
+// Unknown keys are rejected once the whole scene has been read.
+Scene build_scene(const Config& config, const Registries& registries);
+
+}  // namespace poroheart

@@ -1,0 +1,152 @@
+#include "solve/newton.hpp"
+
+#include <chrono>
+
+#include "core/errors.hpp"
+
+namespace poroheart {
+namespace {
+
+void check(PetscErrorCode ierr) {
+  if (ierr) throw std::runtime_error("PETSc error " + std::to_string(ierr) + " in the Newton solver set-up");
+}
+
+}  // namespace
+
+NewtonSolver::NewtonSolver(SolidProblem& problem, const Mesh& mesh, NewtonOptions newton, LinearSolverOptions linear)
+    : problem_(problem) {
+  residual_ = problem.create_vector();
+  jacobian_ = problem.create_matrix();
+  check(SNESCreate(PETSC_COMM_WORLD, &snes_));
+  check(SNESSetType(snes_, SNESNEWTONLS));
+  check(SNESSetFunction(snes_, residual_, form_residual, this));
+  check(SNESSetJacobian(snes_, jacobian_, jacobian_, form_jacobian, this));
+  check(SNESSetTolerances(snes_, newton.atol, newton.rtol, newton.stol, newton.max_iterations, 100000));
+  check(SNESMonitorSet(snes_, monitor, this, nullptr));
+  SNESLineSearch ls;
+  check(SNESGetLineSearch(snes_, &ls));
+  check(SNESLineSearchSetType(ls, newton.line_search.c_str()));
+  if (!linear.petsc_options.empty()) check(PetscOptionsInsertString(nullptr, linear.petsc_options.c_str()));
+  configure_linear_solver(mesh, linear);
+  check(SNESSetFromOptions(snes_));
+}
+
+NewtonSolver::~NewtonSolver() {
+  SNESDestroy(&snes_);
+  VecDestroy(&residual_);
+  MatDestroy(&jacobian_);
+}
+
+void NewtonSolver::configure_linear_solver(const Mesh& mesh, const LinearSolverOptions& linear) {
+  KSP ksp;
+  PC pc;
+  check(SNESGetKSP(snes_, &ksp));
+  check(KSPGetPC(ksp, &pc));
+  const DofLayout& d = problem_.dofs();
+  if (linear.type == "direct") {
+    check(KSPSetType(ksp, KSPPREONLY));
+    check(PCSetType(pc, PCLU));
+    check(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
+  } else if (linear.type == "gamg" || linear.type == "hypre") {
+    check(KSPSetType(ksp, KSPGMRES));
+    check(KSPSetTolerances(ksp, linear.rtol, PETSC_DEFAULT, PETSC_DEFAULT, 2000));
+    if (linear.type == "hypre") {
+      check(PCSetType(pc, PCHYPRE));
+    } else {
+      check(PCSetType(pc, PCGAMG));
+      // Rigid-body modes as the near-nullspace of elasticity (displacement-only systems).
+      Vec coords;
+      check(VecCreateMPI(PETSC_COMM_WORLD, d.n_owned, d.n_global, &coords));
+      check(VecSetBlockSize(coords, d.ncomp));
+      PetscScalar* c;
+      check(VecGetArray(coords, &c));
+      for (std::size_t n = 0; n < mesh.X.size(); ++n)
+        if (d.node_owner[n] == d.rank)
+          for (int k = 0; k < d.ncomp; ++k) c[d.u_dof[n] + k - d.first_owned] = mesh.X[n][k];
+      check(VecRestoreArray(coords, &c));
+      MatNullSpace nsp;
+      check(MatNullSpaceCreateRigidBody(coords, &nsp));
+      check(MatSetNearNullSpace(jacobian_, nsp));
+      check(MatNullSpaceDestroy(&nsp));
+      check(VecDestroy(&coords));
+    }
+  } else if (linear.type == "fieldsplit") {
+    // Schur complement on the pressure: A00 by AMG, S by the "selfp" approximation.
+    check(KSPSetType(ksp, KSPFGMRES));
+    check(KSPSetTolerances(ksp, linear.rtol, PETSC_DEFAULT, PETSC_DEFAULT, 2000));
+    check(PCSetType(pc, PCFIELDSPLIT));
+    std::vector<PetscInt> u_rows, p_rows;
+    problem_.field_rows(u_rows, p_rows);
+    IS is_u, is_p;
+    check(ISCreateGeneral(PETSC_COMM_WORLD, static_cast<PetscInt>(u_rows.size()), u_rows.data(), PETSC_COPY_VALUES, &is_u));
+    check(ISCreateGeneral(PETSC_COMM_WORLD, static_cast<PetscInt>(p_rows.size()), p_rows.data(), PETSC_COPY_VALUES, &is_p));
+    check(PCFieldSplitSetIS(pc, "u", is_u));
+    check(PCFieldSplitSetIS(pc, "p", is_p));
+    check(PCFieldSplitSetType(pc, PC_COMPOSITE_SCHUR));
+    check(PCFieldSplitSetSchurFactType(pc, PC_FIELDSPLIT_SCHUR_FACT_FULL));
+    check(PCFieldSplitSetSchurPre(pc, PC_FIELDSPLIT_SCHUR_PRE_SELFP, nullptr));
+    check(PetscOptionsInsertString(nullptr,
+                                   "-fieldsplit_u_pc_type gamg -fieldsplit_u_ksp_type preonly "
+                                   "-fieldsplit_p_pc_type jacobi -fieldsplit_p_ksp_type preonly"));
+    check(ISDestroy(&is_u));
+    check(ISDestroy(&is_p));
+  }
+  check(KSPSetFromOptions(ksp));
+}
+
+PetscErrorCode NewtonSolver::form_residual(SNES snes, Vec x, Vec f, void* ctx) {
+  auto* self = static_cast<NewtonSolver*>(ctx);
+  try {
+    if (!self->problem_.residual(x, self->t_, f)) PetscCall(SNESSetFunctionDomainError(snes));
+  } catch (const std::exception&) {
+    return PETSC_ERR_LIB;  // C++ exceptions must not cross PETSc's C frames
+  }
+  return 0;
+}
+
+PetscErrorCode NewtonSolver::form_jacobian(SNES, Vec x, Mat, Mat P, void* ctx) {
+  auto* self = static_cast<NewtonSolver*>(ctx);
+  try {
+    self->problem_.jacobian(x, self->t_, P);
+  } catch (const std::exception&) {
+    return PETSC_ERR_LIB;
+  }
+  return 0;
+}
+
+PetscErrorCode NewtonSolver::monitor(SNES, PetscInt, PetscReal norm, void* ctx) {
+  static_cast<NewtonSolver*>(ctx)->history_.push_back(norm);
+  return 0;
+}
+
+NewtonResult NewtonSolver::solve(Vec U, double t) {
+  t_ = t;
+  history_.clear();
+  NewtonResult res;
+  const auto t0 = std::chrono::steady_clock::now();
+  const double assembly_before = problem_.timings().residual_s + problem_.timings().jacobian_s;
+  const PetscErrorCode ierr = SNESSolve(snes_, nullptr, U);
+  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double assembly = problem_.timings().residual_s + problem_.timings().jacobian_s - assembly_before;
+  linear_s_ += std::max(0.0, total - assembly);
+  SNESConvergedReason reason;
+  SNESGetConvergedReason(snes_, &reason);
+  PetscInt its = 0, lits = 0;
+  SNESGetIterationNumber(snes_, &its);
+  SNESGetLinearSolveIterations(snes_, &lits);
+  res.iterations = static_cast<int>(its);
+  res.linear_iterations = static_cast<int>(lits);
+  res.residual_history = history_;
+  res.converged = ierr == 0 && reason > 0;
+  res.reason = ierr ? "PETSc error " + std::to_string(ierr) : SNESConvergedReasons[reason];
+  if (res.converged) {
+    // The last iterate must be admissible too (SNES may stop on a small step).
+    if (!problem_.residual(U, t, residual_)) {
+      res.converged = false;
+      res.reason = "inverted element in the converged state";
+    }
+  }
+  return res;
+}
+
+}  // namespace poroheart

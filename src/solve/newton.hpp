@@ -1,0 +1,60 @@
+#pragma once
+// Newton's method on the solid residual through PETSc SNES (line search, tolerances, and any
+// -snes_/-ksp_/-pc_ option passed through), with the linear solver chosen in the config.
+#include <petscsnes.h>
+
+#include <string>
+#include <vector>
+
+#include "physics/solid_problem.hpp"
+
+namespace poroheart {
+
+struct NewtonOptions {
+  double rtol = 1e-9;         // ||R|| / ||R_0||
+  double atol = 1e-10;        // ||R||
+  double stol = 1e-12;        // ||dU|| / ||U||
+  int max_iterations = 25;
+  std::string line_search = "basic";  // bt | basic | l2 | cp
+};
+
+struct LinearSolverOptions {
+  std::string type = "direct";     // direct (MUMPS LU) | gamg | hypre | fieldsplit
+  double rtol = 1e-8;              // iterative solvers
+  std::string petsc_options;       // passed to PETSc's options database as given
+};
+
+struct NewtonResult {
+  bool converged = false;
+  int iterations = 0;
+  int linear_iterations = 0;
+  std::vector<double> residual_history;
+  std::string reason;
+};
+
+class NewtonSolver {
+ public:
+  NewtonSolver(SolidProblem& problem, const Mesh& mesh, NewtonOptions newton, LinearSolverOptions linear);
+  ~NewtonSolver();
+  NewtonSolver(const NewtonSolver&) = delete;
+  NewtonSolver& operator=(const NewtonSolver&) = delete;
+
+  // Solves R(U, t) = 0; U holds the initial guess (with Dirichlet values set) and the result.
+  NewtonResult solve(Vec U, double t);
+  double linear_solve_seconds() const { return linear_s_; }
+
+ private:
+  SolidProblem& problem_;
+  SNES snes_ = nullptr;
+  Vec residual_ = nullptr;
+  Mat jacobian_ = nullptr;
+  double t_ = 0.0;
+  double linear_s_ = 0.0;
+  std::vector<double> history_;
+  static PetscErrorCode form_residual(SNES, Vec x, Vec f, void* ctx);
+  static PetscErrorCode form_jacobian(SNES, Vec x, Mat J, Mat P, void* ctx);
+  static PetscErrorCode monitor(SNES, PetscInt it, PetscReal norm, void* ctx);
+  void configure_linear_solver(const Mesh& mesh, const LinearSolverOptions& linear);
+};
+
+}  // namespace poroheart

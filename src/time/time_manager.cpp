@@ -1,0 +1,222 @@
+#include "time/time_manager.hpp"
+
+#include <petscvec.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "core/errors.hpp"
+#include "fem/dof_layout.hpp"
+#include "io/field_output.hpp"
+#include "io/probes.hpp"
+#include "io/summary.hpp"
+#include "mesh/topology.hpp"
+#include "solve/newton.hpp"
+
+namespace poroheart {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds(Clock::time_point a) { return std::chrono::duration<double>(Clock::now() - a).count(); }
+
+void check(PetscErrorCode ierr) {
+  if (ierr) throw std::runtime_error("PETSc error " + std::to_string(ierr) + " in the time loop");
+}
+
+// Copies a distributed vector to a std::vector on rank 0 (empty elsewhere).
+class Gather {
+ public:
+  explicit Gather(Vec v) { check(VecScatterCreateToZero(v, &scatter_, &full_)); }
+  ~Gather() {
+    VecScatterDestroy(&scatter_);
+    VecDestroy(&full_);
+  }
+  std::vector<double> operator()(Vec v, int rank) {
+    check(VecScatterBegin(scatter_, v, full_, INSERT_VALUES, SCATTER_FORWARD));
+    check(VecScatterEnd(scatter_, v, full_, INSERT_VALUES, SCATTER_FORWARD));
+    if (rank != 0) return {};
+    PetscInt n;
+    const PetscScalar* a;
+    check(VecGetSize(full_, &n));
+    check(VecGetArrayRead(full_, &a));
+    std::vector<double> out(a, a + n);
+    check(VecRestoreArrayRead(full_, &a));
+    return out;
+  }
+
+ private:
+  VecScatter scatter_ = nullptr;
+  Vec full_ = nullptr;
+};
+
+bool all_finite(Vec v) {
+  PetscReal norm;
+  VecNorm(v, NORM_INFINITY, &norm);
+  return std::isfinite(norm);
+}
+
+double peak_rss_mb() {
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  double local = ru.ru_maxrss / 1024.0, global = 0.0;
+  MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_MAX, PETSC_COMM_WORLD);
+  return global;
+}
+
+std::string format_duration(double s) {
+  char buf[32];
+  if (s < 60) std::snprintf(buf, sizeof buf, "%.0fs", s);
+  else if (s < 3600) std::snprintf(buf, sizeof buf, "%dm%02ds", int(s) / 60, int(s) % 60);
+  else std::snprintf(buf, sizeof buf, "%dh%02dm", int(s) / 3600, (int(s) % 3600) / 60);
+  return buf;
+}
+
+}  // namespace
+
+RunSummary run_scene(const Scene& scene, const RunOptions& options) {
+  const auto t_start = Clock::now();
+  int rank = 0, ranks = 1;
+  MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
+  MPI_Comm_size(PETSC_COMM_WORLD, &ranks);
+
+  Mesh mesh = scene.mesh;
+  const Topology topo = build_topology(mesh);
+  const DofLayout dofs = build_dof_layout(mesh, topo, scene.solid.mixed, rank, ranks);
+  SolidProblem problem(mesh, topo, dofs, scene.materials, scene.bcs, scene.solid);
+  NewtonSolver newton(problem, mesh, scene.newton, scene.linear);
+
+  RunSummary s;
+  s.mpi_ranks = ranks;
+  s.dofs_total = dofs.n_global;
+  s.dofs_displacement = dofs.n_u_global;
+  s.dofs_pressure = dofs.n_p_global;
+  s.fields = {"displacement"};
+  if (scene.solid.mixed) s.fields.push_back("pressure");
+  s.stages = {"solid_quasi_static"};
+
+  std::error_code ec;
+  if (rank == 0) std::filesystem::create_directories(scene.output.directory, ec);
+  MPI_Barrier(PETSC_COMM_WORLD);
+
+  // Probes and files live on rank 0, which sees the gathered solution.
+  std::unique_ptr<Probes> probes;
+  std::unique_ptr<ProbeCsv> csv;
+  std::unique_ptr<FieldOutput> fields;
+  int probe_error = 0;
+  std::string probe_message;
+  if (rank == 0) {
+    try {
+      probes = std::make_unique<Probes>(mesh, problem, scene.probes);
+      s.probe_columns = probes->columns();
+      if (!scene.probes.empty())
+        csv = std::make_unique<ProbeCsv>(scene.output.directory / "probes.csv", s.probe_columns);
+      if (scene.output.vtu) fields = std::make_unique<FieldOutput>(scene, problem);
+    } catch (const InputError& e) {
+      probe_error = 1;
+      probe_message = e.what();
+    }
+  }
+  MPI_Bcast(&probe_error, 1, MPI_INT, 0, PETSC_COMM_WORLD);
+  if (probe_error) throw InputError(rank == 0 ? probe_message : "probe set-up failed on rank 0");
+  bool needs_reactions = rank == 0 && probes->needs_reactions();
+  {
+    int nr = needs_reactions;
+    MPI_Bcast(&nr, 1, MPI_INT, 0, PETSC_COMM_WORLD);
+    needs_reactions = nr;
+  }
+
+  Vec U = problem.create_vector(), U_prev = problem.create_vector(), R_raw = problem.create_vector();
+  check(VecZeroEntries(U));
+  Gather gather(U);
+  std::vector<int> widths;
+  if (rank == 0)
+    for (std::size_t i = 0; i < scene.probes.size(); ++i) widths.push_back(probes->width(i));
+
+  auto record = [&](int step, double t, bool write_fields) {
+    const auto t0 = Clock::now();
+    const std::vector<double> full = gather(U, rank);
+    std::vector<double> raw;
+    if (needs_reactions) {
+      problem.residual(U, t, R_raw, true);
+      raw = gather(R_raw, rank);
+    }
+    if (rank == 0) {
+      s.probe_values = probes->evaluate(full, raw);
+      if (csv) csv->add(t, s.probe_values);
+      if (fields && write_fields) fields->write(step, t, full);
+    }
+    s.output_s += seconds(t0);
+  };
+  record(0, 0.0, true);
+
+  const bool tty = !options.quiet && rank == 0 && isatty(STDOUT_FILENO);
+  const TimeOptions& to = scene.time;
+  const int planned = static_cast<int>(std::ceil(to.t_end / to.dt - 1e-9));
+  double t = 0.0, dt = to.dt;
+  int step = 0;
+  auto finish = [&](const std::string& status, const std::string& message) {
+    s.status = status;
+    s.message = message;
+    s.t_final = t;
+    s.steps = step;
+    s.assembly_s = problem.timings().residual_s + problem.timings().jacobian_s;
+    s.solve_s = newton.linear_solve_seconds();
+    s.wall_time_s = seconds(t_start);
+    s.peak_rss_mb = peak_rss_mb();
+    if (rank == 0) write_summary(scene.output.directory / "summary.json", scene, s, scene.probes, widths);
+    VecDestroy(&U);
+    VecDestroy(&U_prev);
+    VecDestroy(&R_raw);
+  };
+
+  while (t < to.t_end - 1e-12 * to.t_end) {
+    const double dt_try = std::min(dt, to.t_end - t);
+    check(VecCopy(U, U_prev));
+    problem.apply_dirichlet(U, t + dt_try);
+    const NewtonResult res = newton.solve(U, t + dt_try);
+    s.newton_iterations += res.iterations;
+    s.linear_iterations += res.linear_iterations;
+    if (!res.converged || !all_finite(U)) {
+      check(VecCopy(U_prev, U));
+      ++s.step_cuts;
+      dt = dt_try * to.cut_factor;
+      if (dt < to.dt_min) {
+        std::ostringstream msg;
+        msg << "step " << step + 1 << " at t = " << t << " failed (" << res.reason << ") even with dt = " << dt_try
+            << "; Newton residuals:";
+        for (double r : res.residual_history) msg << " " << r;
+        if (problem.worst_jacobian() <= scene.solid.min_jacobian)
+          msg << "; cell " << problem.worst_cell() << " has det F = " << problem.worst_jacobian();
+        finish("solve_failed", msg.str());
+        throw SolveError(msg.str());
+      }
+      if (!options.quiet && rank == 0)
+        std::printf("%sstep %d at t = %.6g: Newton failed (%s), cutting dt to %.4g\n", tty ? "\n" : "", step + 1, t,
+                    res.reason.c_str(), dt);
+      continue;
+    }
+    t += dt_try;
+    ++step;
+    if (res.iterations <= to.easy_iterations) dt = std::min(to.dt, dt * to.growth);
+    const bool last = t >= to.t_end - 1e-12 * to.t_end;
+    record(step, t, step % scene.output.every == 0 || last);
+    if (!options.quiet && rank == 0) {
+      const double elapsed = seconds(t_start);
+      const double eta = elapsed / t * (to.t_end - t);
+      const double r = res.residual_history.empty() ? 0.0 : res.residual_history.back();
+      std::printf("%sstep %d/%d  t = %.6g  newton %d  |R| = %.3e  elapsed %s  ETA %s%s", tty ? "\r" : "", step,
+                  std::max(planned, step), t, res.iterations, r, format_duration(elapsed).c_str(),
+                  format_duration(eta).c_str(), tty ? "   " : "\n");
+      std::fflush(stdout);
+    }
+  }
+  if (tty) std::printf("\n");
+  finish("success", "");
+  return s;
+}
+
+}  // namespace poroheart

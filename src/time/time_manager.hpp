@@ -1,0 +1,35 @@
+#pragma once
+// Advances a scene in time: for each step, Newton on the solid at t_{n+1} (quasi-static,
+// loads and prescribed displacements scaled by their time functions); a failed step is cut
+// and retried; accepted steps record probes and, every N steps, the VTU/PVD output.
+#include <map>
+#include <string>
+#include <vector>
+
+#include "scene/scene.hpp"
+
+namespace poroheart {
+
+struct RunOptions {
+  bool quiet = false;
+};
+
+struct RunSummary {
+  std::string status = "running";  // success | solve_failed
+  std::string message;
+  int steps = 0, step_cuts = 0, newton_iterations = 0, linear_iterations = 0;
+  double wall_time_s = 0.0, assembly_s = 0.0, solve_s = 0.0, output_s = 0.0;
+  double t_final = 0.0;
+  long long dofs_total = 0, dofs_displacement = 0, dofs_pressure = 0;
+  std::vector<std::string> fields, stages;
+  int mpi_ranks = 1;
+  double peak_rss_mb = 0.0;  // largest over ranks
+  std::vector<std::string> probe_columns;
+  std::vector<double> probe_values;
+};
+
+// Runs the scene; throws SolveError (after writing summary.json with status "solve_failed")
+// when a step cannot be completed even after cutting it down to dt_min.
+RunSummary run_scene(const Scene& scene, const RunOptions& options);
+
+}  // namespace poroheart
