@@ -5,3 +5,29 @@ add_executable(unit_tests ${UNIT_SOURCES})
 target_link_libraries(unit_tests PRIVATE poroheart_core GTest::gtest GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE PORO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+# Verification against Land et al. 2015. Coarse versions run by default (regression guards
+# at the accuracy the coarse mesh gives); the benchmark defaults run under the label
+# "verification" and must meet the published targets (P1 within 0.2 % of 4.17; P2 within
+# 0.1 mm of the converged apex positions).
+set(CHECK_RUN /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verification/check_run.py)
+set(BENCH ${CMAKE_SOURCE_DIR}/configs/benchmarks)
+set(VOUT ${CMAKE_CURRENT_BINARY_DIR}/verification)
+add_test(NAME land_p1_coarse COMMAND ${CHECK_RUN} expect $<TARGET_FILE:poroheart> ${BENCH}/land_p1.yaml
+         ${VOUT}/land_p1_coarse --set mesh.parameters.N=20 --expect tip.z=4.17:0.05)
+add_test(NAME land_p2_coarse COMMAND ${CHECK_RUN} expect $<TARGET_FILE:poroheart> ${BENCH}/land_p2.yaml
+         ${VOUT}/land_p2_coarse --set mesh.parameters.h=3 --expect apex_endo.z=-26.612:0.15
+         --expect apex_epi.z=-28.279:0.35 --expect cavity=10734:100)
+add_test(NAME land_p1 COMMAND ${CHECK_RUN} expect $<TARGET_FILE:poroheart> ${BENCH}/land_p1.yaml
+         ${VOUT}/land_p1 --expect tip.z=4.17:0.00834)
+add_test(NAME land_p2 COMMAND ${CHECK_RUN} expect $<TARGET_FILE:poroheart> ${BENCH}/land_p2.yaml
+         ${VOUT}/land_p2 --expect apex_endo.z=-26.612:0.1 --expect apex_epi.z=-28.279:0.1)
+set_tests_properties(land_p1_coarse land_p2_coarse PROPERTIES LABELS "coarse" TIMEOUT 600)
+set_tests_properties(land_p1 land_p2 PROPERTIES LABELS "verification" TIMEOUT 5400)
+
+# Parallel consistency: np = 1 and np = 2 agree on every probe to 1e-8 relative.
+add_test(NAME land_p1_mpi COMMAND ${CHECK_RUN} parallel $<TARGET_FILE:poroheart> ${BENCH}/land_p1.yaml
+         ${VOUT}/land_p1_mpi --set mesh.parameters.N=20 --np 2 --rtol 1e-8)
+add_test(NAME land_p2_mpi COMMAND ${CHECK_RUN} parallel $<TARGET_FILE:poroheart> ${BENCH}/land_p2.yaml
+         ${VOUT}/land_p2_mpi --set mesh.parameters.h=3 --np 2 --rtol 1e-8)
+set_tests_properties(land_p1_mpi land_p2_mpi PROPERTIES LABELS "mpi" TIMEOUT 900 PROCESSORS 2)

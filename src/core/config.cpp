@@ -31,6 +31,34 @@ std::string type_name(const YAML::Node& n) {
   return "a map";
 }
 
+// yaml-cpp accepts a map with the same key twice (lookups see the first, the second is dropped
+// without a word) and keys that are lists or maps (which no lookup can name): both are errors.
+void check_map_keys(const YAML::Node& node, const std::string& path, const std::string& file) {
+  if (node.IsMap()) {
+    std::set<std::string> seen;
+    for (const auto& kv : node) {
+      const YAML::Mark m = kv.first.Mark();
+      const int line = m.is_null() ? 0 : m.line + 1;
+      if (!kv.first.IsScalar())
+        throw InputError(at_location(file, line, (path.empty() ? std::string("(top level)") : path) +
+                                                     ": a key must be a name, got " + type_name(kv.first)));
+      const std::string key = kv.first.Scalar();
+      const std::string sub = path.empty() ? key : path + "." + key;
+      if (!seen.insert(key).second)
+        throw InputError(at_location(file, line, sub + ": key '" + key + "' appears twice in this map"));
+      check_map_keys(kv.second, sub, file);
+    }
+  } else if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i)
+      check_map_keys(node[i], path + "[" + std::to_string(i) + "]", file);
+  }
+}
+
+// A path part of digits indexes a list: too many digits is past the end of any list.
+std::size_t list_index(const std::string& part) {
+  return part.size() > 9 ? std::numeric_limits<std::size_t>::max() : std::stoul(part);
+}
+
 }  // namespace
 
 bool Range::contains(double v) const {
@@ -218,6 +246,9 @@ Config Config::load(const std::filesystem::path& file) {
   cfg.ctx_ = std::make_shared<ConfigContext>();
   cfg.ctx_->file = file.string();
   cfg.ctx_->base_dir = file.parent_path().empty() ? std::filesystem::path(".") : file.parent_path();
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec))
+    throw InputError(file.string() + ": is a directory, expected a config file (a scene in YAML)");
   std::ifstream in(file);
   if (!in) throw InputError(file.string() + ": cannot open the config file");
   try {
@@ -226,7 +257,10 @@ Config Config::load(const std::filesystem::path& file) {
     throw InputError(at_location(file.string(), e.mark.line + 1, "not valid YAML: " + e.msg));
   }
   if (!cfg.doc_.IsMap())
-    throw InputError(file.string() + ": expected a YAML map of scene sections (mesh, materials, ...)");
+    throw InputError(file.string() + ": " +
+                     (cfg.doc_.IsNull() ? std::string("the file is empty") : "got " + type_name(cfg.doc_)) +
+                     "; expected a YAML map of scene sections (mesh, materials, ...)");
+  check_map_keys(cfg.doc_, "", file.string());
   return cfg;
 }
 
@@ -241,6 +275,7 @@ void Config::apply_override(const std::string& assignment) {
   } catch (const YAML::Exception& e) {
     throw InputError("--set " + assignment + ": the value is not valid YAML: " + e.what());
   }
+  check_map_keys(value, assignment.substr(0, eq), "--set " + assignment);
   std::vector<std::string> parts;
   std::stringstream ss(path);
   for (std::string part; std::getline(ss, part, '.');) parts.push_back(part);
@@ -251,9 +286,9 @@ void Config::apply_override(const std::string& assignment) {
     const std::string& k = parts[i];
     const bool index = !k.empty() && k.find_first_not_of("0123456789") == std::string::npos;
     if (index) {
-      if (!cur.IsSequence() || std::stoul(k) >= cur.size())
+      if (!cur.IsSequence() || list_index(k) >= cur.size())
         throw InputError("--set " + assignment + ": '" + k + "' is not an index of a list here");
-      chain.push_back(cur[std::stoul(k)]);
+      chain.push_back(cur[list_index(k)]);
     } else {
       if (cur.IsDefined() && !cur.IsNull() && !cur.IsMap())
         throw InputError("--set " + assignment + ": '" + k + "' is not below a map");
@@ -262,11 +297,15 @@ void Config::apply_override(const std::string& assignment) {
   }
   YAML::Node parent = chain.back();
   const std::string& last = parts.back();
-  if (!last.empty() && last.find_first_not_of("0123456789") == std::string::npos && parent.IsSequence()) {
-    if (std::stoul(last) >= parent.size())
+  if (parent.IsSequence()) {
+    if (last.empty() || last.find_first_not_of("0123456789") != std::string::npos)
+      throw InputError("--set " + assignment + ": '" + last + "' is not an index of a list here");
+    if (list_index(last) >= parent.size())
       throw InputError("--set " + assignment + ": index " + last + " is past the end of the list");
-    parent[std::stoul(last)] = value;
+    parent[list_index(last)] = value;
   } else {
+    if (parent.IsDefined() && !parent.IsNull() && !parent.IsMap())
+      throw InputError("--set " + assignment + ": '" + last + "' is not below a map");
     parent[last] = value;
   }
   // Record the dotted path the way ConfigNode spells it (list indices in brackets).

@@ -39,6 +39,31 @@ std::vector<std::int64_t> rim_nodes(const Mesh& mesh, int tag) {
 
 }  // namespace
 
+bool locate_point(const Mesh& mesh, const Vec3& x, std::size_t& cell, Eigen::VectorXd& N) {
+  double best = 1e300;
+  for (std::size_t c = 0; c < mesh.cells.size(); ++c) {
+    const Eigen::MatrixXd xc = cell_coordinates(mesh, c);
+    const Eigen::Vector3d lo = xc.colwise().minCoeff(), hi = xc.colwise().maxCoeff();
+    const double pad = 1e-6 * (hi - lo).norm();
+    if ((x.array() < lo.array() - pad).any() || (x.array() > hi.array() + pad).any()) continue;
+    Eigen::Vector3d xi;
+    if (!reference_coordinates(mesh.cells.type, xc, x, xi)) continue;
+    // Distance outside the reference cell (0 when inside).
+    double outside = 0.0;
+    for (double tol : {1e-10, 1e-8, 1e-6, 1e-4}) {
+      if (inside_reference(mesh.cells.type, xi, tol)) break;
+      outside = tol * 10;
+    }
+    if (outside < best) {
+      best = outside;
+      cell = c;
+      N = shape_functions(mesh.cells.type, xi).N;
+    }
+    if (best == 0.0) break;
+  }
+  return best <= 1e-4;
+}
+
 Probes::Probes(const Mesh& mesh, const SolidProblem& problem, std::vector<ProbeSpec> specs)
     : mesh_(mesh), problem_(problem), specs_(std::move(specs)) {
   located_.resize(specs_.size());
@@ -54,28 +79,8 @@ Probes::Probes(const Mesh& mesh, const SolidProblem& problem, std::vector<ProbeS
       ring_nodes_[i] = rim_nodes(mesh, s.tag);
       continue;
     }
-    // Point probe: the cell containing the point, best fit if it lies on shared faces.
-    double best = 1e300;
-    for (std::size_t c = 0; c < mesh.cells.size(); ++c) {
-      const Eigen::MatrixXd x = cell_coordinates(mesh, c);
-      const Eigen::Vector3d lo = x.colwise().minCoeff(), hi = x.colwise().maxCoeff();
-      const double pad = 1e-6 * (hi - lo).norm();
-      if ((s.point.array() < lo.array() - pad).any() || (s.point.array() > hi.array() + pad).any()) continue;
-      Eigen::Vector3d xi;
-      if (!reference_coordinates(mesh.cells.type, x, s.point, xi)) continue;
-      // Distance outside the reference cell (0 when inside).
-      double outside = 0.0;
-      for (double tol : {1e-10, 1e-8, 1e-6, 1e-4}) {
-        if (inside_reference(mesh.cells.type, xi, tol)) break;
-        outside = tol * 10;
-      }
-      if (outside < best) {
-        best = outside;
-        located_[i] = {c, shape_functions(mesh.cells.type, xi).N};
-      }
-      if (best == 0.0) break;
-    }
-    if (best > 1e-4) {
+    // Point probe: the cell containing the point (build_scene has checked that there is one).
+    if (!locate_point(mesh, s.point, located_[i].cell, located_[i].N)) {
       std::ostringstream p;
       p << "(" << s.point.x() << ", " << s.point.y() << ", " << s.point.z() << ")";
       throw InputError("probe '" + s.name + "': the point " + p.str() + " is not inside the mesh " + mesh.source);

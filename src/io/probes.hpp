@@ -12,6 +12,10 @@
 
 namespace poroheart {
 
+// The cell of `mesh` that contains the reference point x, and the shape function values there
+// (the best fit when x lies on faces shared by cells); false if x is outside the mesh.
+bool locate_point(const Mesh& mesh, const Vec3& x, std::size_t& cell, Eigen::VectorXd& N);
+
 class Probes {
  public:
   // Locates every point probe in the reference mesh; InputError if a point is outside.

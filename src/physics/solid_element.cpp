@@ -5,6 +5,8 @@
 namespace poroheart {
 namespace {
 
+constexpr int kMaxNodes = 27;  // largest cell (Tet10 now; room for Hex27)
+
 // Gradient of the shape functions in the reference configuration, and the volume weight.
 // Works for 2D cells (dN has 2 columns) by treating the z direction as the identity.
 void reference_gradients(const Eigen::MatrixXd& dN, const NodeMatrix& X, Eigen::MatrixXd& grad, double& detJ) {
@@ -66,7 +68,8 @@ void solid_cell(const SolidCellInput& in, bool want_tangent, SolidCellOutput& ou
   out.min_J = 1e300;
 
   Eigen::MatrixXd grad;
-  Eigen::Matrix<double, 6, Eigen::Dynamic> B(6, n * nc);
+  // Bounded sizes keep these on the stack and let Eigen use small-matrix products.
+  Eigen::Matrix<double, 6, Eigen::Dynamic, Eigen::ColMajor, 6, 3 * kMaxNodes> B(6, n * nc), DB(6, n * nc);
   Eigen::Matrix<double, 6, 3> Ba;
   TissuePoint pt;
   pt.frame = in.material->frame;
@@ -107,10 +110,12 @@ void solid_cell(const SolidCellInput& in, bool want_tangent, SolidCellOutput& ou
     }
     if (!want_tangent) continue;
 
-    const Eigen::Matrix<double, 6, Eigen::Dynamic> DB = resp.dS_dE * B;
-    out.K.topLeftCorner(n * nc, n * nc).noalias() += w * (B.transpose() * DB);
+    DB.noalias() = resp.dS_dE * B;
+    out.K.topLeftCorner(n * nc, n * nc).noalias() += w * B.transpose().lazyProduct(DB);
     // Geometric stiffness: (grad N_a . S grad N_b) I.
-    const Eigen::MatrixXd GS = grad * resp.S * grad.transpose();
+    const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::ColMajor, kMaxNodes, 3> gS = grad * resp.S;
+    const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxNodes, kMaxNodes> GS =
+        gS.lazyProduct(grad.transpose());
     for (int a = 0; a < n; ++a)
       for (int b = 0; b < n; ++b)
         for (int k = 0; k < nc; ++k) out.K(a * nc + k, b * nc + k) += w * GS(a, b);

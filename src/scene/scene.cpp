@@ -7,6 +7,7 @@
 
 #include "core/errors.hpp"
 #include "core/suggest.hpp"
+#include "io/probes.hpp"
 #include "mesh/read_mesh.hpp"
 #include "mesh/topology.hpp"
 
@@ -52,7 +53,11 @@ Mesh read_scene_mesh(const ConfigNode& node, std::string& mesh_file) {
     file = node.existing_file("file");
   }
   mesh_file = file.string();
-  return read_mesh(file);
+  try {
+    return read_mesh(file);
+  } catch (const InputError& e) {  // the mesh file's own error, at the key that named it
+    node.child(node.has("geo") ? "geo" : "file").fail(e.what());
+  }
 }
 
 FiberFrame read_frame(const ConfigNode& node) {
@@ -252,6 +257,14 @@ Scene build_scene(const Config& config, const Registries& registries) {
         spec.kind = type == "position" ? ProbeKind::Position
                                        : (type == "displacement" ? ProbeKind::Displacement : ProbeKind::Pressure);
         spec.point = read_vector(p.child("point"), mesh.dim);
+        std::size_t cell = 0;
+        Eigen::VectorXd N;
+        if (!locate_point(mesh, spec.point, cell, N)) {
+          std::ostringstream s;
+          s << "probe '" << spec.name << "': the point (" << spec.point.x() << ", " << spec.point.y() << ", "
+            << spec.point.z() << ") is not inside the mesh " << sc.mesh_file;
+          p.child("point").fail(s.str());
+        }
         if (spec.kind == ProbeKind::Pressure && !sc.solid.mixed)
           p.child("type").fail("this scene has no pressure field (solid.formulation is not 'mixed')");
       } else {

@@ -11,6 +11,29 @@ void check(PetscErrorCode ierr) {
   if (ierr) throw std::runtime_error("PETSc error " + std::to_string(ierr) + " in the Newton solver set-up");
 }
 
+// Rigid-body modes of the displacement dofs (the near-nullspace of elasticity for AMG):
+// built from the nodal coordinates in the displacement-dof order of this rank.
+MatNullSpace rigid_body_modes(const Mesh& mesh, const DofLayout& d) {
+  std::vector<PetscInt> u_rows;
+  for (std::size_t n = 0; n < mesh.X.size(); ++n)
+    if (d.node_owner[n] == d.rank)
+      for (int k = 0; k < d.ncomp; ++k) u_rows.push_back(d.u_dof[n] + k);
+  Vec coords;
+  check(VecCreateMPI(PETSC_COMM_WORLD, static_cast<PetscInt>(u_rows.size()), PETSC_DETERMINE, &coords));
+  check(VecSetBlockSize(coords, d.ncomp));
+  PetscScalar* c;
+  check(VecGetArray(coords, &c));
+  std::size_t i = 0;
+  for (std::size_t n = 0; n < mesh.X.size(); ++n)
+    if (d.node_owner[n] == d.rank)
+      for (int k = 0; k < d.ncomp; ++k) c[i++] = mesh.X[n][k];
+  check(VecRestoreArray(coords, &c));
+  MatNullSpace nsp;
+  check(MatNullSpaceCreateRigidBody(coords, &nsp));
+  check(VecDestroy(&coords));
+  return nsp;
+}
+
 }  // namespace
 
 NewtonSolver::NewtonSolver(SolidProblem& problem, const Mesh& mesh, NewtonOptions newton, LinearSolverOptions linear)
@@ -54,21 +77,9 @@ void NewtonSolver::configure_linear_solver(const Mesh& mesh, const LinearSolverO
       check(PCSetType(pc, PCHYPRE));
     } else {
       check(PCSetType(pc, PCGAMG));
-      // Rigid-body modes as the near-nullspace of elasticity (displacement-only systems).
-      Vec coords;
-      check(VecCreateMPI(PETSC_COMM_WORLD, d.n_owned, d.n_global, &coords));
-      check(VecSetBlockSize(coords, d.ncomp));
-      PetscScalar* c;
-      check(VecGetArray(coords, &c));
-      for (std::size_t n = 0; n < mesh.X.size(); ++n)
-        if (d.node_owner[n] == d.rank)
-          for (int k = 0; k < d.ncomp; ++k) c[d.u_dof[n] + k - d.first_owned] = mesh.X[n][k];
-      check(VecRestoreArray(coords, &c));
-      MatNullSpace nsp;
-      check(MatNullSpaceCreateRigidBody(coords, &nsp));
+      MatNullSpace nsp = rigid_body_modes(mesh, d);
       check(MatSetNearNullSpace(jacobian_, nsp));
       check(MatNullSpaceDestroy(&nsp));
-      check(VecDestroy(&coords));
     }
   } else if (linear.type == "fieldsplit") {
     // Schur complement on the pressure: A00 by AMG, S by the "selfp" approximation.
@@ -80,6 +91,10 @@ void NewtonSolver::configure_linear_solver(const Mesh& mesh, const LinearSolverO
     IS is_u, is_p;
     check(ISCreateGeneral(PETSC_COMM_WORLD, static_cast<PetscInt>(u_rows.size()), u_rows.data(), PETSC_COPY_VALUES, &is_u));
     check(ISCreateGeneral(PETSC_COMM_WORLD, static_cast<PetscInt>(p_rows.size()), p_rows.data(), PETSC_COPY_VALUES, &is_p));
+    // GAMG on the displacement block needs the rigid-body modes (composed on its index set).
+    MatNullSpace nsp = rigid_body_modes(mesh, d);
+    check(PetscObjectCompose(reinterpret_cast<PetscObject>(is_u), "nearnullspace", reinterpret_cast<PetscObject>(nsp)));
+    check(MatNullSpaceDestroy(&nsp));
     check(PCFieldSplitSetIS(pc, "u", is_u));
     check(PCFieldSplitSetIS(pc, "p", is_p));
     check(PCFieldSplitSetType(pc, PC_COMPOSITE_SCHUR));

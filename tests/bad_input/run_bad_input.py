@@ -1,0 +1,589 @@
+#!/usr/bin/env python3
+"""Bad-input tests for the `poroheart` command line.
+
+    run_bad_input.py POROHEART SCRATCH_DIR [--source-dir DIR] [--only SUBSTRING] [-v]
+
+Every case writes a malformed config (or mesh, or command line) into SCRATCH_DIR/cases, runs
+poroheart on it (30 s timeout) and checks that it
+  - ends by itself with the expected exit code (2, bad input, unless said otherwise), not by a signal,
+  - names on stderr what is wrong: the file, the key path and its line, what was expected,
+    the suggestion ("did you mean ..."), the known names,
+  - writes no result file (summary.json, *.vtu, *.pvd, probes.csv) into its output directory.
+A few positive controls (a valid run, check, --help, --version) make sure that the harness can
+fail. Standard library only. Prints one line per case, then "N passed, M failed"; exits 1 if any
+case failed.
+"""
+import argparse
+import copy
+import os
+import random
+import re
+import shutil
+import subprocess
+import sys
+
+TIMEOUT_S = 30
+
+# ---- Configs as Python data, written as block-style YAML ----------------------------------------
+
+
+class Raw(str):
+    """A scalar written verbatim into the YAML (e.g. .nan, .inf)."""
+
+
+DELETE = object()  # as a value in an edit: remove the key
+
+_PLAIN = re.compile(r"^[A-Za-z_][A-Za-z0-9_.\-]*$")
+
+
+def _scalar(v):
+    if isinstance(v, Raw):
+        return str(v)
+    if v is None:
+        return "null"
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, (int, float)):
+        return repr(v)
+    s = str(v)
+    return s if _PLAIN.match(s) else '"' + s.replace("\\", "\\\\").replace('"', '\\"') + '"'
+
+
+def _is_flow(v):
+    if isinstance(v, dict) or isinstance(v, list):
+        if not v:
+            return True
+        return isinstance(v, list) and all(not isinstance(x, (dict, list)) for x in v)
+    return True
+
+
+def _flow(v):
+    if isinstance(v, dict):
+        return "{}"
+    if isinstance(v, list):
+        return "[" + ", ".join(_scalar(x) for x in v) + "]"
+    return _scalar(v)
+
+
+def _block(obj, indent):
+    pad = " " * indent
+    lines = []
+    if isinstance(obj, dict):
+        for k, v in obj.items():
+            if _is_flow(v):
+                lines.append(f"{pad}{k}: {_flow(v)}")
+            else:
+                lines.append(f"{pad}{k}:")
+                lines += _block(v, indent + 2)
+    else:
+        for item in obj:
+            if _is_flow(item):
+                lines.append(f"{pad}- {_flow(item)}")
+            else:
+                sub = _block(item, indent + 2)
+                sub[0] = pad + "- " + sub[0][indent + 2:]
+                lines += sub
+    return lines
+
+
+def to_yaml(obj):
+    return "\n".join(_block(obj, 0)) + "\n"
+
+
+def base_config(mesh):
+    """The valid base scene: the Land beam at N = 10 (60 Tet4), Neo-Hooke, two steps."""
+    return {
+        "name": "base",
+        "mesh": copy.deepcopy(mesh),
+        "materials": [{"region": "tissue", "tissue": [{"type": "neo_hooke", "mu": 1.0, "lambda": 10.0}]}],
+        "solid": {"formulation": "displacement"},
+        "boundary_conditions": [
+            {"surface": "x0", "type": "dirichlet"},
+            {"surface": "z0", "type": "pressure", "value": 0.0001, "scale": "linear"},
+        ],
+        "time": {"t_end": 1.0, "dt": 0.5},
+        "solver": {"newton": {"rtol": 1e-8, "max_iterations": 20}, "linear": {"type": "direct"}},
+        "output": {"every": 1},
+        "probes": [{"name": "tip", "type": "position", "point": [10, 0.5, 1]}],
+    }
+
+
+def edited(cfg, *edits):
+    """A copy of cfg with edits (("time.dt", 0), ("materials.0.tissue.0.C", -1), ("mesh", DELETE))."""
+    cfg = copy.deepcopy(cfg)
+    for path, value in edits:
+        keys = [int(k) if k.isdigit() else k for k in path.split(".")]
+        node = cfg
+        for k in keys[:-1]:
+            node = node[k]
+        if value is DELETE:
+            del node[keys[-1]]
+        else:
+            node[keys[-1]] = value
+    return cfg
+
+
+# ---- Hand-written meshes (MSH 2.2 ASCII) --------------------------------------------------------
+
+
+def msh22(nodes, elements, names):
+    """nodes: [(x, y, z)], elements: [(gmsh_type, physical_tag, [node ids, 1-based])],
+    names: [(dim, tag, name)]."""
+    out = ["$MeshFormat", "2.2 0 8", "$EndMeshFormat", "$PhysicalNames", str(len(names))]
+    out += [f'{d} {t} "{n}"' for d, t, n in names]
+    out += ["$EndPhysicalNames", "$Nodes", str(len(nodes))]
+    out += [f"{i + 1} {x} {y} {z}" for i, (x, y, z) in enumerate(nodes)]
+    out += ["$EndNodes", "$Elements", str(len(elements))]
+    out += [f"{i + 1} {t} 2 {tag} {tag} " + " ".join(map(str, ns)) for i, (t, tag, ns) in enumerate(elements)]
+    out += ["$EndElements"]
+    return "\n".join(out) + "\n"
+
+
+TET_NODES = [(0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1)]
+TET_NAMES = [(2, 2, "bottom"), (3, 1, "tissue")]
+# One positively oriented tetrahedron (VTK/Gmsh order) and its bottom face z = 0.
+ONE_TET = msh22(TET_NODES, [(2, 2, [1, 3, 2]), (4, 1, [1, 2, 3, 4])], TET_NAMES)
+# The same tetrahedron with two nodes swapped: negative volume.
+INVERTED_TET = msh22(TET_NODES, [(2, 2, [1, 3, 2]), (4, 1, [1, 3, 2, 4])], TET_NAMES)
+# A prism (Gmsh element type 6), which poroheart does not support.
+PRISM = msh22([(0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1), (1, 0, 1), (0, 1, 1)],
+              [(2, 2, [1, 3, 2]), (6, 1, [1, 2, 3, 4, 5, 6])], TET_NAMES)
+# A tetrahedron of the physical volume "tissue" and a triangle of the physical surface "top".
+TWO_REGIONS = msh22([(0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1), (1, 1, 1)],
+                    [(4, 1, [1, 2, 3, 4]), (4, 3, [2, 5, 3, 4])],
+                    [(3, 1, "tissue"), (3, 3, "scar")])
+
+
+def garbage(seed, n=2048):
+    return random.Random(seed).randbytes(n)
+
+
+# ---- Cases ---------------------------------------------------------------------------------------
+
+
+class Case:
+    """cmd: argv after the executable; "{cfg}" stands for the case's config file, "{out}" for its
+    output directory. config: a dict (written as YAML), text (str) or bytes; files: more files in
+    the case directory. err: fragments stderr must contain ("{cfg}", "{dir}" substituted); at:
+    (key path, regex[, n]) -> stderr must contain "CFG:LINE: key path" where LINE is the first (n-th)
+    line of the config text matching regex."""
+
+    def __init__(self, name, config=None, cmd=("run", "{cfg}", "-o", "{out}", "--quiet"), rc=2,
+                 err=(), at=None, out=(), files=None, results=False, check=None):
+        self.name, self.config, self.cmd, self.rc = name, config, list(cmd), rc
+        self.err, self.at, self.out, self.files = list(err), at, list(out), files or {}
+        self.results, self.check = results, check
+
+
+CHECK = ("check", "{cfg}")
+
+
+def make_cases(base, geo, order2_mesh):
+    B = base
+    c = []
+    add = c.append
+
+    # -- Positive controls: the harness must be able to see success.
+    add(Case("control_valid_run", B, rc=0, results=True))
+    add(Case("control_valid_check", B, cmd=CHECK, rc=0, out=["valid", "60 Tet4 cells"]))
+    add(Case("control_help", None, cmd=["--help"], rc=0, out=["usage:", "poroheart run CONFIG"]))
+    add(Case("control_version", None, cmd=["--version"], rc=0,
+             check=lambda r: re.fullmatch(r"poroheart \d+\.\d+(\.\d+)?\S*\s*", r.stdout) is not None))
+    add(Case("control_models", None, cmd=["models"], rc=0, out=["neo_hooke", "guccione"]))
+    add(Case("control_hand_written_tet", edited(B, ("mesh", {"file": "one_tet.msh"}),
+                                                ("boundary_conditions", [{"surface": "bottom", "type": "dirichlet"}]),
+                                                ("probes", DELETE)),
+             cmd=CHECK, rc=0, files={"one_tet.msh": ONE_TET}, out=["1 Tet4 cells"]))
+    add(Case("control_mixed_tet10_check", edited(B, ("mesh", order2_mesh), ("solid.formulation", "mixed")),
+             cmd=CHECK, rc=0, out=["Tet10", "mixed"]))
+    add(Case("control_set_override", B, cmd=["run", "{cfg}", "-o", "{out}", "--quiet", "--set", "time.dt=0.25"],
+             rc=0, results=True))
+
+    # -- The file itself.
+    add(Case("yaml_truncated", to_yaml(B)[:-40] + "\nprobes: [{name: tip, type: position, point: [10, 0.5",
+             err=["{cfg}:", "not valid YAML"]))
+    add(Case("yaml_bad_indentation", "mesh:\n  file: a.msh\n time: {t_end: 1}\n", err=["{cfg}:3: not valid YAML"]))
+    add(Case("yaml_binary_garbage", garbage(1), err=["{cfg}:", "not valid YAML"]))
+    add(Case("yaml_empty_file", "", err=["{cfg}: the file is empty", "expected a YAML map"]))
+    add(Case("yaml_top_level_list", "- mesh\n- time\n", err=["{cfg}:", "expected a YAML map", "got a list"]))
+    add(Case("yaml_top_level_scalar", "hello\n", err=["{cfg}:", "expected a YAML map", "'hello'"]))
+    add(Case("yaml_duplicate_key", to_yaml(B) + "time: {t_end: 2.0, dt: 0.5}\n",
+             err=["{cfg}:", "time", "twice"], at=("time", r"^time: \{")))
+    add(Case("yaml_list_as_key", to_yaml(B) + "[1, 2]: 3\n",
+             err=["(top level): a key must be a name, got a list"], at=("(top level)", r"^\[1, 2\]: 3")))
+    add(Case("yaml_map_as_nested_key", to_yaml(edited(B, ("time", DELETE))) + "time: {t_end: 1.0, dt: 0.5, {a: 1}: 2}\n",
+             err=["time: a key must be a name, got a map"], at=("time", r"^time: \{")))
+    add(Case("config_missing", None, cmd=["run", "{dir}/nosuch.yaml", "-o", "{out}"],
+             err=["{dir}/nosuch.yaml", "cannot open the config file"]))
+    add(Case("config_is_directory", None, cmd=["run", "{dir}", "-o", "{out}"], err=["{dir}", "directory"]))
+
+    # -- Keys.
+    add(Case("unknown_top_level_key", dict(B, ouput={"every": 2}),
+             err=["unknown key", "did you mean 'output'"], at=("ouput", r"^ouput:")))
+    add(Case("unknown_nested_key", edited(B, ("time.foo", 3)),
+             err=["unknown key", "valid keys here:", "dt", "t_end"], at=("time.foo", r"^  foo:")))
+    add(Case("misspelled_optional_key", edited(B, ("output", {"evry": 2})),
+             err=["unknown key", "did you mean 'every'"], at=("output.evry", r"evry:")))
+    add(Case("misspelled_newton_key", edited(B, ("solver.newton", {"max_iter": 5})),
+             err=["did you mean 'max_iterations'"], at=("solver.newton.max_iter", r"max_iter:")))
+    add(Case("misspelled_required_key", edited(B, ("time", {"t_end": 1.0, "td": 0.5})),
+             err=["missing required key 'dt'", "did you mean 'td'"], at=("time", r"^  t_end:")))
+    add(Case("misspelled_dt_extra", edited(B, ("time", {"t_end": 1.0, "dt": 0.5, "Dt": 0.1})),
+             err=["unknown key", "did you mean 'dt'"], at=("time.Dt", r"Dt:")))
+    add(Case("missing_mesh", edited(B, ("mesh", DELETE)), err=["{cfg}", "(top level)", "missing required key 'mesh'"]))
+    add(Case("missing_time", edited(B, ("time", DELETE)), err=["{cfg}", "missing required key 'time'"]))
+    add(Case("missing_materials", edited(B, ("materials", DELETE)), err=["{cfg}", "missing required key 'materials'"]))
+    add(Case("missing_pressure_value", edited(B, ("boundary_conditions.1.value", DELETE)),
+             err=["missing required key 'value'"], at=("boundary_conditions[1]", r"- surface: z0")))
+
+    # -- Types and values.
+    add(Case("dt_string", edited(B, ("time.dt", "fast")), err=["expected a number, got 'fast'"],
+             at=("time.dt", r"^  dt:")))
+    add(Case("t_end_list", edited(B, ("time.t_end", [1, 2])), err=["expected a number, got a list"],
+             at=("time.t_end", r"t_end:")))
+    add(Case("mu_map", edited(B, ("materials.0.tissue.0.mu", {"value": 1})), err=["expected a number, got a map"],
+             at=("materials[0].tissue[0].mu", r"value: 1")))
+    add(Case("name_list", edited(B, ("name", ["a", "b"])), err=["expected a text value, got a list"],
+             at=("name", r"^name:")))
+    add(Case("dt_zero", edited(B, ("time.dt", 0)), err=["value 0 is out of range: expected > 0"],
+             at=("time.dt", r"^  dt:")))
+    add(Case("dt_negative", edited(B, ("time.dt", -0.5)), err=["value -0.5 is out of range: expected > 0"],
+             at=("time.dt", r"^  dt:")))
+    add(Case("t_end_negative", edited(B, ("time.t_end", -1.0)), err=["out of range: expected > 0"],
+             at=("time.t_end", r"t_end:")))
+    add(Case("dt_larger_than_t_end", edited(B, ("time.dt", 2.0)), err=["dt is larger than t_end"],
+             at=("time.dt", r"^  dt:")))
+    add(Case("dt_nan", edited(B, ("time.dt", Raw(".nan"))), err=["expected a finite number, got '.nan'"],
+             at=("time.dt", r"^  dt:")))
+    add(Case("t_end_inf", edited(B, ("time.t_end", Raw(".inf"))), err=["expected a finite number, got '.inf'"],
+             at=("time.t_end", r"t_end:")))
+    add(Case("mu_minus_inf", edited(B, ("materials.0.tissue.0.mu", Raw("-.inf"))), err=["expected a finite number"],
+             at=("materials[0].tissue[0].mu", r"mu:")))
+    add(Case("max_iterations_fraction", edited(B, ("solver.newton.max_iterations", 2.5)),
+             err=["expected an integer"], at=("solver.newton.max_iterations", r"max_iterations:")))
+    add(Case("cut_factor_out_of_range", edited(B, ("time.cut_factor", 1.5)), err=["out of range", "(0, 1)"],
+             at=("time.cut_factor", r"cut_factor:")))
+
+    # -- Models and materials.
+    add(Case("unknown_tissue_model", edited(B, ("materials.0.tissue.0.type", "neo_hookean")),
+             err=["unknown tissue model 'neo_hookean'", "did you mean 'neo_hooke'", "known tissue models:",
+                  "guccione", "volumetric_penalty"], at=("materials[0].tissue[0].type", r"type: neo_hookean")))
+    add(Case("negative_C", edited(B, ("materials.0.tissue", [{"type": "guccione", "C": -2.0}])),
+             err=["value -2 is out of range: expected > 0"], at=("materials[0].tissue[0].C", r"C: -2")))
+    add(Case("unknown_model_parameter", edited(B, ("materials.0.tissue.0.nu", 0.3)),
+             err=["unknown key", "did you mean 'mu'", "lambda"], at=("materials[0].tissue[0].nu", r"nu:")))
+    add(Case("empty_tissue_list", edited(B, ("materials.0.tissue", [])), err=["expected at least one tissue model"],
+             at=("materials[0].tissue", r"tissue: \[\]")))
+    add(Case("region_without_material", edited(B, ("materials", [])),
+             err=["region 'tissue' of the mesh has no material"], at=("materials", r"^materials:")))
+    add(Case("material_on_unknown_region", edited(B, ("materials.0.region", "heart")),
+             err=["no region named 'heart'", "its regions are: tissue"], at=("materials[0].region", r"region: heart")))
+    add(Case("second_region_without_material",
+             edited(B, ("mesh", {"file": "two_regions.msh"}), ("boundary_conditions", DELETE), ("probes", DELETE)),
+             files={"two_regions.msh": TWO_REGIONS}, cmd=CHECK, err=["region 'scar' of the mesh has no material"],
+             at=("materials", r"^  - region:")))
+    add(Case("two_materials_one_region", edited(B, ("materials", B["materials"] * 2)),
+             err=["region 'tissue' has two materials"], at=("materials[1].region", r"region: tissue", 2)))
+    add(Case("negative_density", edited(B, ("materials.0.density", -1.0)), err=["out of range: expected >= 0"],
+             at=("materials[0].density", r"density:")))
+    add(Case("fibers_zero", edited(B, ("materials.0.fibers", {"f": [0, 0, 0]})),
+             err=["the fiber direction must not be zero"], at=("materials[0].fibers.f", r"f: \[0, 0, 0\]")))
+    add(Case("fibers_two_components", edited(B, ("materials.0.fibers", {"f": [1, 0]})),
+             err=["expected a list of 3 numbers, got 2"], at=("materials[0].fibers.f", r"f: \[1, 0\]")))
+    add(Case("sheet_parallel_to_fiber", edited(B, ("materials.0.fibers", {"f": [1, 0, 0], "s": [2, 0, 0]})),
+             err=["must not be parallel to the fiber"], at=("materials[0].fibers.s", r"s: \[2, 0, 0\]")))
+
+    # -- Meshes.
+    add(Case("mesh_file_missing", edited(B, ("mesh", {"file": "nosuch.msh"})),
+             err=["file not found", "nosuch.msh"], at=("mesh.file", r"file: nosuch.msh")))
+    add(Case("geo_file_missing", edited(B, ("mesh.geo", "nosuch.geo")),
+             err=["file not found", "nosuch.geo"], at=("mesh.geo", r"geo: nosuch.geo")))
+    add(Case("mesh_unknown_extension", edited(B, ("mesh", {"file": "beam.stl"})), files={"beam.stl": "solid beam\n"},
+             err=["beam.stl", "unknown mesh format '.stl'", ".msh", ".vtu"], at=("mesh.file", r"file: beam.stl")))
+    add(Case("mesh_order_3", edited(B, ("mesh.order", 3)), err=["out of range: expected in [1, 2]"],
+             at=("mesh.order", r"order:")))
+    add(Case("geo_parameter_not_a_number", edited(B, ("mesh.parameters", {"N": "ten"})),
+             err=["expected a number, got 'ten'"], at=("mesh.parameters.N", r"N: ten")))
+    add(Case("geo_garbage_script", edited(B, ("mesh", {"geo": "bad.geo"})), files={"bad.geo": "Box(1) = {0, 0;\n"},
+             err=["bad.geo", "Gmsh could not mesh"], at=("mesh.geo", r"geo: bad.geo")))
+    add(Case("msh_truncated", edited(B, ("mesh", {"file": "truncated.msh"})),
+             files={"truncated.msh": lambda: read_head(generated_mesh(geo), 0.6)},
+             err=["truncated.msh", "Gmsh could not read the mesh"], at=("mesh.file", r"file: truncated.msh")))
+    add(Case("msh22_truncated", edited(B, ("mesh", {"file": "cut.msh"})),
+             files={"cut.msh": ONE_TET[:ONE_TET.index("$Elements") + 14]},
+             err=["cut.msh", "Gmsh could not read the mesh"], at=("mesh.file", r"file: cut.msh")))
+    add(Case("msh_garbage", edited(B, ("mesh", {"file": "garbage.msh"})), files={"garbage.msh": garbage(2)},
+             err=["garbage.msh", "not a Gmsh mesh file", "$MeshFormat"], at=("mesh.file", r"file: garbage.msh")))
+    add(Case("msh_empty", edited(B, ("mesh", {"file": "empty.msh"})), files={"empty.msh": ""},
+             err=["empty.msh", "file is empty"], at=("mesh.file", r"file: empty.msh")))
+    add(Case("msh_version_3", edited(B, ("mesh", {"file": "v3.msh"})),
+             files={"v3.msh": ONE_TET.replace("2.2 0 8", "3.0 0 8")},
+             err=["v3.msh", "version 3 is not supported"], at=("mesh.file", r"file: v3.msh")))
+    add(Case("msh_prism", edited(B, ("mesh", {"file": "prism.msh"}), ("boundary_conditions", DELETE),
+                                 ("probes", DELETE)),
+             files={"prism.msh": PRISM}, err=["prism.msh", "unsupported volume cell type", "Prism", "Tet4, Tet10, Hex8"],
+             at=("mesh.file", r"file: prism.msh")))
+    add(Case("msh_inverted_tet", edited(B, ("mesh", {"file": "inverted.msh"}), ("boundary_conditions", DELETE),
+                                        ("probes", DELETE)),
+             files={"inverted.msh": INVERTED_TET}, err=["inverted.msh", "inverted or degenerate", "signed volume -"],
+             at=("mesh.file", r"file: inverted.msh")))
+    add(Case("msh_no_physical_groups", edited(B, ("mesh", {"file": "nophys.msh"})),
+             files={"nophys.msh": msh22(TET_NODES, [(4, 0, [1, 2, 3, 4])], []).replace(
+                 "$PhysicalNames\n0\n$EndPhysicalNames\n", "")},
+             err=["nophys.msh", "no physical groups"], at=("mesh.file", r"file: nophys.msh")))
+    add(Case("vtu_garbage", edited(B, ("mesh", {"file": "garbage.vtu"})), files={"garbage.vtu": garbage(3)},
+             err=["garbage.vtu", "not a VTK XML UnstructuredGrid"], at=("mesh.file", r"file: garbage.vtu")))
+    add(Case("vtu_truncated", edited(B, ("mesh", {"file": "cut.vtu"})),
+             files={"cut.vtu": '<VTKFile type="UnstructuredGrid" version="1.0">\n  <UnstructuredGrid>\n'
+                               '    <Piece NumberOfPoints="4" NumberOfCells="1">\n      <Points>\n'},
+             err=["cut.vtu", "VTU"], at=("mesh.file", r"file: cut.vtu")))
+    add(Case("surface_not_in_mesh", edited(B, ("boundary_conditions.0.surface", "nope")),
+             err=["the mesh has no surface named 'nope'", "its surfaces are: x0, x1, y0, y1, z0, z1"],
+             at=("boundary_conditions[0].surface", r"surface: nope")))
+    add(Case("surface_misspelled", edited(B, ("boundary_conditions.0.surface", "X0")),
+             err=["no surface named 'X0'", "did you mean 'x0'"], at=("boundary_conditions[0].surface", r"surface: X0")))
+    add(Case("mixed_on_tet4", edited(B, ("solid.formulation", "mixed")),
+             err=["needs Tet10 cells", "Tet4 cells"], at=("solid.formulation", r"formulation: mixed")))
+    add(Case("unknown_formulation", edited(B, ("solid.formulation", "mixd")),
+             err=["unknown value 'mixd'", "did you mean 'mixed'", "displacement, mixed"],
+             at=("solid.formulation", r"formulation:")))
+
+    # -- Boundary conditions.
+    add(Case("bc_unknown_type", edited(B, ("boundary_conditions.0.type", "fixed")),
+             err=["unknown value 'fixed'", "expected one of: dirichlet, pressure, traction, spring"],
+             at=("boundary_conditions[0].type", r"type: fixed")))
+    add(Case("bc_component_w", edited(B, ("boundary_conditions.0.components", ["x", "w"])),
+             err=["unknown value 'w'", "expected one of: x, y, z"],
+             at=("boundary_conditions[0].components[1]", r"components:")))
+    add(Case("bc_traction_two_components", edited(B, ("boundary_conditions.1", {"surface": "z0", "type": "traction",
+                                                                              "value": [0, 1]})),
+             err=["expected a list of 3 numbers, got 2"], at=("boundary_conditions[1].value", r"value: \[0, 1\]")))
+    add(Case("scale_decreasing_times", edited(B, ("boundary_conditions.1.scale", [[0, 0], [0.5, 1], [0.25, 2]])),
+             err=["times in a scale table must increase"], at=("boundary_conditions[1].scale[2]", r"- \[0.25, 2\]")))
+    add(Case("scale_unknown_name", edited(B, ("boundary_conditions.1.scale", "ramp")),
+             err=["unknown value 'ramp'", "linear"], at=("boundary_conditions[1].scale", r"scale: ramp")))
+
+    # -- Solver and output.
+    add(Case("output_every_zero", edited(B, ("output.every", 0)), err=["value 0 is out of range"],
+             at=("output.every", r"every: 0")))
+    add(Case("output_unknown_field", edited(B, ("output.fields", ["displacement", "strain"])),
+             err=["unknown value 'strain'", "cauchy_stress"], at=("output.fields[1]", r"fields:")))
+    add(Case("newton_max_iterations_zero", edited(B, ("solver.newton.max_iterations", 0)),
+             err=["value 0 is out of range: expected in [1, 1000]"],
+             at=("solver.newton.max_iterations", r"max_iterations:")))
+    add(Case("newton_rtol_string", edited(B, ("solver.newton.rtol", "tight")), err=["expected a number, got 'tight'"],
+             at=("solver.newton.rtol", r"rtol:")))
+    add(Case("line_search_foo", edited(B, ("solver.newton.line_search", "foo")),
+             err=["unknown value 'foo'", "expected one of: bt, basic, l2, cp"],
+             at=("solver.newton.line_search", r"line_search:")))
+    add(Case("gamg_with_mixed", edited(B, ("mesh", order2_mesh), ("solid.formulation", "mixed"),
+                                       ("solver.linear.type", "gamg")),
+             err=["gamg is for displacement-only systems"], at=("solver.linear.type", r"type: gamg")))
+    add(Case("fieldsplit_without_mixed", edited(B, ("solver.linear.type", "fieldsplit")),
+             err=["fieldsplit needs the mixed formulation"], at=("solver.linear.type", r"type: fieldsplit")))
+    add(Case("linear_unknown_type", edited(B, ("solver.linear.type", "lu")),
+             err=["unknown value 'lu'", "direct, gamg, hypre, fieldsplit"], at=("solver.linear.type", r"type: lu")))
+
+    # -- Probes.
+    add(Case("probe_outside_mesh", edited(B, ("probes.0.point", [20, 0.5, 1])),
+             err=["probe 'tip'", "(20, 0.5, 1)", "not inside the mesh"], at=("probes[0].point", r"point: \[20")))
+    add(Case("probe_outside_mesh_check", edited(B, ("probes.0.point", [20, 0.5, 1])), cmd=CHECK,
+             err=["probe 'tip'", "not inside the mesh"], at=("probes[0].point", r"point: \[20")))
+    add(Case("probes_same_name", edited(B, ("probes", B["probes"] * 2)), err=["two probes named 'tip'"],
+             at=("probes[1].name", r"- name: tip", 2)))
+    add(Case("probe_unknown_type", edited(B, ("probes.0.type", "strain")),
+             err=["unknown value 'strain'", "reaction_force"], at=("probes[0].type", r"type: strain")))
+    add(Case("probe_pressure_without_mixed", edited(B, ("probes.0.type", "pressure")),
+             err=["no pressure field"], at=("probes[0].type", r"type: pressure", 2)))
+    add(Case("probe_unknown_surface", edited(B, ("probes", [{"name": "f", "type": "reaction_force",
+                                                              "surface": "x2"}])),
+             err=["no surface named 'x2'", "did you mean", "its surfaces are:"], at=("probes[0].surface", r"x2")))
+
+    # -- The command line.
+    run_set = ["run", "{cfg}", "-o", "{out}", "--quiet", "--set"]
+    add(Case("set_without_equals", B, cmd=run_set + ["time.dt"], err=["--set time.dt", "expected KEY.PATH=VALUE"]))
+    add(Case("set_invalid_yaml", B, cmd=run_set + ["time.dt=[1,"], err=["--set time.dt=[1,", "not valid YAML"]))
+    add(Case("set_out_of_range", B, cmd=run_set + ["time.dt=-1"],
+             err=["{cfg}", "time.dt (set on the command line)", "out of range"]))
+    add(Case("set_unknown_key", B, cmd=run_set + ["time.dtt=0.1"],
+             err=["{cfg}", "time.dtt", "unknown key", "did you mean 'dt'"]))
+    add(Case("set_index_past_end", B, cmd=run_set + ["materials.3.region=x"],
+             err=["--set materials.3.region=x", "'3' is not an index of a list"]))
+    add(Case("set_huge_index", B, cmd=run_set + ["materials.99999999999999999999.region=x"],
+             err=["--set materials.99999999999999999999.region=x", "is not an index of a list"]))
+    add(Case("set_below_a_number", B, cmd=run_set + ["time.dt.x=1"], err=["--set time.dt.x=1", "is not below a map"]))
+    add(Case("set_key_on_a_list", B, cmd=run_set + ["materials.region=x"],
+             err=["--set materials.region=x", "'region' is not an index of a list"]))
+    add(Case("set_value_with_list_key", B, cmd=run_set + ["time={[a]: 1}"],
+             err=["--set time={[a]: 1}", "a key must be a name"]))
+    add(Case("set_missing_value", B, cmd=["run", "{cfg}", "--set"], err=["option --set needs a value"]))
+    add(Case("unknown_option", B, cmd=["run", "{cfg}", "-o", "{out}", "--quite"],
+             err=["unknown option '--quite'", "did you mean '--quiet'"]))
+    add(Case("check_rejects_run_option", B, cmd=["check", "{cfg}", "--quiet"],
+             err=["unknown option '--quiet'", "for 'check'"]))
+    add(Case("output_option_without_value", B, cmd=["run", "{cfg}", "-o"], err=["option -o needs a value"]))
+    add(Case("missing_config_argument", None, cmd=["run"], err=["'run' needs a CONFIG file"]))
+    add(Case("two_config_arguments", B, cmd=["check", "{cfg}", "{cfg}"], err=["unexpected argument", "one CONFIG"]))
+    add(Case("unknown_subcommand", None, cmd=["rnu", "x.yaml"], err=["unknown command 'rnu'", "did you mean 'run'"]))
+    add(Case("no_arguments", None, cmd=[], err=["usage:"]))
+    add(Case("models_describe_unknown", None, cmd=["models", "--describe", "nosuch"],
+             err=["unknown tissue model 'nosuch'", "known tissue models:", "neo_hooke"]))
+    add(Case("models_bad_arguments", None, cmd=["models", "--list"], err=["usage: poroheart models"]))
+    return c
+
+
+# ---- Running -------------------------------------------------------------------------------------
+
+
+def read_head(path, fraction):
+    with open(path, "rb") as f:
+        data = f.read()
+    if not data:
+        raise RuntimeError(f"{path} is empty")
+    return data[: int(len(data) * fraction)]
+
+
+def generated_mesh(geo):
+    path = os.path.join(os.path.dirname(geo), "generated", "land_beam_N10_o1.msh")
+    if not os.path.isfile(path):
+        raise RuntimeError(f"{path} was not generated (did control_valid_run fail?)")
+    return path
+
+
+def result_files(out_dir):
+    found = []
+    for root, _, names in os.walk(out_dir):
+        for n in names:
+            found.append(os.path.relpath(os.path.join(root, n), out_dir))
+    return sorted(found)
+
+
+def line_of(text, regex, nth=1):
+    for i, line in enumerate(text.splitlines(), 1):
+        if re.search(regex, line):
+            nth -= 1
+            if nth == 0:
+                return i
+    return None
+
+
+def run_case(exe, scratch, case, verbose):
+    """Returns a list of problems (empty: passed)."""
+    case_dir = os.path.join(scratch, "cases", case.name)
+    shutil.rmtree(case_dir, ignore_errors=True)
+    os.makedirs(case_dir)
+    cfg = os.path.join(case_dir, "case.yaml")
+    out_dir = os.path.join(case_dir, "out")
+    text = None
+    if case.config is not None:
+        data = case.config
+        if isinstance(data, dict):
+            data = to_yaml(data)
+        if isinstance(data, str):
+            text = data
+            data = data.encode()
+        with open(cfg, "wb") as f:
+            f.write(data)
+    for name, content in case.files.items():
+        if callable(content):
+            content = content()
+        if isinstance(content, str):
+            content = content.encode()
+        with open(os.path.join(case_dir, name), "wb") as f:
+            f.write(content)
+
+    def subst(s):
+        return s.replace("{cfg}", cfg).replace("{out}", out_dir).replace("{dir}", case_dir)
+
+    argv = [exe] + [subst(a) for a in case.cmd]
+    try:
+        r = subprocess.run(argv, cwd=case_dir, capture_output=True, text=True, errors="replace",
+                           timeout=TIMEOUT_S, stdin=subprocess.DEVNULL)
+    except subprocess.TimeoutExpired:
+        return [f"did not finish within {TIMEOUT_S} s (hangs?)"], None
+    problems = []
+    if r.returncode < 0:
+        problems.append(f"killed by signal {-r.returncode}")
+    elif r.returncode != case.rc:
+        problems.append(f"exit code {r.returncode}, expected {case.rc}")
+    for frag in case.err:
+        frag = subst(frag)
+        if frag not in r.stderr:
+            problems.append(f"stderr lacks {frag!r}")
+    if case.at:
+        key, regex, nth = (tuple(case.at) + (1,))[:3]
+        line = line_of(text or "", regex, nth)
+        if line is None:
+            problems.append(f"harness: no line of the config matches {regex!r}")
+        else:
+            frag = f"{cfg}:{line}: {key}"
+            if frag not in r.stderr:
+                problems.append(f"stderr lacks the location {frag!r}")
+    for frag in case.out:
+        if frag not in r.stdout:
+            problems.append(f"stdout lacks {frag!r}")
+    if case.check and not case.check(r):
+        problems.append("output check failed")
+    if case.rc != 0 and ("poroheart: internal error" in r.stderr or "PETSC ERROR" in r.stderr):
+        problems.append("stderr reports an internal error")
+    files = result_files(out_dir) if os.path.isdir(out_dir) else []
+    if case.results:
+        for want in ("summary.json", "base.pvd"):
+            if want not in files:
+                problems.append(f"no {want} in the output directory")
+        if not any(f.endswith(".vtu") for f in files):
+            problems.append("no .vtu file in the output directory")
+    elif files:
+        problems.append("wrote result files: " + ", ".join(files))
+    if problems and verbose:
+        problems.append("stderr was: " + r.stderr.strip().replace("\n", "\n    "))
+    return problems, r
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("poroheart", help="the poroheart executable")
+    ap.add_argument("scratch", help="scratch directory (cases are written below it)")
+    ap.add_argument("--source-dir", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."),
+                    help="the poroheart source tree (for meshes/land_beam.geo)")
+    ap.add_argument("--only", help="run only the cases whose name contains this")
+    ap.add_argument("-v", "--verbose", action="store_true", help="print stderr of every case")
+    a = ap.parse_args()
+
+    exe = os.path.abspath(a.poroheart)
+    scratch = os.path.abspath(a.scratch)
+    os.makedirs(scratch, exist_ok=True)
+    geo_src = os.path.join(a.source_dir, "meshes", "land_beam.geo")
+    geo = os.path.join(scratch, "land_beam.geo")
+    # A private copy: its meshes are generated (once) into SCRATCH/generated.
+    if not os.path.isfile(geo) or open(geo, "rb").read() != open(geo_src, "rb").read():
+        shutil.copyfile(geo_src, geo)
+    beam = {"geo": geo, "parameters": {"N": 10}, "order": 1}
+    beam2 = {"geo": geo, "parameters": {"N": 10}, "order": 2}
+
+    cases = make_cases(base_config(beam), geo, beam2)
+    names = [c.name for c in cases]
+    assert len(names) == len(set(names)), "duplicate case names"
+    if a.only:
+        cases = [c for c in cases if a.only in c.name]
+    passed = failed = 0
+    for case in cases:
+        try:
+            problems, r = run_case(exe, scratch, case, a.verbose)
+        except Exception as e:  # noqa: BLE001 -- a harness failure is a failed case
+            problems, r = [f"harness error: {e}"], None
+        if problems:
+            failed += 1
+            print(f"FAIL {case.name}: " + "; ".join(problems))
+        else:
+            passed += 1
+            print(f"ok   {case.name}")
+        if a.verbose and r is not None and not problems:
+            print("    " + r.stderr.strip().replace("\n", "\n    "))
+        sys.stdout.flush()
+    print(f"{passed} passed, {failed} failed")
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,668 @@
+// Element kernels of the total-Lagrangian solid (physics/solid_element): the returned tangent K is
+// compared with central finite differences of the returned residual R with respect to every
+// element dof (displacements and, for the mixed cell, corner pressures), and the residuals are
+// checked against exact properties (stress-free reference, rigid motions, balance of internal
+// forces and moments, closed-surface identities of the follower pressure, total loads).
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <array>
+#include <cmath>
+#include <functional>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "core/registries.hpp"
+#include "fem/reference_element.hpp"
+#include "mesh/mesh.hpp"
+#include "physics/material.hpp"
+#include "physics/solid_element.hpp"
+
+using namespace poroheart;
+
+namespace {
+
+const Registries& builtin() {
+  static const Registries r = [] {
+    Registries reg;
+    register_builtin(reg);
+    return reg;
+  }();
+  return r;
+}
+
+Material make_material(const std::vector<std::string>& names, const FiberFrame& frame = {}) {
+  Material m;
+  m.region = "test";
+  for (const auto& n : names) {
+    m.parts.emplace_back(builtin().tissue.create_default(n));
+    m.part_names.push_back(n);
+  }
+  m.frame = frame;
+  return m;
+}
+
+FiberFrame random_frame(std::mt19937& rng) {
+  std::normal_distribution<double> g(0.0, 1.0);
+  Mat3 A;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) A(i, j) = g(rng);
+  Eigen::HouseholderQR<Mat3> qr(A);
+  const Mat3 Q = qr.householderQ();
+  FiberFrame fr;
+  fr.f = Q.col(0);
+  fr.s = Q.col(1);
+  fr.n = fr.f.cross(fr.s);
+  return fr;
+}
+
+Mat3 random_rotation(std::mt19937& rng) {
+  const FiberFrame fr = random_frame(rng);
+  Mat3 Q;
+  Q << fr.f, fr.s, fr.n;
+  return Q;
+}
+
+// Reference nodes of `type` under a random affine map of the first `dim` coordinates (det > 0,
+// near a similarity of size `size`), every node moved by up to `jitter` * size (curved cells).
+NodeMatrix random_geometry(CellType type, int dim, double size, double jitter, std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const auto ref = reference_nodes(type);
+  Mat3 A = Mat3::Identity();
+  for (;;) {
+    A.setIdentity();
+    for (int i = 0; i < dim; ++i)
+      for (int j = 0; j < dim; ++j) A(i, j) += 0.25 * u(rng);
+    if (A.topLeftCorner(dim, dim).determinant() > 0.5) break;
+  }
+  Vec3 offset(u(rng), u(rng), u(rng));
+  NodeMatrix X(static_cast<Eigen::Index>(ref.size()), 3);
+  for (std::size_t a = 0; a < ref.size(); ++a) {
+    Vec3 x = size * (A * ref[a] + offset);
+    for (int i = 0; i < dim; ++i) x(i) += jitter * size * u(rng);
+    if (dim < 3) x.tail(3 - dim).setZero();
+    X.row(static_cast<Eigen::Index>(a)) = x.transpose();
+  }
+  return X;
+}
+
+// A facet embedded in 3D: the reference facet mapped by a random 3x3 map, plus out-of-plane jitter.
+NodeMatrix random_facet_3d(CellType type, double jitter, std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const auto ref = reference_nodes(type);
+  Mat3 A;
+  for (;;) {
+    A = Mat3::Identity();
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) A(i, j) += 0.4 * u(rng);
+    if (A.determinant() > 0.5) break;
+  }
+  NodeMatrix X(static_cast<Eigen::Index>(ref.size()), 3);
+  for (std::size_t a = 0; a < ref.size(); ++a)
+    X.row(static_cast<Eigen::Index>(a)) = (A * ref[a] + jitter * Vec3(u(rng), u(rng), u(rng))).transpose();
+  return X;
+}
+
+NodeMatrix random_displacement(Eigen::Index n, int ncomp, double amplitude, std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  NodeMatrix U = NodeMatrix::Zero(n, 3);
+  for (Eigen::Index a = 0; a < n; ++a)
+    for (int k = 0; k < ncomp; ++k) U(a, k) = amplitude * u(rng);
+  return U;
+}
+
+// A smooth moderate displacement (affine + quadratic field, plus a little nodal noise), so that
+// quadratic cells do not fold: |grad u| stays around 0.1-0.15.
+NodeMatrix smooth_displacement(const NodeMatrix& X, int ncomp, std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const Vec3 lo = X.colwise().minCoeff().transpose(), hi = X.colwise().maxCoeff().transpose();
+  const double size = (hi - lo).norm();
+  Mat3 G;
+  std::array<Mat3, 3> H;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      G(i, j) = 0.1 * u(rng);
+      for (int k = 0; k < 3; ++k) H[static_cast<std::size_t>(i)](j, k) = 0.05 * u(rng) / size;
+    }
+  const Vec3 c(u(rng), u(rng), u(rng));
+  NodeMatrix U = NodeMatrix::Zero(X.rows(), 3);
+  for (Eigen::Index a = 0; a < X.rows(); ++a) {
+    const Vec3 Y = X.row(a).transpose() - lo;
+    for (int i = 0; i < ncomp; ++i)
+      U(a, i) = 0.1 * size * c(i) + G.row(i).dot(Y) + Y.dot(H[static_cast<std::size_t>(i)] * Y) + 0.005 * size * u(rng);
+  }
+  return U;
+}
+
+Eigen::VectorXd flatten(const NodeMatrix& u, int ncomp) {
+  Eigen::VectorXd x(u.rows() * ncomp);
+  for (Eigen::Index a = 0; a < u.rows(); ++a)
+    for (int k = 0; k < ncomp; ++k) x(a * ncomp + k) = u(a, k);
+  return x;
+}
+
+NodeMatrix unflatten(const Eigen::VectorXd& x, Eigen::Index n, int ncomp) {
+  NodeMatrix u = NodeMatrix::Zero(n, 3);
+  for (Eigen::Index a = 0; a < n; ++a)
+    for (int k = 0; k < ncomp; ++k) u(a, k) = x(a * ncomp + k);
+  return u;
+}
+
+using ResidualFn = std::function<ElementVector(const Eigen::VectorXd&)>;
+
+Eigen::MatrixXd fd_jacobian(const ResidualFn& f, const Eigen::VectorXd& x0, double h) {
+  Eigen::VectorXd x = x0;
+  const ElementVector r0 = f(x0);
+  Eigen::MatrixXd J(r0.size(), x0.size());
+  for (Eigen::Index j = 0; j < x0.size(); ++j) {
+    x(j) = x0(j) + h;
+    const ElementVector rp = f(x);
+    x(j) = x0(j) - h;
+    const ElementVector rm = f(x);
+    x(j) = x0(j);
+    J.col(j) = (rp - rm) / (2.0 * h);
+  }
+  return J;
+}
+
+// ---- Cells ---------------------------------------------------------------------------------
+
+struct CellCase {
+  std::string name;
+  SolidCellInput in;
+  Material material;
+};
+
+// Dofs [u (node-major), p] <-> SolidCellInput.
+Eigen::VectorXd cell_dofs(const SolidCellInput& in) {
+  Eigen::VectorXd x(in.u.rows() * in.ncomp + in.p.size());
+  x << flatten(in.u, in.ncomp), in.p;
+  return x;
+}
+
+SolidCellOutput run_cell(SolidCellInput in, const Eigen::VectorXd& x, bool tangent) {
+  const Eigen::Index n = in.X.rows(), nu = n * in.ncomp;
+  in.u = unflatten(x.head(nu), n, in.ncomp);
+  in.p = x.tail(x.size() - nu);
+  SolidCellOutput out;
+  solid_cell(in, tangent, out);
+  return out;
+}
+
+// The cases of the brief plus a 2D (plane strain) cell. `material` must outlive the input: the
+// input's pointer is set by the caller after the CellCase is in place.
+std::vector<CellCase> cell_cases(std::mt19937& rng) {
+  std::vector<CellCase> cases;
+  {
+    CellCase c;
+    c.name = "Tet4 displacement, neo_hooke";
+    c.material = make_material({"neo_hooke"});
+    c.in.type = CellType::Tet4;
+    c.in.u_space = &tabulate(CellType::Tet4, 2);
+    c.in.X = random_geometry(CellType::Tet4, 3, 1.0, 0.05, rng);
+    cases.push_back(std::move(c));
+  }
+  {
+    CellCase c;
+    c.name = "Tet10 mixed, guccione_isochoric";
+    c.material = make_material({"guccione_isochoric"}, random_frame(rng));
+    c.in.type = CellType::Tet10;
+    c.in.u_space = &tabulate(CellType::Tet10, 4);
+    c.in.p_space = &tabulate(CellType::Tet4, 4);
+    c.in.X = random_geometry(CellType::Tet10, 3, 1.0, 0.03, rng);
+    c.in.p = Eigen::Vector4d::Random();  // kPa
+    cases.push_back(std::move(c));
+  }
+  {
+    CellCase c;
+    c.name = "Hex8 displacement, guccione_isochoric + volumetric_st91";
+    c.material = make_material({"guccione_isochoric", "volumetric_st91"}, random_frame(rng));
+    c.in.type = CellType::Hex8;
+    c.in.u_space = &tabulate(CellType::Hex8, 3);
+    c.in.X = random_geometry(CellType::Hex8, 3, 0.5, 0.05, rng);
+    cases.push_back(std::move(c));
+  }
+  {
+    CellCase c;
+    c.name = "Quad4 2D displacement, neo_hooke";
+    c.material = make_material({"neo_hooke"});
+    c.in.type = CellType::Quad4;
+    c.in.ncomp = 2;
+    c.in.u_space = &tabulate(CellType::Quad4, 3);
+    c.in.X = random_geometry(CellType::Quad4, 2, 0.5, 0.05, rng);
+    cases.push_back(std::move(c));
+  }
+  for (auto& c : cases) c.in.u = smooth_displacement(c.in.X, c.in.ncomp, rng);
+  return cases;
+}
+
+}  // namespace
+
+TEST(SolidKernels, CellTangentMatchesFiniteDifferences) {
+  std::mt19937 rng(2024);
+  auto cases = cell_cases(rng);
+  for (auto& c : cases) {
+    SCOPED_TRACE(c.name);
+    c.in.material = &c.material;
+    if (c.in.p_space) {
+      ASSERT_EQ(c.in.p_space->rule->weights.size(), c.in.u_space->rule->weights.size());
+    }
+    const Eigen::VectorXd x0 = cell_dofs(c.in);
+    const SolidCellOutput out = run_cell(c.in, x0, true);
+    ASSERT_GT(out.min_J, 0.7);
+    ASSERT_LT(out.min_J, 1.5);
+    ASSERT_EQ(out.R.size(), x0.size());
+    ASSERT_EQ(out.K.rows(), x0.size());
+    ASSERT_EQ(out.K.cols(), x0.size());
+    const Eigen::MatrixXd Kfd = fd_jacobian([&](const Eigen::VectorXd& x) { return run_cell(c.in, x, false).R; },
+                                            x0, 1e-6);
+    ASSERT_GT(out.K.norm(), 0.0);
+    EXPECT_LT((out.K - Kfd).norm() / out.K.norm(), 1e-6);
+    // A hyperelastic cell (and the Lagrange-multiplier term) has a symmetric tangent.
+    EXPECT_LT((out.K - out.K.transpose()).norm() / out.K.norm(), 1e-10);
+    // want_tangent = false gives the same residual.
+    EXPECT_LT((run_cell(c.in, x0, false).R - out.R).norm(), 1e-14 * out.R.norm());
+    if (c.in.p_space) {
+      // The pressure block: R_p = -int q (J - 1) does not depend on p.
+      const Eigen::Index np = c.in.p.size();
+      EXPECT_EQ(out.K.bottomRightCorner(np, np).norm(), 0.0);
+      EXPECT_GT(out.K.topRightCorner(out.K.rows() - np, np).norm(), 0.0);
+    }
+  }
+}
+
+TEST(SolidKernels, ZeroStateHasZeroResidual) {
+  std::mt19937 rng(5);
+  auto cases = cell_cases(rng);
+  for (auto& c : cases) {
+    SCOPED_TRACE(c.name);
+    c.in.material = &c.material;
+    c.in.u.setZero();
+    c.in.p.setZero();
+    SolidCellOutput out;
+    solid_cell(c.in, true, out);
+    EXPECT_LT(out.R.norm(), 1e-14) << out.R.transpose();
+    EXPECT_NEAR(out.min_J, 1.0, 1e-14);
+    EXPECT_GT(out.K.norm(), 0.0);  // the reference state is not tangent-free
+  }
+}
+
+TEST(SolidKernels, RigidMotionHasZeroResidual) {
+  std::mt19937 rng(17);
+  auto cases = cell_cases(rng);
+  for (auto& c : cases) {
+    SCOPED_TRACE(c.name);
+    c.in.material = &c.material;
+    c.in.p.setZero();
+    const Vec3 t = Vec3::Random();
+    // Translation.
+    c.in.u = NodeMatrix::Zero(c.in.X.rows(), 3);
+    for (Eigen::Index a = 0; a < c.in.X.rows(); ++a) c.in.u.row(a).head(c.in.ncomp) = t.head(c.in.ncomp).transpose();
+    SolidCellOutput out;
+    solid_cell(c.in, false, out);
+    EXPECT_LT(out.R.norm(), 1e-13) << out.R.transpose();
+    // Finite rotation (about z in 2D): u = (Q - I) X + t.
+    Mat3 Q = random_rotation(rng);
+    if (c.in.ncomp == 2) Q = Eigen::AngleAxisd(0.9, Vec3::UnitZ()).toRotationMatrix();
+    for (Eigen::Index a = 0; a < c.in.X.rows(); ++a) {
+      const Vec3 X = c.in.X.row(a).transpose();
+      c.in.u.row(a) = ((Q - Mat3::Identity()) * X + t).transpose();
+      if (c.in.ncomp == 2) c.in.u(a, 2) = 0.0;
+    }
+    solid_cell(c.in, false, out);
+    EXPECT_NEAR(out.min_J, 1.0, 1e-12);
+    EXPECT_LT(out.R.norm(), 1e-11) << out.R.transpose();
+    // A deformation that is not rigid is not stress free (the check above can fail).
+    c.in.u.col(0) += 0.05 * c.in.X.col(0);
+    solid_cell(c.in, false, out);
+    EXPECT_GT(out.R.norm(), 1e-4);
+  }
+}
+
+// Internal forces of any state balance: sum_a f_a = 0 (partition of unity) and
+// sum_a x_a x f_a = 0 (the Cauchy stress F S F^T / J is symmetric).
+TEST(SolidKernels, InternalForcesAndMomentsBalance) {
+  std::mt19937 rng(71);
+  auto cases = cell_cases(rng);
+  for (auto& c : cases) {
+    SCOPED_TRACE(c.name);
+    c.in.material = &c.material;
+    SolidCellOutput out;
+    solid_cell(c.in, false, out);
+    const int nc = c.in.ncomp;
+    Vec3 force = Vec3::Zero(), moment = Vec3::Zero();
+    double scale = 0.0;
+    for (Eigen::Index a = 0; a < c.in.X.rows(); ++a) {
+      Vec3 f = Vec3::Zero();
+      f.head(nc) = out.R.segment(a * nc, nc);
+      const Vec3 x = (c.in.X.row(a) + c.in.u.row(a)).transpose();
+      force += f;
+      moment += x.cross(f);
+      scale += f.norm() * x.norm();
+    }
+    ASSERT_GT(scale, 1e-6);
+    EXPECT_LT(force.norm(), 1e-12 * scale) << force.transpose();
+    EXPECT_LT(moment.norm(), 1e-12 * scale) << moment.transpose();
+  }
+}
+
+// Under the mixed formulation volumetric parts are dropped (the multiplier enforces J = 1).
+TEST(SolidKernels, MixedFormulationSkipsVolumetricParts) {
+  std::mt19937 rng(3);
+  auto cases = cell_cases(rng);
+  CellCase& c = cases[1];
+  ASSERT_TRUE(c.in.p_space != nullptr);
+  Material with_vol = c.material;
+  with_vol.parts.emplace_back(builtin().tissue.create_default("volumetric_st91"));
+  SolidCellOutput a, b;
+  c.in.material = &c.material;
+  solid_cell(c.in, true, a);
+  c.in.material = &with_vol;
+  solid_cell(c.in, true, b);
+  EXPECT_LT((a.R - b.R).norm(), 1e-14 * a.R.norm());
+  EXPECT_LT((a.K - b.K).norm(), 1e-14 * a.K.norm());
+  // Without the pressure space the same part does contribute.
+  SolidCellInput disp = c.in;
+  disp.p_space = nullptr;
+  disp.p.resize(0);
+  SolidCellOutput d1, d2;
+  disp.material = &c.material;
+  solid_cell(disp, false, d1);
+  disp.material = &with_vol;
+  solid_cell(disp, false, d2);
+  EXPECT_GT((d1.R - d2.R).norm(), 1e-3 * d1.R.norm());
+}
+
+// Mixed cell at u = 0 with a uniform pressure p0: S_total = -p0 I, so R_u,a = -p0 int grad N_a dV
+// (computed here independently from the tabulation) and R_p = -int q (J - 1) = 0.
+TEST(SolidKernels, MixedUniformPressureAtReference) {
+  std::mt19937 rng(9);
+  auto cases = cell_cases(rng);
+  CellCase& c = cases[1];
+  c.in.material = &c.material;
+  c.in.u.setZero();
+  const double p0 = 1.3;
+  c.in.p.setConstant(p0);
+  SolidCellOutput out;
+  solid_cell(c.in, false, out);
+  const Eigen::Index nu = c.in.X.rows() * 3;
+  EXPECT_LT(out.R.tail(4).norm(), 1e-14);
+  // Expected R_u = -p0 int grad N_a dV, computed independently from the tabulation.
+  const Tabulation& tab = *c.in.u_space;
+  Eigen::VectorXd expected = Eigen::VectorXd::Zero(nu);
+  for (std::size_t q = 0; q < tab.rule->weights.size(); ++q) {
+    const Mat3 jac = c.in.X.transpose() * tab.dN[q];  // dX/dxi
+    const Eigen::MatrixXd grad = tab.dN[q] * jac.inverse();
+    const double w = tab.rule->weights[q] * jac.determinant();
+    for (Eigen::Index a = 0; a < c.in.X.rows(); ++a) expected.segment<3>(a * 3) -= w * p0 * grad.row(a).transpose();
+  }
+  ASSERT_GT(expected.norm(), 1e-3);
+  EXPECT_LT((out.R.head(nu) - expected).norm(), 1e-12 * expected.norm());
+}
+
+// ---- Facets --------------------------------------------------------------------------------
+
+namespace {
+
+struct FacetCase {
+  std::string name;
+  FacetInput in;
+};
+
+std::vector<FacetCase> facet_cases(std::mt19937& rng) {
+  std::vector<FacetCase> cases;
+  auto add3d = [&](const std::string& name, CellType t, int degree, double jitter) {
+    FacetCase c;
+    c.name = name;
+    c.in.type = t;
+    c.in.ncomp = 3;
+    c.in.space = &tabulate(t, degree);
+    c.in.X = random_facet_3d(t, jitter, rng);
+    c.in.u = random_displacement(c.in.X.rows(), 3, 0.08, rng);
+    cases.push_back(std::move(c));
+  };
+  auto add2d = [&](const std::string& name, CellType t, int degree) {
+    FacetCase c;
+    c.name = name;
+    c.in.type = t;
+    c.in.ncomp = 2;
+    c.in.space = &tabulate(t, degree);
+    c.in.X = random_geometry(t, 2, 1.0, 0.05, rng);
+    c.in.u = random_displacement(c.in.X.rows(), 2, 0.08, rng);
+    cases.push_back(std::move(c));
+  };
+  add3d("Tri3", CellType::Tri3, 2, 0.0);
+  add3d("Tri6", CellType::Tri6, 4, 0.1);
+  add3d("Quad4", CellType::Quad4, 4, 0.1);
+  add2d("Line2 (2D)", CellType::Line2, 2);
+  add2d("Line3 (2D)", CellType::Line3, 4);
+  return cases;
+}
+
+using FacetKernel = std::function<void(const FacetInput&, bool, SolidCellOutput&)>;
+
+void check_facet_tangent(const FacetCase& c, const FacetKernel& kernel, bool expect_nonzero) {
+  const Eigen::VectorXd x0 = flatten(c.in.u, c.in.ncomp);
+  SolidCellOutput out;
+  kernel(c.in, true, out);
+  ASSERT_EQ(out.R.size(), x0.size());
+  ASSERT_EQ(out.K.rows(), x0.size());
+  ASSERT_EQ(out.K.cols(), x0.size());
+  const Eigen::MatrixXd Kfd = fd_jacobian(
+      [&](const Eigen::VectorXd& x) {
+        FacetInput in = c.in;
+        in.u = unflatten(x, c.in.X.rows(), c.in.ncomp);
+        SolidCellOutput o;
+        kernel(in, false, o);
+        return o.R;
+      },
+      x0, 1e-6);
+  if (expect_nonzero) {
+    ASSERT_GT(out.K.norm(), 0.0);
+    EXPECT_LT((out.K - Kfd).norm() / out.K.norm(), 1e-6) << "K =\n" << out.K << "\nFD =\n" << Kfd;
+  } else {
+    EXPECT_EQ(out.K.norm(), 0.0);
+    EXPECT_LT(Kfd.norm(), 1e-9);
+  }
+}
+
+double reference_length_or_area(const FacetCase& c) {
+  // Integrate the reference measure independently: |dX/dxi| (lines) or |dX/dxi x dX/deta|.
+  const Tabulation& tab = *c.in.space;
+  double A = 0.0;
+  for (std::size_t q = 0; q < tab.rule->weights.size(); ++q) {
+    const Vec3 a1 = c.in.X.transpose() * tab.dN[q].col(0);
+    const double dA = tab.dN[q].cols() > 1 ? a1.cross(Vec3(c.in.X.transpose() * tab.dN[q].col(1))).norm() : a1.norm();
+    A += tab.rule->weights[q] * dA;
+  }
+  return A;
+}
+
+}  // namespace
+
+TEST(SolidKernels, FollowerPressureTangentMatchesFiniteDifferences) {
+  std::mt19937 rng(101);
+  for (const auto& c : facet_cases(rng)) {
+    SCOPED_TRACE(c.name);
+    check_facet_tangent(c, [](const FacetInput& in, bool t, SolidCellOutput& o) { follower_pressure(in, 1.7, t, o); },
+                        true);
+  }
+}
+
+TEST(SolidKernels, SpringTangentMatchesFiniteDifferences) {
+  std::mt19937 rng(202);
+  for (const bool normal_only : {false, true}) {
+    for (const auto& c : facet_cases(rng)) {
+      SCOPED_TRACE(c.name + (normal_only ? " normal only" : " all components"));
+      check_facet_tangent(
+          c, [&](const FacetInput& in, bool t, SolidCellOutput& o) { spring(in, 3.5, normal_only, t, o); }, true);
+    }
+  }
+}
+
+TEST(SolidKernels, DeadTractionHasNoTangent) {
+  std::mt19937 rng(303);
+  const Vec3 t0(0.3, -1.2, 0.7);
+  for (const auto& c : facet_cases(rng)) {
+    SCOPED_TRACE(c.name);
+    check_facet_tangent(c, [&](const FacetInput& in, bool, SolidCellOutput& o) { dead_traction(in, t0, o); }, false);
+  }
+}
+
+// Total loads: dead traction sums to -t0 A (reference area); a spring under a uniform
+// displacement d sums to k A d (all components) or k A (d.N) N (normal only, flat facets).
+TEST(SolidKernels, FacetTotalLoads) {
+  std::mt19937 rng(404);
+  const Vec3 t0(0.3, -1.2, 0.7), d(0.02, -0.05, 0.04);
+  const double k = 3.5;
+  for (auto c : facet_cases(rng)) {
+    SCOPED_TRACE(c.name);
+    const int nc = c.in.ncomp;
+    const double A = reference_length_or_area(c);
+    ASSERT_GT(A, 0.1);
+    auto total = [&](const ElementVector& R) {
+      Vec3 s = Vec3::Zero();
+      for (Eigen::Index a = 0; a < c.in.X.rows(); ++a) s.head(nc) += R.segment(a * nc, nc);
+      return s;
+    };
+    SolidCellOutput out;
+    dead_traction(c.in, t0, out);
+    Vec3 expected = Vec3::Zero();
+    expected.head(nc) = -A * t0.head(nc);
+    EXPECT_LT((total(out.R) - expected).norm(), 1e-12) << total(out.R).transpose();
+
+    for (Eigen::Index a = 0; a < c.in.X.rows(); ++a) c.in.u.row(a).head(nc) = d.head(nc).transpose();
+    spring(c.in, k, false, false, out);
+    expected.setZero();
+    expected.head(nc) = k * A * d.head(nc);
+    EXPECT_LT((total(out.R) - expected).norm(), 1e-12);
+  }
+  // Normal-only spring on a flat Tri3: only the normal part of a uniform displacement counts.
+  FacetCase c = facet_cases(rng)[0];
+  const Vec3 e1 = (c.in.X.row(1) - c.in.X.row(0)).transpose(), e2 = (c.in.X.row(2) - c.in.X.row(0)).transpose();
+  const Vec3 N = e1.cross(e2).normalized();
+  const double A = 0.5 * e1.cross(e2).norm();
+  for (Eigen::Index a = 0; a < 3; ++a) c.in.u.row(a) = d.transpose();
+  SolidCellOutput out;
+  spring(c.in, k, true, false, out);
+  Vec3 s = Vec3::Zero();
+  for (Eigen::Index a = 0; a < 3; ++a) s += out.R.segment<3>(a * 3);
+  EXPECT_LT((s - k * A * d.dot(N) * N).norm(), 1e-12);
+  // A tangential displacement gives no force.
+  const Vec3 tangential = d - d.dot(N) * N;
+  for (Eigen::Index a = 0; a < 3; ++a) c.in.u.row(a) = tangential.transpose();
+  spring(c.in, k, true, false, out);
+  EXPECT_LT(out.R.norm(), 1e-14);
+}
+
+namespace {
+
+// Assembles the follower pressure over closed surfaces given as facets of a cell's nodes.
+struct ClosedSurface {
+  CellType facet;
+  int degree;
+  std::vector<std::vector<int>> faces;  // outward-oriented facet node lists
+};
+
+void assemble_pressure(const ClosedSurface& s, const NodeMatrix& X, const NodeMatrix& u, int nc, double p,
+                       ElementVector& R, ElementMatrix& K) {
+  const Eigen::Index n = X.rows();
+  R.setZero(n * nc);
+  K.setZero(n * nc, n * nc);
+  for (const auto& face : s.faces) {
+    FacetInput in;
+    in.type = s.facet;
+    in.ncomp = nc;
+    in.space = &tabulate(s.facet, s.degree);
+    const auto m = static_cast<Eigen::Index>(face.size());
+    in.X.resize(m, 3);
+    in.u.resize(m, 3);
+    for (Eigen::Index a = 0; a < m; ++a) {
+      in.X.row(a) = X.row(face[static_cast<std::size_t>(a)]);
+      in.u.row(a) = u.row(face[static_cast<std::size_t>(a)]);
+    }
+    SolidCellOutput out;
+    follower_pressure(in, p, true, out);
+    for (Eigen::Index a = 0; a < m; ++a)
+      for (Eigen::Index b = 0; b < m; ++b)
+        K.block(face[static_cast<std::size_t>(a)] * nc, face[static_cast<std::size_t>(b)] * nc, nc, nc) +=
+            out.K.block(a * nc, b * nc, nc, nc);
+    for (Eigen::Index a = 0; a < m; ++a) R.segment(face[static_cast<std::size_t>(a)] * nc, nc) += out.R.segment(a * nc, nc);
+  }
+}
+
+// Deformed volume of a cell from its (isoparametric) shape functions.
+double deformed_volume(CellType type, const NodeMatrix& x, int degree) {
+  const Tabulation& tab = tabulate(type, degree);
+  const int dim = cell_dimension(type);
+  double V = 0.0;
+  for (std::size_t q = 0; q < tab.rule->weights.size(); ++q) {
+    const Eigen::MatrixXd jac = x.leftCols(dim).transpose() * tab.dN[q];
+    V += tab.rule->weights[q] * jac.determinant();
+  }
+  return V;
+}
+
+}  // namespace
+
+// On a closed surface int n da = 0 and int x x n da = 0, so the follower-pressure forces have no
+// net force or moment; and int x.n da = dim * V, so sum_a x_a . f_a = dim p V (sign and size).
+TEST(SolidKernels, FollowerPressureOnClosedSurfaces) {
+  std::mt19937 rng(505);
+  const double p = 2.3;
+  struct Case {
+    std::string name;
+    CellType cell;
+    int dim;
+    ClosedSurface surface;
+    double jitter;
+  };
+  const std::vector<Case> cases = {
+      {"Tet4 / Tri3", CellType::Tet4, 3, {CellType::Tri3, 2, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}}}, 0.0},
+      {"Tet10 / Tri6 (curved)",
+       CellType::Tet10,
+       3,
+       {CellType::Tri6, 4, {{0, 2, 1, 6, 5, 4}, {0, 1, 3, 4, 8, 7}, {0, 3, 2, 7, 9, 6}, {1, 2, 3, 5, 9, 8}}},
+       0.05},
+      {"Hex8 / Quad4", CellType::Hex8, 3,
+       {CellType::Quad4, 4, {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}}},
+       0.0},
+      {"Tri3 / Line2 (2D)", CellType::Tri3, 2, {CellType::Line2, 2, {{0, 1}, {1, 2}, {2, 0}}}, 0.0},
+      {"Tri6 / Line3 (2D, curved)", CellType::Tri6, 2, {CellType::Line3, 4, {{0, 1, 3}, {1, 2, 4}, {2, 0, 5}}}, 0.05},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.name);
+    const NodeMatrix X = random_geometry(c.cell, c.dim, 1.0, c.jitter, rng);
+    const NodeMatrix u = smooth_displacement(X, c.dim, rng);
+    const NodeMatrix x = X + u;
+    ElementVector R;
+    ElementMatrix K;
+    assemble_pressure(c.surface, X, u, c.dim, p, R, K);
+    Vec3 force = Vec3::Zero(), moment = Vec3::Zero();
+    double work = 0.0, scale = 0.0;
+    for (Eigen::Index a = 0; a < X.rows(); ++a) {
+      Vec3 f = Vec3::Zero();
+      f.head(c.dim) = R.segment(a * c.dim, c.dim);
+      const Vec3 xa = x.row(a).transpose();
+      force += f;
+      moment += xa.cross(f);
+      work += xa.dot(f);
+      scale += f.norm() * (1.0 + xa.norm());
+    }
+    ASSERT_GT(scale, 0.1);
+    EXPECT_LT(force.norm(), 1e-12 * scale) << force.transpose();
+    EXPECT_LT(moment.norm(), 1e-12 * scale) << moment.transpose();
+    const double V = deformed_volume(c.cell, x, 6);
+    ASSERT_GT(V, 0.05);
+    EXPECT_NEAR(work, c.dim * p * V, 1e-12 * scale);
+    // The net force stays zero under any displacement: its derivative (column sums per
+    // component of the assembled tangent) vanishes too.
+    for (int k = 0; k < c.dim; ++k) {
+      Eigen::RowVectorXd colsum = Eigen::RowVectorXd::Zero(K.cols());
+      for (Eigen::Index a = 0; a < X.rows(); ++a) colsum += K.row(a * c.dim + k);
+      EXPECT_LT(colsum.norm(), 1e-12 * K.norm());
+    }
+  }
+}

@@ -1,0 +1,86 @@
+#!/usr/bin/env python3
+"""Runs poroheart on a config and checks the probes of its summary.json.
+
+  check_run.py expect   EXE CONFIG OUT [--set k=v ...] --expect tip.z=4.17:0.02 ...
+      each probe component must lie within the absolute tolerance of the value.
+  check_run.py parallel EXE CONFIG OUT [--set k=v ...] --np 2 --rtol 1e-8
+      runs on 1 and on N ranks; every probe component must agree to rtol (relative to
+      the largest magnitude of that probe, so components near zero are compared fairly).
+"""
+import argparse
+import json
+import os
+import subprocess
+import sys
+
+COMPONENTS = {"x": 0, "y": 1, "z": 2}
+
+
+def run(exe, config, out, sets, np=1):
+    cmd = [exe, "run", config, "-o", out, "--quiet"]
+    for s in sets:
+        cmd += ["--set", s]
+    if np > 1:
+        cmd = ["mpirun", "-np", str(np)] + cmd
+    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=3000)
+    if proc.returncode != 0:
+        sys.exit(f"FAIL: {' '.join(cmd)} exited {proc.returncode}\n{proc.stdout}\n{proc.stderr}")
+    with open(os.path.join(out, "summary.json")) as f:
+        return json.load(f)
+
+
+def probe_value(summary, name):
+    probe, _, comp = name.partition(".")
+    value = summary["probes"][probe]
+    return value[COMPONENTS[comp]] if comp else value
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("mode", choices=["expect", "parallel"])
+    ap.add_argument("exe")
+    ap.add_argument("config")
+    ap.add_argument("out")
+    ap.add_argument("--set", action="append", default=[])
+    ap.add_argument("--expect", action="append", default=[])
+    ap.add_argument("--np", type=int, default=2)
+    ap.add_argument("--rtol", type=float, default=1e-8)
+    a = ap.parse_args()
+
+    if a.mode == "expect":
+        s = run(a.exe, a.config, a.out, a.set)
+        failed = 0
+        for e in a.expect:
+            name, _, rest = e.partition("=")
+            ref, _, tol = rest.partition(":")
+            got = probe_value(s, name)
+            ok = abs(got - float(ref)) <= float(tol)
+            failed += not ok
+            print(f"{'ok  ' if ok else 'FAIL'} {name} = {got:.6f} (reference {ref} +- {tol}); "
+                  f"{s['dofs']['total']} dofs, {s['wall_time_s']:.1f} s")
+        print(f"{len(a.expect) - failed} passed, {failed} failed")
+        sys.exit(1 if failed else 0)
+
+    serial = run(a.exe, a.config, a.out + "_np1", a.set)
+    par = run(a.exe, a.config, a.out + f"_np{a.np}", a.set, a.np)
+    if par["mpi_ranks"] != a.np:
+        sys.exit(f"FAIL: the parallel run reports {par['mpi_ranks']} ranks")
+    failed = checked = 0
+    for name, v1 in serial["probes"].items():
+        vn = par["probes"][name]
+        v1 = v1 if isinstance(v1, list) else [v1]
+        vn = vn if isinstance(vn, list) else [vn]
+        scale = max(abs(x) for x in v1) or 1.0
+        for i, (x, y) in enumerate(zip(v1, vn)):
+            checked += 1
+            rel = abs(x - y) / scale
+            if rel > a.rtol:
+                failed += 1
+                print(f"FAIL {name}[{i}]: np=1 {x!r} vs np={a.np} {y!r} (relative {rel:.2e})")
+    print(f"np=1 vs np={a.np}: {checked} probe components compared, rtol {a.rtol}")
+    print(f"{checked - failed} passed, {failed} failed")
+    sys.exit(1 if failed or not checked else 0)
+
+
+if __name__ == "__main__":
+    main()
