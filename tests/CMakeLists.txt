@@ -31,3 +31,15 @@ add_test(NAME land_p1_mpi COMMAND ${CHECK_RUN} parallel $<TARGET_FILE:poroheart>
 add_test(NAME land_p2_mpi COMMAND ${CHECK_RUN} parallel $<TARGET_FILE:poroheart> ${BENCH}/land_p2.yaml
          ${VOUT}/land_p2_mpi --set mesh.parameters.h=3 --np 2 --rtol 1e-8)
 set_tests_properties(land_p1_mpi land_p2_mpi PROPERTIES LABELS "mpi" TIMEOUT 900 PROCESSORS 2)
+
+# Homogeneous uniaxial tension against the analytic stretches, for every element type
+# (Hex8, Tet4, Tet10, Tet10 mixed, and 2D plane strain Quad4 and Tri3).
+add_test(NAME uniaxial_patch COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verification/uniaxial.py
+         $<TARGET_FILE:poroheart> ${VOUT}/uniaxial ${CMAKE_SOURCE_DIR})
+set_tests_properties(uniaxial_patch PROPERTIES LABELS "coarse" TIMEOUT 300)
+
+# Dynamics: a mass on a spring under a suddenly applied load, against x(t) = T/k (1 - cos wt):
+# second-order convergence with theta = 0.5, numerical damping with theta = 1.
+add_test(NAME oscillator_dynamics COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verification/oscillator.py
+         $<TARGET_FILE:poroheart> ${VOUT}/oscillator ${CMAKE_SOURCE_DIR})
+set_tests_properties(oscillator_dynamics PROPERTIES LABELS "coarse" TIMEOUT 300)

@@ -17,7 +17,7 @@ solid:
 boundary_conditions:
   - {surface: x0, type: dirichlet}
   - {surface: z0, type: pressure, value: 0.004, scale: linear}
-time: {t_end: 1.0, dt: 0.125}
+time: {t_end: 1.0, dt: 0.25}
 solver:
   newton: {rtol: 1.0e-9, atol: 1.0e-12, max_iterations: 20}
   linear: {type: direct}

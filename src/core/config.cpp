@@ -33,12 +33,13 @@ std::string type_name(const YAML::Node& n) {
 
 // yaml-cpp accepts a map with the same key twice (lookups see the first, the second is dropped
 // without a word) and keys that are lists or maps (which no lookup can name): both are errors.
-void check_map_keys(const YAML::Node& node, const std::string& path, const std::string& file) {
+// `lines`: whether the nodes' marks are lines of `file` (not for a --set value).
+void check_map_keys(const YAML::Node& node, const std::string& path, const std::string& file, bool lines = true) {
   if (node.IsMap()) {
     std::set<std::string> seen;
     for (const auto& kv : node) {
       const YAML::Mark m = kv.first.Mark();
-      const int line = m.is_null() ? 0 : m.line + 1;
+      const int line = m.is_null() || !lines ? 0 : m.line + 1;
       if (!kv.first.IsScalar())
         throw InputError(at_location(file, line, (path.empty() ? std::string("(top level)") : path) +
                                                      ": a key must be a name, got " + type_name(kv.first)));
@@ -46,11 +47,11 @@ void check_map_keys(const YAML::Node& node, const std::string& path, const std::
       const std::string sub = path.empty() ? key : path + "." + key;
       if (!seen.insert(key).second)
         throw InputError(at_location(file, line, sub + ": key '" + key + "' appears twice in this map"));
-      check_map_keys(kv.second, sub, file);
+      check_map_keys(kv.second, sub, file, lines);
     }
   } else if (node.IsSequence()) {
     for (std::size_t i = 0; i < node.size(); ++i)
-      check_map_keys(node[i], path + "[" + std::to_string(i) + "]", file);
+      check_map_keys(node[i], path + "[" + std::to_string(i) + "]", file, lines);
   }
 }
 
@@ -83,14 +84,25 @@ ConfigNode::ConfigNode(YAML::Node node, std::string path, std::shared_ptr<Config
 const std::string& ConfigNode::file() const { return ctx_->file; }
 std::filesystem::path ConfigNode::base_dir() const { return ctx_->base_dir; }
 
+namespace {
+// Whether `path` is a value set with --set or lies inside one: its YAML mark points into the
+// --set text, not into the file.
+bool from_command_line(const ConfigContext& ctx, const std::string& path) {
+  for (const auto& o : ctx.overridden)
+    if (path.compare(0, o.size(), o) == 0 && (path.size() == o.size() || path[o.size()] == '.' || path[o.size()] == '['))
+      return true;
+  return false;
+}
+}  // namespace
+
 int ConfigNode::line() const {
   const YAML::Mark m = node_.Mark();
-  return m.is_null() ? 0 : m.line + 1;
+  return m.is_null() || from_command_line(*ctx_, path_) ? 0 : m.line + 1;
 }
 
 std::string ConfigNode::where() const {
   std::string key = path_.empty() ? std::string("(top level)") : path_;
-  if (ctx_->overridden.count(path_)) key += " (set on the command line)";
+  if (from_command_line(*ctx_, path_)) key += " (set on the command line)";
   return at_location(ctx_->file, line(), key);
 }
 
@@ -114,8 +126,11 @@ ConfigNode ConfigNode::child(const std::string& key) const {
   if (!node_.IsMap()) fail("expected a map with key '" + key + "', got " + type_name(node_));
   const YAML::Node c = node_[key];
   if (!c.IsDefined() || c.IsNull()) {
+    // Suggest from the keys present that nobody asked for here (those are valid, not misspelt).
+    const auto& asked = ctx_->asked[path_];
     std::vector<std::string> present;
-    for (const auto& kv : node_) present.push_back(kv.first.as<std::string>());
+    for (const auto& kv : node_)
+      if (!asked.count(kv.first.Scalar())) present.push_back(kv.first.Scalar());
     fail("missing required key '" + key + "'" + did_you_mean(key, present));
   }
   return ConfigNode(c, child_path(key), ctx_);
@@ -275,7 +290,7 @@ void Config::apply_override(const std::string& assignment) {
   } catch (const YAML::Exception& e) {
     throw InputError("--set " + assignment + ": the value is not valid YAML: " + e.what());
   }
-  check_map_keys(value, assignment.substr(0, eq), "--set " + assignment);
+  check_map_keys(value, assignment.substr(0, eq), "--set " + assignment, false);
   std::vector<std::string> parts;
   std::stringstream ss(path);
   for (std::string part; std::getline(ss, part, '.');) parts.push_back(part);
@@ -332,8 +347,10 @@ void check_keys(const YAML::Node& node, const std::string& path, const ConfigCon
       const std::string sub = path.empty() ? key : path + "." + key;
       if (!it->second.count(key)) {
         const YAML::Mark m = kv.first.Mark();
-        throw InputError(at_location(ctx.file, m.is_null() ? 0 : m.line + 1,
-                                     sub + ": unknown key" + did_you_mean(key, valid) +
+        const bool set = from_command_line(ctx, sub);
+        throw InputError(at_location(ctx.file, m.is_null() || set ? 0 : m.line + 1,
+                                     sub + (set ? " (set on the command line)" : "") + ": unknown key" +
+                                         did_you_mean(key, valid) +
                                          "; valid keys here: " + join(valid)));
       }
       check_keys(kv.second, sub, ctx);

@@ -22,12 +22,15 @@ int edit_distance(const std::string& a, const std::string& b) {
 
 std::string closest_match(const std::string& word, const std::vector<std::string>& candidates) {
   std::string best;
-  int best_distance = 1 << 30;
+  int best_distance = 1 << 30, best_edit = 1 << 30;
   for (const auto& c : candidates) {
-    int d = edit_distance(word, c);
+    const int edit = edit_distance(word, c);
+    int d = edit;
     // A candidate that starts with the word (or contains it) is a good guess too.
     if (c.find(word) != std::string::npos || word.find(c) != std::string::npos) d = std::min(d, 1);
-    if (d < best_distance) best_distance = d, best = c;
+    // Ties go to the smaller true edit distance ('guccione_isochorc' -> 'guccione_isochoric',
+    // not the contained 'guccione').
+    if (d < best_distance || (d == best_distance && edit < best_edit)) best_distance = d, best_edit = edit, best = c;
   }
   const int tolerance = std::max<int>(2, static_cast<int>(word.size()) / 3);
   return best_distance <= tolerance ? best : std::string{};

@@ -561,6 +561,13 @@ Mesh read_open_model(const std::string& path) {
       throw InputError(at_location(path, 0,
                                    "node " + std::to_string(used[i]) +
                                        " is used by a cell but has no coordinates in the file"));
+  for (std::size_t i = 0; i < used.size(); ++i)
+    if (!mesh.X[i].allFinite()) {
+      std::ostringstream os;
+      os << "node " << used[i] << " has a non-finite coordinate (" << mesh.X[i].x() << ", " << mesh.X[i].y()
+         << ", " << mesh.X[i].z() << ")";
+      throw InputError(at_location(path, 0, os.str()));
+    }
 
   if (dim == 2) {
     double extent = 0;

@@ -2,6 +2,7 @@
 
 #include <gmsh.h>
 
+#include <algorithm>
 #include <sstream>
 
 #include "core/errors.hpp"
@@ -41,6 +42,7 @@ void generate_mesh(const std::filesystem::path& geo, const std::map<std::string,
     gmsh::initialize(static_cast<int>(argv.size()), argv.data(), false);
     gmsh::option::setNumber("General.Terminal", 0);
     gmsh::option::setNumber("General.NumThreads", 1);
+    gmsh::logger::start();
     gmsh::open(geo.string());
     int dim = 3;
     std::vector<std::pair<int, int>> volumes;
@@ -52,8 +54,21 @@ void generate_mesh(const std::filesystem::path& geo, const std::map<std::string,
     gmsh::write(tmp.string());
     gmsh::finalize();
   } catch (...) {
+    // The first error Gmsh logged says why (e.g. "'x.geo', line 3: syntax error (;)").
+    std::string why;
+    try {
+      std::vector<std::string> log;
+      gmsh::logger::get(log);
+      for (const auto& line : log)
+        if (line.rfind("Error", 0) == 0) {
+          why = line.substr(std::min(line.find(':') + 1, line.size()));
+          why.erase(0, why.find_first_not_of(" \t"));
+          break;
+        }
+    } catch (...) {
+    }
     gmsh::finalize();
-    throw InputError(geo.string() + ": Gmsh could not mesh this script");
+    throw InputError(geo.string() + ": Gmsh could not mesh this script" + (why.empty() ? "" : ": " + why));
   }
   std::filesystem::rename(tmp, out, ec);
   if (ec) throw InputError(out.string() + ": cannot write the generated mesh: " + ec.message());

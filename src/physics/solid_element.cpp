@@ -128,6 +128,22 @@ void solid_cell(const SolidCellInput& in, bool want_tangent, SolidCellOutput& ou
   }
 }
 
+void mass_cell(const SolidCellInput& in, double density, ElementMatrix& M) {
+  const Tabulation& tab = *in.u_space;
+  const int n = static_cast<int>(in.X.rows()), nc = in.ncomp;
+  M.setZero(n * nc, n * nc);
+  Eigen::MatrixXd grad;
+  for (std::size_t q = 0; q < tab.rule->weights.size(); ++q) {
+    double detJ0 = 0.0;
+    reference_gradients(tab.dN[q], in.X, grad, detJ0);
+    const double w = density * tab.rule->weights[q] * detJ0;
+    const Eigen::VectorXd& N = tab.N[q];
+    for (int a = 0; a < n; ++a)
+      for (int b = 0; b < n; ++b)
+        for (int k = 0; k < nc; ++k) M(a * nc + k, b * nc + k) += w * N(a) * N(b);
+  }
+}
+
 void solid_cell_stress(const SolidCellInput& in, Mat3& sigma, double& J_avg) {
   const Tabulation& tab = *in.u_space;
   const bool mixed = in.p_space != nullptr;

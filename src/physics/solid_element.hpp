@@ -36,6 +36,9 @@ struct SolidCellOutput {
 // Residual (and tangent when want_tangent) of one cell.
 void solid_cell(const SolidCellInput& in, bool want_tangent, SolidCellOutput& out);
 
+// Consistent mass matrix rho int N_a N_b dV I (displacement dofs only).
+void mass_cell(const SolidCellInput& in, double density, ElementMatrix& M);
+
 // Cauchy stress sigma = J^-1 F S_total F^T and J, averaged over the cell's quadrature points.
 void solid_cell_stress(const SolidCellInput& in, Mat3& sigma, double& J);
 

@@ -1,5 +1,7 @@
 #include "physics/solid_problem.hpp"
 
+#include <petscksp.h>
+
 #include <chrono>
 #include <cmath>
 
@@ -53,9 +55,73 @@ SolidProblem::SolidProblem(const Mesh& mesh, const Topology& topo, const DofLayo
   }
   check(VecCreateGhost(PETSC_COMM_WORLD, dofs.n_owned, PETSC_DECIDE, static_cast<PetscInt>(dofs.ghosts.size()),
                        dofs.ghosts.data(), &local_u_));
+  if (options.inertia) assemble_mass();
 }
 
-SolidProblem::~SolidProblem() { VecDestroy(&local_u_); }
+SolidProblem::~SolidProblem() {
+  VecDestroy(&local_u_);
+  MatDestroy(&mass_);
+  VecDestroy(&acceleration_);
+}
+
+void SolidProblem::assemble_mass() {
+  mass_ = create_matrix();
+  acceleration_ = create_vector();
+  SolidCellInput in;
+  in.type = mesh_.cells.type;
+  in.ncomp = dofs_.ncomp;
+  in.u_space = u_space_;
+  const int nn = nodes_per_cell(mesh_.cells.type);
+  in.X.resize(nn, 3);
+  ElementMatrix M;
+  for (auto cell : dofs_.my_cells) {
+    const auto c = mesh_.cells.cell(cell);
+    for (int a = 0; a < nn; ++a) in.X.row(a) = mesh_.X[c[a]].transpose();
+    mass_cell(in, material_of_cell(cell).density, M);
+    const std::vector<PetscInt> idx = cell_dofs(cell);
+    const PetscInt n = nn * dofs_.ncomp;  // displacement dofs come first
+    check(MatSetValues(mass_, n, idx.data(), n, idx.data(), M.data(), ADD_VALUES));
+  }
+  check(MatAssemblyBegin(mass_, MAT_FINAL_ASSEMBLY));
+  check(MatAssemblyEnd(mass_, MAT_FINAL_ASSEMBLY));
+}
+
+void SolidProblem::initial_acceleration(Vec U, double t, Vec A) {
+  Vec rhs = create_vector();
+  Mat M;
+  check(MatDuplicate(mass_, MAT_COPY_VALUES, &M));
+  const Vec saved = inertia_history_;
+  inertia_history_ = nullptr;  // the static residual only
+  residual(U, t, rhs, true);
+  inertia_history_ = saved;
+  check(VecScale(rhs, -1.0));
+  // Prescribed and pressure dofs get a = 0: identity rows, zero right-hand side.
+  std::vector<PetscInt> fixed = dirichlet_rows_;
+  std::vector<PetscInt> u_rows, p_rows;
+  field_rows(u_rows, p_rows);
+  fixed.insert(fixed.end(), p_rows.begin(), p_rows.end());
+  check(MatZeroRowsColumns(M, static_cast<PetscInt>(fixed.size()), fixed.data(), 1.0, nullptr, nullptr));
+  for (PetscInt row : fixed) check(VecSetValue(rhs, row, 0.0, INSERT_VALUES));
+  check(VecAssemblyBegin(rhs));
+  check(VecAssemblyEnd(rhs));
+  KSP ksp;
+  check(KSPCreate(PETSC_COMM_WORLD, &ksp));
+  check(KSPSetOperators(ksp, M, M));
+  check(KSPSetType(ksp, KSPCG));
+  check(KSPSetTolerances(ksp, 1e-12, 1e-30, PETSC_DEFAULT, 10000));
+  PC pc;
+  check(KSPGetPC(ksp, &pc));
+  check(PCSetType(pc, PCJACOBI));
+  check(KSPSolve(ksp, rhs, A));
+  check(KSPDestroy(&ksp));
+  check(MatDestroy(&M));
+  check(VecDestroy(&rhs));
+}
+
+void SolidProblem::set_inertia(double shift, Vec a_hist) {
+  inertia_shift_ = shift;
+  inertia_history_ = a_hist;
+}
 
 Vec SolidProblem::create_vector() const {
   Vec v;
@@ -176,6 +242,10 @@ bool SolidProblem::residual(Vec U, double t, Vec R, bool raw) {
   });
   check(VecAssemblyBegin(R));
   check(VecAssemblyEnd(R));
+  if (mass_ && inertia_history_) {  // + M a, a = shift U + a_hist
+    check(VecWAXPY(acceleration_, inertia_shift_, U, inertia_history_));
+    check(MatMultAdd(mass_, acceleration_, R, R));
+  }
   if (!raw && !dirichlet_rows_.empty()) {
     const PetscScalar* u;
     PetscScalar* r;
@@ -204,6 +274,7 @@ void SolidProblem::jacobian(Vec U, double t, Mat J) {
   });
   check(MatAssemblyBegin(J, MAT_FINAL_ASSEMBLY));
   check(MatAssemblyEnd(J, MAT_FINAL_ASSEMBLY));
+  if (mass_ && inertia_history_) check(MatAXPY(J, inertia_shift_, mass_, SAME_NONZERO_PATTERN));
   check(MatZeroRowsColumns(J, static_cast<PetscInt>(dirichlet_rows_.size()), dirichlet_rows_.data(), 1.0,
                            nullptr, nullptr));
   timings_.jacobian_s += seconds_since(t0);

@@ -15,6 +15,7 @@ namespace poroheart {
 
 struct SolidOptions {
   bool mixed = false;            // Taylor–Hood u/p (Tet10/Tet4); else displacement only
+  bool inertia = false;          // dynamics: M a + R(u) = 0 (else quasi-static R(u) = 0)
   int quadrature_degree = 2;     // cells
   int facet_quadrature_degree = 4;
   double min_jacobian = 1e-3;    // det F below this rejects a Newton iterate (inverted element)
@@ -40,6 +41,12 @@ class SolidProblem {
   // (det F <= min_jacobian) — the caller must reject the state.
   bool residual(Vec U, double t, Vec R, bool raw = false);
   void jacobian(Vec U, double t, Mat J);
+  // Inertia for the coming step: the acceleration is a = shift U + a_hist (one-step-theta,
+  // endpoint form), so the residual gains M a and the Jacobian shift M.
+  void set_inertia(double shift, Vec a_hist);
+  // The acceleration in equilibrium with the loads at t: M a = -(f_int - f_ext)(U), a = 0 on
+  // prescribed and pressure dofs (a consistent start for the theta scheme).
+  void initial_acceleration(Vec U, double t, Vec A);
   // Writes g_i(t) into the Dirichlet entries of U.
   void apply_dirichlet(Vec U, double t) const;
 
@@ -77,11 +84,16 @@ class SolidProblem {
   std::vector<double> dirichlet_value_;    // value at scale 1
   std::vector<int> dirichlet_bc_;          // which bc scales it
   Vec local_u_ = nullptr;                  // ghosted copy of U
+  Mat mass_ = nullptr;                     // consistent mass matrix (inertia only)
+  Vec acceleration_ = nullptr;
+  double inertia_shift_ = 0.0;
+  Vec inertia_history_ = nullptr;          // not owned
   std::int64_t worst_cell_ = -1;
   double worst_J_ = 1.0;
   AssemblyTimings timings_;
 
   const Material& material_of_cell(std::size_t cell) const;
+  void assemble_mass();
   template <class Sink>
   void assemble(Vec U, double t, bool want_tangent, Sink&& sink);
   std::vector<PetscInt> cell_dofs(std::size_t cell) const;

@@ -23,7 +23,12 @@ int mpi_rank() {
 // mesh: {file: PATH} or {geo: PATH, parameters: {N: 40}, order: 2}
 Mesh read_scene_mesh(const ConfigNode& node, std::string& mesh_file) {
   std::filesystem::path file;
-  if (node.has("geo")) {
+  const bool has_geo = node.has("geo"), has_file = node.has("file");
+  if (has_geo == has_file)
+    node.fail(has_geo ? "give either 'file' (a mesh) or 'geo' (a Gmsh script to mesh), not both"
+                      : "expected {file: PATH} (a .msh or .vtu mesh) or {geo: PATH, parameters: {...}, order: 1 or 2} "
+                        "(a Gmsh script to mesh)");
+  if (has_geo) {
     const std::filesystem::path geo = node.existing_file("geo");
     std::map<std::string, double> params;
     std::string suffix;
@@ -56,7 +61,7 @@ Mesh read_scene_mesh(const ConfigNode& node, std::string& mesh_file) {
   try {
     return read_mesh(file);
   } catch (const InputError& e) {  // the mesh file's own error, at the key that named it
-    node.child(node.has("geo") ? "geo" : "file").fail(e.what());
+    node.child(has_geo ? "geo" : "file").fail(e.what());
   }
 }
 
@@ -137,6 +142,7 @@ Scene build_scene(const Config& config, const Registries& registries) {
   sc.time.dt_min = time.number("dt_min", sc.time.dt * 1e-4, Range::positive());
   sc.time.cut_factor = time.number("cut_factor", 0.5, {0.0, 1.0, true, true});
   sc.time.growth = time.number("growth", 1.5, Range::closed(1.0, 10.0));
+  sc.time.theta = time.number("theta", 1.0, {0.0, 1.0, true, false});
   if (sc.time.dt > sc.time.t_end) time.child("dt").fail("dt is larger than t_end");
 
   // Solid formulation.
@@ -152,6 +158,8 @@ Scene build_scene(const Config& config, const Registries& registries) {
   sc.solid.quadrature_degree = solid ? solid->integer("quadrature_degree", default_degree, Range::closed(1, 8))
                                      : default_degree;
   sc.solid.facet_quadrature_degree = sc.solid.quadrature_degree;
+  sc.solid.inertia =
+      solid && solid->choice("dynamics", "quasi_static", {"quasi_static", "inertia"}) == "inertia";
 
   // Materials by region.
   std::set<int> covered;
@@ -176,6 +184,10 @@ Scene build_scene(const Config& config, const Registries& registries) {
   for (const auto& [name, tag] : mesh.region_names)
     if (!covered.count(tag) && std::count(mesh.cells.tags.begin(), mesh.cells.tags.end(), tag))
       root.child("materials").fail("region '" + name + "' of the mesh has no material");
+
+  if (sc.solid.inertia &&
+      std::none_of(sc.materials.begin(), sc.materials.end(), [](const Material& m) { return m.density > 0.0; }))
+    solid->child("dynamics").fail("inertia needs a material with density > 0 (materials[i].density, kg/mm^3)");
 
   build_topology(mesh);
   // Boundary conditions on named surfaces.

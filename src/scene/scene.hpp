@@ -17,6 +17,7 @@ namespace poroheart {
 struct TimeOptions {
   double t_end = 1.0;
   double dt = 1.0;
+  double theta = 1.0;       // one-step-theta: 1 backward Euler, 0.5 trapezoidal (inertia only)
   double dt_min = 1e-6;     // smallest step after cuts (s)
   double cut_factor = 0.5;  // dt multiplier after a failed step
   double growth = 1.5;      // dt multiplier after an easy step, up to dt

@@ -96,7 +96,7 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
   s.dofs_pressure = dofs.n_p_global;
   s.fields = {"displacement"};
   if (scene.solid.mixed) s.fields.push_back("pressure");
-  s.stages = {"solid_quasi_static"};
+  s.stages = {scene.solid.inertia ? "solid_dynamic_theta" : "solid_quasi_static"};
 
   std::error_code ec;
   if (rank == 0) std::filesystem::create_directories(scene.output.directory, ec);
@@ -131,6 +131,23 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
 
   Vec U = problem.create_vector(), U_prev = problem.create_vector(), R_raw = problem.create_vector();
   check(VecZeroEntries(U));
+  // Inertia (one-step-theta, endpoint form, DESIGN.md): with u_n, v_n, a_n of the last step,
+  //   v = (u - u_n)/(theta dt) - (1-theta)/theta v_n,   a = (v - v_n)/(theta dt) - (1-theta)/theta a_n
+  //     = shift u + a_hist,  shift = 1/(theta dt)^2,
+  //   a_hist = -shift u_n - v_n/(theta^2 dt) - (1-theta)/theta a_n.
+  // Starts from rest (v_0 = 0) with a_0 in equilibrium with the loads at t = 0.
+  Vec V = nullptr, A = nullptr, A_hist = nullptr;
+  if (scene.solid.inertia) {
+    V = problem.create_vector();
+    A = problem.create_vector();
+    A_hist = problem.create_vector();
+    check(VecZeroEntries(V));
+    check(VecZeroEntries(A));
+    check(VecZeroEntries(A_hist));
+    problem.apply_dirichlet(U, 0.0);
+    problem.initial_acceleration(U, 0.0, A);
+  }
+  const double theta = scene.time.theta;
   Gather gather(U);
   std::vector<int> widths;
   if (rank == 0)
@@ -171,12 +188,22 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
     VecDestroy(&U);
     VecDestroy(&U_prev);
     VecDestroy(&R_raw);
+    VecDestroy(&V);
+    VecDestroy(&A);
+    VecDestroy(&A_hist);
   };
 
   while (t < to.t_end - 1e-12 * to.t_end) {
     const double dt_try = std::min(dt, to.t_end - t);
     check(VecCopy(U, U_prev));
     problem.apply_dirichlet(U, t + dt_try);
+    double shift = 0.0;
+    if (A_hist) {
+      shift = 1.0 / (theta * dt_try * theta * dt_try);
+      check(VecAXPBYPCZ(A_hist, -shift, -1.0 / (theta * theta * dt_try), 0.0, U_prev, V));
+      check(VecAXPY(A_hist, -(1.0 - theta) / theta, A));
+      problem.set_inertia(shift, A_hist);
+    }
     const NewtonResult res = newton.solve(U, t + dt_try);
     s.newton_iterations += res.iterations;
     s.linear_iterations += res.linear_iterations;
@@ -198,6 +225,10 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
         std::printf("%sstep %d at t = %.6g: Newton failed (%s), cutting dt to %.4g\n", tty ? "\n" : "", step + 1, t,
                     res.reason.c_str(), dt);
       continue;
+    }
+    if (A_hist) {  // commit the new velocity and acceleration
+      check(VecAXPBYPCZ(V, 1.0 / (theta * dt_try), -1.0 / (theta * dt_try), -(1.0 - theta) / theta, U, U_prev));
+      check(VecWAXPY(A, shift, U, A_hist));
     }
     t += dt_try;
     ++step;

@@ -164,14 +164,16 @@ def garbage(seed, n=2048):
 class Case:
     """cmd: argv after the executable; "{cfg}" stands for the case's config file, "{out}" for its
     output directory. config: a dict (written as YAML), text (str) or bytes; files: more files in
-    the case directory. err: fragments stderr must contain ("{cfg}", "{dir}" substituted); at:
+    the case directory. err: fragments stderr must contain ("{cfg}", "{dir}" substituted), not_err:
+    fragments it must not contain; at:
     (key path, regex[, n]) -> stderr must contain "CFG:LINE: key path" where LINE is the first (n-th)
     line of the config text matching regex."""
 
     def __init__(self, name, config=None, cmd=("run", "{cfg}", "-o", "{out}", "--quiet"), rc=2,
-                 err=(), at=None, out=(), files=None, results=False, check=None):
+                 err=(), at=None, out=(), files=None, results=False, check=None, not_err=()):
         self.name, self.config, self.cmd, self.rc = name, config, list(cmd), rc
         self.err, self.at, self.out, self.files = list(err), at, list(out), files or {}
+        self.not_err = list(not_err)
         self.results, self.check = results, check
 
 
@@ -213,6 +215,7 @@ def make_cases(base, geo, order2_mesh):
              err=["(top level): a key must be a name, got a list"], at=("(top level)", r"^\[1, 2\]: 3")))
     add(Case("yaml_map_as_nested_key", to_yaml(edited(B, ("time", DELETE))) + "time: {t_end: 1.0, dt: 0.5, {a: 1}: 2}\n",
              err=["time: a key must be a name, got a map"], at=("time", r"^time: \{")))
+    add(Case("yaml_deep_nesting", "mesh: " + "[" * 20000 + "\n", err=["{cfg}:", "not valid YAML"]))
     add(Case("config_missing", None, cmd=["run", "{dir}/nosuch.yaml", "-o", "{out}"],
              err=["{dir}/nosuch.yaml", "cannot open the config file"]))
     add(Case("config_is_directory", None, cmd=["run", "{dir}", "-o", "{out}"], err=["{dir}", "directory"]))
@@ -231,7 +234,8 @@ def make_cases(base, geo, order2_mesh):
     add(Case("misspelled_dt_extra", edited(B, ("time", {"t_end": 1.0, "dt": 0.5, "Dt": 0.1})),
              err=["unknown key", "did you mean 'dt'"], at=("time.Dt", r"Dt:")))
     add(Case("missing_mesh", edited(B, ("mesh", DELETE)), err=["{cfg}", "(top level)", "missing required key 'mesh'"]))
-    add(Case("missing_time", edited(B, ("time", DELETE)), err=["{cfg}", "missing required key 'time'"]))
+    add(Case("missing_time", edited(B, ("time", DELETE)), err=["{cfg}", "missing required key 'time'"],
+             not_err=["did you mean"]))  # not 'name': that key is valid, not a misspelling
     add(Case("missing_materials", edited(B, ("materials", DELETE)), err=["{cfg}", "missing required key 'materials'"]))
     add(Case("missing_pressure_value", edited(B, ("boundary_conditions.1.value", DELETE)),
              err=["missing required key 'value'"], at=("boundary_conditions[1]", r"- surface: z0")))
@@ -294,6 +298,14 @@ def make_cases(base, geo, order2_mesh):
              err=["must not be parallel to the fiber"], at=("materials[0].fibers.s", r"s: \[2, 0, 0\]")))
 
     # -- Meshes.
+    add(Case("mesh_not_a_map", edited(B, ("mesh", "beam.msh")), err=["expected {file: PATH}", "or {geo: PATH"],
+             at=("mesh", r"^mesh: beam.msh")))
+    add(Case("mesh_empty_map", edited(B, ("mesh", {})), err=["expected {file: PATH}", "or {geo: PATH"],
+             at=("mesh", r"^mesh: \{\}")))
+    add(Case("mesh_geo_and_file", edited(B, ("mesh.file", "beam.msh")), err=["either 'file'", "or 'geo'", "not both"],
+             at=("mesh", r"^  geo:")))
+    add(Case("materials_not_a_list", edited(B, ("materials", B["materials"][0])), err=["expected a list, got a map"],
+             at=("materials", r"^  region: tissue")))
     add(Case("mesh_file_missing", edited(B, ("mesh", {"file": "nosuch.msh"})),
              err=["file not found", "nosuch.msh"], at=("mesh.file", r"file: nosuch.msh")))
     add(Case("geo_file_missing", edited(B, ("mesh.geo", "nosuch.geo")),
@@ -305,7 +317,7 @@ def make_cases(base, geo, order2_mesh):
     add(Case("geo_parameter_not_a_number", edited(B, ("mesh.parameters", {"N": "ten"})),
              err=["expected a number, got 'ten'"], at=("mesh.parameters.N", r"N: ten")))
     add(Case("geo_garbage_script", edited(B, ("mesh", {"geo": "bad.geo"})), files={"bad.geo": "Box(1) = {0, 0;\n"},
-             err=["bad.geo", "Gmsh could not mesh"], at=("mesh.geo", r"geo: bad.geo")))
+             err=["bad.geo", "Gmsh could not mesh this script: ", "line 1"], at=("mesh.geo", r"geo: bad.geo")))
     add(Case("msh_truncated", edited(B, ("mesh", {"file": "truncated.msh"})),
              files={"truncated.msh": lambda: read_head(generated_mesh(geo), 0.6)},
              err=["truncated.msh", "Gmsh could not read the mesh"], at=("mesh.file", r"file: truncated.msh")))
@@ -331,6 +343,16 @@ def make_cases(base, geo, order2_mesh):
              files={"nophys.msh": msh22(TET_NODES, [(4, 0, [1, 2, 3, 4])], []).replace(
                  "$PhysicalNames\n0\n$EndPhysicalNames\n", "")},
              err=["nophys.msh", "no physical groups"], at=("mesh.file", r"file: nophys.msh")))
+    add(Case("msh_nan_coordinate", edited(B, ("mesh", {"file": "nan.msh"}), ("boundary_conditions", DELETE),
+                                          ("probes", DELETE)),
+             files={"nan.msh": ONE_TET.replace("\n1 0 0 0\n", "\n1 nan 0 0\n")},
+             err=["nan.msh", "node 1 has a non-finite coordinate"], at=("mesh.file", r"file: nan.msh")))
+    add(Case("msh_unknown_node", edited(B, ("mesh", {"file": "node99.msh"})),
+             files={"node99.msh": ONE_TET.replace("1 2 3 4\n$EndElements", "1 2 3 99\n$EndElements")},
+             err=["node99.msh", "Gmsh could not read the mesh", "99"], at=("mesh.file", r"file: node99.msh")))
+    add(Case("msh41_binary_garbage", edited(B, ("mesh", {"file": "bin.msh"})),
+             files={"bin.msh": b"$MeshFormat\n4.1 1 8\n" + garbage(4, 3000)},
+             err=["bin.msh"], at=("mesh.file", r"file: bin.msh")))
     add(Case("vtu_garbage", edited(B, ("mesh", {"file": "garbage.vtu"})), files={"garbage.vtu": garbage(3)},
              err=["garbage.vtu", "not a VTK XML UnstructuredGrid"], at=("mesh.file", r"file: garbage.vtu")))
     add(Case("vtu_truncated", edited(B, ("mesh", {"file": "cut.vtu"})),
@@ -404,9 +426,11 @@ def make_cases(base, geo, order2_mesh):
     add(Case("set_without_equals", B, cmd=run_set + ["time.dt"], err=["--set time.dt", "expected KEY.PATH=VALUE"]))
     add(Case("set_invalid_yaml", B, cmd=run_set + ["time.dt=[1,"], err=["--set time.dt=[1,", "not valid YAML"]))
     add(Case("set_out_of_range", B, cmd=run_set + ["time.dt=-1"],
-             err=["{cfg}", "time.dt (set on the command line)", "out of range"]))
+             err=["{cfg}: time.dt (set on the command line): value -1 is out of range"]))
+    add(Case("set_map_out_of_range", B, cmd=run_set + ["time={t_end: 1.0, dt: -1}"],
+             err=["{cfg}: time.dt (set on the command line): value -1 is out of range"]))
     add(Case("set_unknown_key", B, cmd=run_set + ["time.dtt=0.1"],
-             err=["{cfg}", "time.dtt", "unknown key", "did you mean 'dt'"]))
+             err=["{cfg}: time.dtt (set on the command line): unknown key", "did you mean 'dt'"]))
     add(Case("set_index_past_end", B, cmd=run_set + ["materials.3.region=x"],
              err=["--set materials.3.region=x", "'3' is not an index of a list"]))
     add(Case("set_huge_index", B, cmd=run_set + ["materials.99999999999999999999.region=x"],
@@ -415,7 +439,7 @@ def make_cases(base, geo, order2_mesh):
     add(Case("set_key_on_a_list", B, cmd=run_set + ["materials.region=x"],
              err=["--set materials.region=x", "'region' is not an index of a list"]))
     add(Case("set_value_with_list_key", B, cmd=run_set + ["time={[a]: 1}"],
-             err=["--set time={[a]: 1}", "a key must be a name"]))
+             err=["--set time={[a]: 1}: time: a key must be a name, got a list"]))
     add(Case("set_missing_value", B, cmd=["run", "{cfg}", "--set"], err=["option --set needs a value"]))
     add(Case("unknown_option", B, cmd=["run", "{cfg}", "-o", "{out}", "--quite"],
              err=["unknown option '--quite'", "did you mean '--quiet'"]))
@@ -446,7 +470,7 @@ def read_head(path, fraction):
 def generated_mesh(geo):
     path = os.path.join(os.path.dirname(geo), "generated", "land_beam_N10_o1.msh")
     if not os.path.isfile(path):
-        raise RuntimeError(f"{path} was not generated (did control_valid_run fail?)")
+        raise RuntimeError(f"{path} was not generated (poroheart check of the base config failed?)")
     return path
 
 
@@ -519,6 +543,10 @@ def run_case(exe, scratch, case, verbose):
             frag = f"{cfg}:{line}: {key}"
             if frag not in r.stderr:
                 problems.append(f"stderr lacks the location {frag!r}")
+    for frag in case.not_err:
+        frag = subst(frag)
+        if frag in r.stderr:
+            problems.append(f"stderr contains {frag!r}")
     for frag in case.out:
         if frag not in r.stdout:
             problems.append(f"stdout lacks {frag!r}")
@@ -561,7 +589,17 @@ def main():
     beam = {"geo": geo, "parameters": {"N": 10}, "order": 1}
     beam2 = {"geo": geo, "parameters": {"N": 10}, "order": 2}
 
-    cases = make_cases(base_config(beam), geo, beam2)
+    base = base_config(beam)
+    # Mesh the beam once (into SCRATCH/generated), for the cases that cut up the generated .msh.
+    setup = os.path.join(scratch, "setup.yaml")
+    with open(setup, "w") as f:
+        f.write(to_yaml(base))
+    try:
+        subprocess.run([exe, "check", setup], capture_output=True, timeout=TIMEOUT_S, stdin=subprocess.DEVNULL)
+    except (OSError, subprocess.TimeoutExpired) as e:
+        print(f"setup: poroheart check {setup} failed: {e}")
+
+    cases = make_cases(base, geo, beam2)
     names = [c.name for c in cases]
     assert len(names) == len(set(names)), "duplicate case names"
     if a.only:

@@ -1,0 +1,75 @@
+#!/usr/bin/env python3
+"""Dynamics: a stiff unit cube (mass m = rho V) on a normal spring (x0, stiffness k per area)
+under a suddenly applied traction T on x1, free to slide on y0 and z0. It moves as a rigid
+mass on a spring: x(t) = (T/k)(1 - cos(w t)), w = sqrt(k/m). The trapezoidal rule (theta = 0.5)
+is second-order and does not damp; backward Euler (theta = 1) damps the oscillation.
+
+  oscillator.py EXE OUTDIR ROOT
+"""
+import csv
+import math
+import os
+import subprocess
+import sys
+
+RHO, K, T = 1.0e-6, 1.0, 1.0e-3          # kg/mm^3, kPa/mm, kPa  -> w = 1000 rad/s
+W = math.sqrt(K / RHO)
+PERIOD = 2 * math.pi / W
+
+
+def run(exe, out, root, theta, steps_per_period):
+    cfg = os.path.join(out, f"osc_{theta}_{steps_per_period}.yaml")
+    dt = PERIOD / steps_per_period
+    with open(cfg, "w") as f:
+        f.write(f"""name: oscillator
+mesh: {{geo: {os.path.join(root, 'meshes', 'unit_box.geo')}, parameters: {{n: 1, hex: 1}}, order: 1}}
+materials:
+  - {{region: body, density: {RHO}, tissue: [{{type: neo_hooke, mu: 1.0e6, lambda: 1.0e6}}]}}
+solid: {{dynamics: inertia}}
+boundary_conditions:
+  - {{surface: x0, type: spring, stiffness: {K}, direction: normal}}
+  - {{surface: y0, type: dirichlet, components: [y]}}
+  - {{surface: z0, type: dirichlet, components: [z]}}
+  - {{surface: x1, type: traction, value: [{T}, 0, 0]}}
+time: {{t_end: {PERIOD}, dt: {dt}, theta: {theta}}}
+solver: {{newton: {{rtol: 1.0e-10, atol: 1.0e-14}}}}
+output: {{vtu: false}}
+probes:
+  - {{name: tip, type: displacement, point: [1, 0.5, 0.5]}}
+""")
+    rundir = cfg[:-5]
+    proc = subprocess.run([exe, "run", cfg, "-o", rundir, "--quiet"], capture_output=True, text=True, timeout=300)
+    if proc.returncode != 0:
+        sys.exit(f"FAIL: exit {proc.returncode}: {proc.stderr}")
+    with open(os.path.join(rundir, "probes.csv")) as f:
+        rows = list(csv.DictReader(f))
+    # Largest error over the period against the analytic motion, relative to the amplitude.
+    amp = 2 * T / K
+    err = max(abs(float(r["tip.x"]) - T / K * (1 - math.cos(W * float(r["time"])))) for r in rows) / amp
+    peak = max(float(r["tip.x"]) for r in rows) / amp
+    return err, peak
+
+
+def main():
+    exe, out, root = sys.argv[1:4]
+    os.makedirs(out, exist_ok=True)
+    e100, p100 = run(exe, out, root, 0.5, 100)
+    e200, p200 = run(exe, out, root, 0.5, 200)
+    e_be, p_be = run(exe, out, root, 1.0, 100)
+    order = math.log2(e100 / e200)
+    checks = [
+        (f"theta 0.5, 200 steps/period: max error {e200:.2e} of the amplitude (< 1e-3)", e200 < 1e-3),
+        (f"theta 0.5: convergence order {order:.2f} (second order, 1.7 .. 2.3)", 1.7 < order < 2.3),
+        (f"theta 0.5: peak {p200:.4f} of the amplitude (no damping, > 0.999)", p200 > 0.999),
+        (f"theta 1.0: peak {p_be:.4f} of the amplitude (backward Euler damps: < 0.97 at 100 steps/period)", p_be < 0.97),
+    ]
+    failed = 0
+    for text, ok in checks:
+        failed += not ok
+        print(("ok   " if ok else "FAIL ") + text)
+    print(f"{len(checks) - failed} passed, {failed} failed")
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

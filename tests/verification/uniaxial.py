@@ -1,0 +1,125 @@
+#!/usr/bin/env python3
+"""Homogeneous uniaxial tension (a patch test at finite strain) for every element type.
+
+A unit cube (or unit square in plane strain) with symmetry supports on x0, y0 (and z0) and
+a dead traction T on x1 deforms homogeneously, F = diag(l1, l2, l3); every element type
+represents that exactly, so the computed displacement of the far corner must match the
+analytic stretches to solver precision.
+  compressible Neo-Hooke: S = mu (I - C^-1) + lambda ln J C^-1, S22 = S33 = 0 (3D) or
+                          S22 = 0, l3 = 1 (plane strain); P11 = l1 S11 = T
+  incompressible (mixed, isochoric Neo-Hooke): l2 = l3 = l1^(-1/2), P11 = mu (l1 - l1^-2)
+
+  uniaxial.py EXE OUTDIR ROOT
+"""
+import json
+import math
+import os
+import subprocess
+import sys
+
+MU, LAM, T = 1.0, 2.0, 0.6
+
+
+def newton(f, x):
+    for _ in range(100):
+        fx = f(x)
+        if max(abs(v) for v in fx) < 1e-14:
+            return x
+        n, h = len(x), 1e-7
+        J = [[(f([x[j] + (h if j == k else 0) for j in range(n)])[i] - fx[i]) / h for k in range(n)]
+             for i in range(n)]
+        if n == 1:
+            dx = [-fx[0] / J[0][0]]
+        else:
+            det = J[0][0] * J[1][1] - J[0][1] * J[1][0]
+            dx = [-(J[1][1] * fx[0] - J[0][1] * fx[1]) / det, -(-J[1][0] * fx[0] + J[0][0] * fx[1]) / det]
+        x = [a + b for a, b in zip(x, dx)]
+    raise RuntimeError("analytic solve did not converge")
+
+
+def compressible(plane_strain):
+    def residual(x):
+        l1, l2 = x
+        l3 = 1.0 if plane_strain else l2
+        lnJ = math.log(l1 * l2 * l3)
+        s11 = MU * (1 - 1 / l1**2) + LAM * lnJ / l1**2
+        s22 = MU * (1 - 1 / l2**2) + LAM * lnJ / l2**2
+        return [l1 * s11 - T, s22]
+    l1, l2 = newton(residual, [1.2, 0.95])
+    return l1, l2, (1.0 if plane_strain else l2)
+
+
+def incompressible():
+    (l1,) = newton(lambda x: [MU * (x[0] - x[0] ** -2) - T], [1.2])
+    return l1, l1**-0.5, l1**-0.5
+
+
+CASES = [  # name, geo, parameters, order, dim, formulation
+    ("Hex8", "unit_box.geo", {"n": 2, "hex": 1}, 1, 3, "displacement"),
+    ("Tet4", "unit_box.geo", {"n": 2, "hex": 0}, 1, 3, "displacement"),
+    ("Tet10", "unit_box.geo", {"n": 1, "hex": 0}, 2, 3, "displacement"),
+    ("Tet10_mixed", "unit_box.geo", {"n": 1, "hex": 0}, 2, 3, "mixed"),
+    ("Quad4", "unit_square.geo", {"n": 2, "quad": 1}, 1, 2, "displacement"),
+    ("Tri3", "unit_square.geo", {"n": 2, "quad": 0}, 1, 2, "displacement"),
+]
+
+
+def config(root, geo, params, order, dim, formulation):
+    tissue = ("{type: neo_hooke_isochoric, mu: %g}" % MU) if formulation == "mixed" else \
+             ("{type: neo_hooke, mu: %g, lambda: %g}" % (MU, LAM))
+    p = ", ".join(f"{k}: {v}" for k, v in params.items())
+    corner = "[1, 1, 1]" if dim == 3 else "[1, 1]"
+    traction = f"[{T}, 0, 0]" if dim == 3 else f"[{T}, 0]"
+    z = "  - {surface: z0, type: dirichlet, components: [z]}\n" if dim == 3 else ""
+    return f"""name: uniaxial
+mesh: {{geo: {os.path.join(root, 'meshes', geo)}, parameters: {{{p}}}, order: {order}}}
+materials:
+  - region: body
+    tissue: [{tissue}]
+solid: {{formulation: {formulation}}}
+boundary_conditions:
+  - {{surface: x0, type: dirichlet, components: [x]}}
+  - {{surface: y0, type: dirichlet, components: [y]}}
+{z}  - {{surface: x1, type: traction, value: {traction}, scale: linear}}
+time: {{t_end: 1.0, dt: 0.25}}
+solver: {{newton: {{rtol: 1.0e-12, atol: 1.0e-13}}}}
+output: {{vtu: false}}
+probes:
+  - {{name: corner, type: displacement, point: {corner}}}
+"""
+
+
+def main():
+    exe, out, root = sys.argv[1:4]
+    os.makedirs(out, exist_ok=True)
+    failed = 0
+    for name, geo, params, order, dim, formulation in CASES:
+        cfg = os.path.join(out, name + ".yaml")
+        with open(cfg, "w") as f:
+            f.write(config(root, geo, params, order, dim, formulation))
+        run = os.path.join(out, name)
+        proc = subprocess.run([exe, "run", cfg, "-o", run, "--quiet"], capture_output=True, text=True, timeout=300)
+        if proc.returncode != 0:
+            print(f"FAIL {name}: exit {proc.returncode}: {proc.stderr.strip()}")
+            failed += 1
+            continue
+        with open(os.path.join(run, "summary.json")) as f:
+            s = json.load(f)
+        if s["mesh"]["cell_type"] != name.split("_")[0]:
+            print(f"FAIL {name}: the mesh has {s['mesh']['cell_type']} cells")
+            failed += 1
+            continue
+        l = incompressible() if formulation == "mixed" else compressible(dim == 2)
+        expected = [l[k] - 1.0 for k in range(dim)]
+        got = s["probes"]["corner"]
+        err = max(abs(a - b) for a, b in zip(got, expected))
+        ok = err < 1e-8
+        failed += not ok
+        print(f"{'ok  ' if ok else 'FAIL'} {name:12s} u = {[round(v, 10) for v in got]} "
+              f"analytic {[round(v, 10) for v in expected]} (error {err:.1e})")
+    print(f"{len(CASES) - failed} passed, {failed} failed")
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

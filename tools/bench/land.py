@@ -1,0 +1,126 @@
+#!/usr/bin/env python3
+"""Work-precision benchmark of Land et al. 2015 Problems 1 and 2.
+
+Runs each problem over a ladder of meshes for two formulations
+  - mixed:   Taylor-Hood Tet10/Tet4 (u quadratic, p linear), incompressible
+  - penalty: Tet4 displacement-only with a volumetric penalty (nearly incompressible)
+and writes OUT/land.csv (dofs, wall time, peak memory, result, error against the published
+reference and against the finest run of the ladder) and OUT/land_p1.png, OUT/land_p2.png
+(error against wall time, log-log, one line per formulation).
+
+  tools/bench/land.py [--quick] [--out DIR] [--exe build/poroheart]
+"""
+import argparse
+import csv
+import json
+import os
+import subprocess
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+
+# Published references (Land et al. 2015; converged values from VERIFICATION.md).
+REFERENCE = {"land_p1": ("tip", 2, 4.17), "land_p2": ("apex_endo", 2, -26.612)}
+
+# Tet4 + penalty: the same Guccione law plus a Simo-Taylor volumetric term
+# (kappa = 1000 C, Poisson's ratio about 0.4995).
+PENALTY = {
+    "land_p1": "[{type: guccione_isochoric, C: 2.0, bf: 8.0, bt: 2.0, bfs: 4.0}, {type: volumetric_st91, kappa: 2000}]",
+    "land_p2": "[{type: guccione_isochoric, C: 10.0, bf: 1.0, bt: 1.0, bfs: 1.0}, {type: volumetric_st91, kappa: 10000}]",
+}
+
+FULL = {
+    "land_p1": {"mixed": [10, 20, 40, 80], "penalty": [20, 40, 80, 120]},
+    "land_p2": {"mixed": [4.0, 3.0, 2.0, 1.4, 1.0], "penalty": [2.0, 1.4, 1.0, 0.7]},
+}
+QUICK = {
+    "land_p1": {"mixed": [10, 20, 40], "penalty": [20, 40]},
+    "land_p2": {"mixed": [4.0, 3.0, 2.0], "penalty": [2.0, 1.4]},
+}
+PARAM = {"land_p1": "N", "land_p2": "h"}
+
+
+def run_case(exe, problem, method, level, out):
+    config = os.path.join(ROOT, "configs", "benchmarks", problem + ".yaml")
+    sets = [f"mesh.parameters.{PARAM[problem]}={level}", "output.vtu=false"]
+    if method == "penalty":
+        sets += ["mesh.order=1", "solid.formulation=displacement", f"materials.0.tissue={PENALTY[problem]}"]
+    rundir = os.path.join(out, "runs", f"{problem}_{method}_{level}")
+    cmd = [exe, "run", config, "-o", rundir, "--quiet"] + sum((["--set", s] for s in sets), [])
+    proc = subprocess.run(cmd, capture_output=True, text=True)
+    if proc.returncode != 0:
+        print(f"  {problem} {method} {level}: failed ({proc.returncode}): {proc.stderr.strip()[:300]}")
+        return None
+    with open(os.path.join(rundir, "summary.json")) as f:
+        s = json.load(f)
+    probe, comp, _ = REFERENCE[problem]
+    return {
+        "problem": problem, "method": method, "level": level,
+        "cell_type": s["mesh"]["cell_type"], "dofs": s["dofs"]["total"],
+        "wall_time_s": round(s["wall_time_s"], 3), "peak_rss_mb": round(s["peak_rss_mb"], 1),
+        "newton_iterations": s["newton_iterations"], "result": s["probes"][probe][comp],
+        "probes": json.dumps(s["probes"]),
+    }
+
+
+def plot(rows, problem, out):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    for method, style in (("mixed", "o-"), ("penalty", "s--")):
+        pts = [r for r in rows if r["problem"] == problem and r["method"] == method]
+        if pts:
+            ax.loglog([r["wall_time_s"] for r in pts], [max(r["error_ref"], 1e-6) for r in pts], style,
+                      label={"mixed": "Taylor-Hood Tet10/Tet4", "penalty": "Tet4 + penalty"}[method])
+            for r in pts:
+                ax.annotate(f"{r['dofs']}", (r["wall_time_s"], max(r["error_ref"], 1e-6)), fontsize=7)
+    probe, comp, ref = REFERENCE[problem]
+    ax.set_xlabel("wall time on 2 cores (s)")
+    ax.set_ylabel(f"|{probe}.{'xyz'[comp]} - {ref}| (mm)")
+    ax.set_title(f"{problem}: error against run time (labels: dofs)")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, problem + ".png"), dpi=120)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--out", default=os.path.join(ROOT, "out", "bench"))
+    ap.add_argument("--exe", default=os.path.join(ROOT, "build", "poroheart"))
+    ap.add_argument("--problems", default="land_p1,land_p2")
+    a = ap.parse_args()
+    os.makedirs(a.out, exist_ok=True)
+    ladder = QUICK if a.quick else FULL
+    rows = []
+    for problem in a.problems.split(","):
+        for method, levels in ladder[problem].items():
+            for level in levels:
+                r = run_case(a.exe, problem, method, level, a.out)
+                if r:
+                    rows.append(r)
+                    print(f"  {problem} {method:7s} {PARAM[problem]}={level}: {r['dofs']} dofs, "
+                          f"{r['wall_time_s']} s, {r['result']:.5f}", flush=True)
+        finest = {}
+        for r in rows:
+            if r["problem"] == problem and r["method"] == "mixed":
+                finest = r  # ladders go coarse to fine
+        for r in rows:
+            if r["problem"] == problem:
+                r["error_ref"] = abs(r["result"] - REFERENCE[problem][2])
+                r["error_finest"] = abs(r["result"] - finest["result"]) if finest else float("nan")
+        plot(rows, problem, a.out)
+    fields = ["problem", "method", "level", "cell_type", "dofs", "wall_time_s", "peak_rss_mb",
+              "newton_iterations", "result", "error_ref", "error_finest", "probes"]
+    with open(os.path.join(a.out, "land.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=fields)
+        w.writeheader()
+        w.writerows(rows)
+    print(f"wrote {os.path.join(a.out, 'land.csv')} and the PNG plots")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
