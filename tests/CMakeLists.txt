@@ -30,7 +30,8 @@ add_test(NAME land_p1_mpi COMMAND ${CHECK_RUN} parallel $<TARGET_FILE:poroheart>
          ${VOUT}/land_p1_mpi --set mesh.parameters.N=20 --np 2 --rtol 1e-8)
 add_test(NAME land_p2_mpi COMMAND ${CHECK_RUN} parallel $<TARGET_FILE:poroheart> ${BENCH}/land_p2.yaml
          ${VOUT}/land_p2_mpi --set mesh.parameters.h=3 --np 2 --rtol 1e-8)
-set_tests_properties(land_p1_mpi land_p2_mpi PROPERTIES LABELS "mpi" TIMEOUT 900 PROCESSORS 2)
+set_tests_properties(land_p1_mpi land_p2_mpi PROPERTIES LABELS "mpi" TIMEOUT 900 PROCESSORS 2
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMP_NUM_THREADS=1")
 
 # Homogeneous uniaxial tension against the analytic stretches, for every element type
 # (Hex8, Tet4, Tet10, Tet10 mixed, and 2D plane strain Quad4 and Tri3).
@@ -43,3 +44,9 @@ set_tests_properties(uniaxial_patch PROPERTIES LABELS "coarse" TIMEOUT 300)
 add_test(NAME oscillator_dynamics COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verification/oscillator.py
          $<TARGET_FILE:poroheart> ${VOUT}/oscillator ${CMAKE_SOURCE_DIR})
 set_tests_properties(oscillator_dynamics PROPERTIES LABELS "coarse" TIMEOUT 300)
+
+# Malformed configs, meshes and command lines: exit 2 with a message naming file, key/line
+# and what was expected; never a crash, a hang or a written result.
+add_test(NAME bad_input COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/run_bad_input.py
+         $<TARGET_FILE:poroheart> ${CMAKE_CURRENT_BINARY_DIR}/bad_input --source-dir ${CMAKE_SOURCE_DIR})
+set_tests_properties(bad_input PROPERTIES LABELS "unit;bad_input" TIMEOUT 600)
