@@ -50,3 +50,8 @@ set_tests_properties(oscillator_dynamics PROPERTIES LABELS "coarse" TIMEOUT 300)
 add_test(NAME bad_input COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/run_bad_input.py
          $<TARGET_FILE:poroheart> ${CMAKE_CURRENT_BINARY_DIR}/bad_input --source-dir ${CMAKE_SOURCE_DIR})
 set_tests_properties(bad_input PROPERTIES LABELS "unit;bad_input" TIMEOUT 600)
+
+# A load the solid cannot carry: step cuts, then exit 3 with a clear message and no NaN.
+add_test(NAME solve_failure COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verification/solve_failure.py
+         $<TARGET_FILE:poroheart> ${VOUT}/solve_failure ${CMAKE_SOURCE_DIR})
+set_tests_properties(solve_failure PROPERTIES LABELS "coarse" TIMEOUT 300)

@@ -7,6 +7,8 @@ void register_tissue_models(Registry<TissueModel>& r) {
   register_neo_hooke(r);
   register_volumetric_penalty(r);
   register_volumetric_st91(r);
+  register_mooney_rivlin(r);
+  register_holzapfel_ogden(r);
 }
 
 }  // namespace poroheart

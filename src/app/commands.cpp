@@ -129,7 +129,7 @@ int models(const std::vector<std::string>& args, const Registries& reg) {
   if (args.size() == 1) {
     if (!rank0()) return 0;
     std::printf("tissue models:\n");
-    for (const auto& [name, e] : reg.tissue.entries()) std::printf("  %-22s %s\n", name.c_str(), e.doc.c_str());
+    for (const auto& [name, e] : reg.tissue.entries()) std::printf("  %-26s %s\n", name.c_str(), e.doc.c_str());
     return 0;
   }
   if (args.size() == 3 && args[1] == "--describe") {

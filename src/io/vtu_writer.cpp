@@ -1,6 +1,7 @@
 #include "io/vtu_writer.hpp"
 
 #include "core/errors.hpp"
+#include "io/vtk_quiet.hpp"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -24,21 +25,6 @@
 namespace poroheart::io {
 namespace {
 
-// While alive, VTK prints nothing. VTK 9 reports errors both through vtkOutputWindow and
-// through vtkLogger straight to stderr, so replacing the output window is not enough; the one
-// switch that silences both is vtkObject's global warning display flag, restored afterwards.
-// Failures are detected through return values and error codes instead (not thread-safe: the
-// flag is global to VTK).
-class VtkQuiet {
- public:
-  VtkQuiet() : display_(vtkObject::GetGlobalWarningDisplay()) { vtkObject::GlobalWarningDisplayOff(); }
-  ~VtkQuiet() { vtkObject::SetGlobalWarningDisplay(display_); }
-  VtkQuiet(const VtkQuiet&) = delete;
-  VtkQuiet& operator=(const VtkQuiet&) = delete;
-
- private:
-  int display_;
-};
 
 [[noreturn]] void bad_piece(const std::filesystem::path& file, const std::string& what) {
   throw std::invalid_argument("write_vtu " + file.string() + ": " + what);

@@ -1,6 +1,8 @@
 #include "mesh/vtu_reader.hpp"
 
 #include "core/errors.hpp"
+#include "io/vtk_quiet.hpp"
+#include "mesh/cell_geometry.hpp"
 
 #include <Eigen/LU>  // Matrix3d::determinant
 #include <vtkCellData.h>
@@ -29,21 +31,6 @@
 namespace poroheart {
 namespace {
 
-// While alive, VTK prints nothing. VTK 9 reports errors both through vtkOutputWindow and
-// through vtkLogger straight to stderr, so replacing the output window is not enough; the one
-// switch that silences both is vtkObject's global warning display flag, restored afterwards.
-// Failures are detected through return values and error codes instead (not thread-safe: the
-// flag is global to VTK).
-class VtkQuiet {
- public:
-  VtkQuiet() : display_(vtkObject::GetGlobalWarningDisplay()) { vtkObject::GlobalWarningDisplayOff(); }
-  ~VtkQuiet() { vtkObject::SetGlobalWarningDisplay(display_); }
-  VtkQuiet(const VtkQuiet&) = delete;
-  VtkQuiet& operator=(const VtkQuiet&) = delete;
-
- private:
-  int display_;
-};
 
 std::optional<CellType> from_vtk(int vtk_type) {
   switch (vtk_type) {
@@ -109,70 +96,10 @@ int tag_value(vtkDataArray* a, vtkIdType cell, const std::string& path, const st
   return static_cast<int>(v);
 }
 
-// Signed measure (volume in 3D, area in 2D) of a cell from its corners, and the largest extent
-// of its corners' bounding box -- the same test as the Gmsh reader's, so that both readers hand
-// out meshes with the same guarantees (VTK orientation: positive volume / counter-clockwise).
-std::pair<double, double> signed_measure(const Mesh& m, std::span<const std::int64_t> c) {
-  const auto& X = m.X;
-  const int nc = corner_count(m.cells.type);
-  Eigen::Vector3d lo = X[c[0]], hi = X[c[0]];
-  for (int a = 1; a < nc; ++a) {
-    lo = lo.cwiseMin(X[c[a]]);
-    hi = hi.cwiseMax(X[c[a]]);
-  }
-  const double size = (hi - lo).maxCoeff();
-  switch (m.cells.type) {
-    case CellType::Tet4:
-    case CellType::Tet10: {
-      const Eigen::Vector3d a = X[c[1]] - X[c[0]], b = X[c[2]] - X[c[0]], d = X[c[3]] - X[c[0]];
-      return {a.cross(b).dot(d) / 6.0, size};
-    }
-    case CellType::Tri3:
-    case CellType::Tri6: {
-      const Eigen::Vector3d a = X[c[1]] - X[c[0]], b = X[c[2]] - X[c[0]];
-      return {0.5 * (a.x() * b.y() - a.y() * b.x()), size};
-    }
-    case CellType::Quad4: {  // Jacobian at the centre of [-1,1]^2, times its area 4
-      static const double xi[4] = {-1, 1, 1, -1}, eta[4] = {-1, -1, 1, 1};
-      Eigen::Vector2d dxi = Eigen::Vector2d::Zero(), deta = Eigen::Vector2d::Zero();
-      for (int a = 0; a < 4; ++a) {
-        dxi += 0.25 * xi[a] * X[c[a]].head<2>();
-        deta += 0.25 * eta[a] * X[c[a]].head<2>();
-      }
-      return {4.0 * (dxi.x() * deta.y() - dxi.y() * deta.x()), size};
-    }
-    case CellType::Hex8: {  // Jacobian at the centre of [-1,1]^3, times its volume 8
-      static const double xi[8] = {-1, 1, 1, -1, -1, 1, 1, -1};
-      static const double eta[8] = {-1, -1, 1, 1, -1, -1, 1, 1};
-      static const double zeta[8] = {-1, -1, -1, -1, 1, 1, 1, 1};
-      Eigen::Matrix3d J = Eigen::Matrix3d::Zero();
-      for (int a = 0; a < 8; ++a) {
-        J.col(0) += 0.125 * xi[a] * X[c[a]];
-        J.col(1) += 0.125 * eta[a] * X[c[a]];
-        J.col(2) += 0.125 * zeta[a] * X[c[a]];
-      }
-      return {8.0 * J.determinant(), size};
-    }
-    default: return {0.0, size};
-  }
-}
-
 // Inverted or degenerate cells are an InputError (measure / size^dim <= 1e-10).
 void check_cells(const Mesh& m, const std::vector<std::int64_t>& file_point) {
   const bool three_d = m.dim == 3;
-  std::size_t bad = 0, first = 0;
-  double first_measure = 0;
-  for (std::size_t i = 0; i < m.cells.size(); ++i) {
-    const auto [measure, size] = signed_measure(m, m.cells.cell(i));
-    const double scale = three_d ? size * size * size : size * size;
-    if (!(measure > 1e-10 * scale)) {
-      if (bad == 0) {
-        first = i;
-        first_measure = measure;
-      }
-      ++bad;
-    }
-  }
+  const auto [bad, first, first_measure] = find_bad_cells(m);
   if (bad == 0) return;
   std::ostringstream os;
   os.precision(6);

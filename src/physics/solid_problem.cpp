@@ -64,19 +64,39 @@ SolidProblem::~SolidProblem() {
   VecDestroy(&acceleration_);
 }
 
-void SolidProblem::assemble_mass() {
-  mass_ = create_matrix();
-  acceleration_ = create_vector();
+SolidCellInput SolidProblem::cell_input(double t) const {
   SolidCellInput in;
   in.type = mesh_.cells.type;
   in.ncomp = dofs_.ncomp;
   in.u_space = u_space_;
+  in.p_space = p_space_;
+  in.t = t;
+  in.X.resize(nodes_per_cell(in.type), 3);
+  in.u.resize(nodes_per_cell(in.type), 3);
+  if (options_.mixed) in.p.resize(corner_count(in.type));
+  return in;
+}
+
+template <class Value>
+void SolidProblem::gather_cell(std::size_t cell, Value&& value, SolidCellInput& in) const {
+  const auto c = mesh_.cells.cell(cell);
+  in.u.setZero();
+  for (std::size_t a = 0; a < c.size(); ++a) {
+    in.X.row(a) = mesh_.X[c[a]].transpose();
+    for (int k = 0; k < dofs_.ncomp; ++k) in.u(a, k) = value(dofs_.u_dof[c[a]] + k);
+  }
+  for (int a = 0; a < in.p.size(); ++a) in.p(a) = value(dofs_.p_dof[c[a]]);
+  in.material = &material_of_cell(cell);
+}
+
+void SolidProblem::assemble_mass() {
+  mass_ = create_matrix();
+  acceleration_ = create_vector();
+  SolidCellInput in = cell_input(0.0);
   const int nn = nodes_per_cell(mesh_.cells.type);
-  in.X.resize(nn, 3);
   ElementMatrix M;
   for (auto cell : dofs_.my_cells) {
-    const auto c = mesh_.cells.cell(cell);
-    for (int a = 0; a < nn; ++a) in.X.row(a) = mesh_.X[c[a]].transpose();
+    gather_cell(cell, [](PetscInt) { return 0.0; }, in);
     mass_cell(in, material_of_cell(cell).density, M);
     const std::vector<PetscInt> idx = cell_dofs(cell);
     const PetscInt n = nn * dofs_.ncomp;  // displacement dofs come first
@@ -177,27 +197,10 @@ void SolidProblem::assemble(Vec U, double t, bool want_tangent, Sink&& sink) {
 
   worst_J_ = 1e300;
   worst_cell_ = -1;
-  SolidCellInput in;
-  in.type = mesh_.cells.type;
-  in.ncomp = dofs_.ncomp;
-  in.u_space = u_space_;
-  in.p_space = p_space_;
-  in.t = t;
+  SolidCellInput in = cell_input(t);
   SolidCellOutput out;
-  const int nn = nodes_per_cell(mesh_.cells.type), nc = corner_count(mesh_.cells.type);
-  in.X.resize(nn, 3);
-  in.u.resize(nn, 3);
-  if (options_.mixed) in.p.resize(nc);
   for (auto cell : dofs_.my_cells) {
-    const auto c = mesh_.cells.cell(cell);
-    in.u.setZero();
-    for (int a = 0; a < nn; ++a) {
-      in.X.row(a) = mesh_.X[c[a]].transpose();
-      for (int k = 0; k < dofs_.ncomp; ++k) in.u(a, k) = value(dofs_.u_dof[c[a]] + k);
-    }
-    if (options_.mixed)
-      for (int a = 0; a < nc; ++a) in.p(a) = value(dofs_.p_dof[c[a]]);
-    in.material = &material_of_cell(cell);
+    gather_cell(cell, value, in);
     solid_cell(in, want_tangent, out);
     if (out.min_J < worst_J_) worst_J_ = out.min_J, worst_cell_ = static_cast<std::int64_t>(cell);
     sink(cell_dofs(cell), out);
@@ -334,26 +337,9 @@ void SolidProblem::cell_fields(const std::vector<double>& U, double t, std::vect
   const std::size_t n_cells = mesh_.cells.size();
   J.assign(n_cells, 1.0);
   sigma.assign(9 * n_cells, 0.0);
-  SolidCellInput in;
-  in.type = mesh_.cells.type;
-  in.ncomp = dofs_.ncomp;
-  in.u_space = u_space_;
-  in.p_space = p_space_;
-  in.t = t;
-  const int nn = nodes_per_cell(mesh_.cells.type), nc = corner_count(mesh_.cells.type);
-  in.X.resize(nn, 3);
-  in.u.resize(nn, 3);
-  if (options_.mixed) in.p.resize(nc);
+  SolidCellInput in = cell_input(t);
   for (std::size_t i = 0; i < n_cells; ++i) {
-    const auto c = mesh_.cells.cell(i);
-    in.u.setZero();
-    for (int a = 0; a < nn; ++a) {
-      in.X.row(a) = mesh_.X[c[a]].transpose();
-      for (int k = 0; k < dofs_.ncomp; ++k) in.u(a, k) = U[dofs_.u_dof[c[a]] + k];
-    }
-    if (options_.mixed)
-      for (int a = 0; a < nc; ++a) in.p(a) = U[dofs_.p_dof[c[a]]];
-    in.material = &material_of_cell(i);
+    gather_cell(i, [&](PetscInt g) { return U[g]; }, in);
     Mat3 s;
     solid_cell_stress(in, s, J[i]);
     for (int r = 0; r < 3; ++r)

@@ -10,6 +10,7 @@
 #include "fem/reference_element.hpp"
 #include "physics/boundary_conditions.hpp"
 #include "physics/material.hpp"
+#include "physics/solid_element.hpp"
 
 namespace poroheart {
 
@@ -96,6 +97,10 @@ class SolidProblem {
   void assemble_mass();
   template <class Sink>
   void assemble(Vec U, double t, bool want_tangent, Sink&& sink);
+  SolidCellInput cell_input(double t) const;  // sized for this mesh, no cell yet
+  // Reads cell's coordinates, displacement and pressure; value(g) is the value of global dof g.
+  template <class Value>
+  void gather_cell(std::size_t cell, Value&& value, SolidCellInput& in) const;
   std::vector<PetscInt> cell_dofs(std::size_t cell) const;
   std::vector<PetscInt> facet_dofs(std::size_t facet) const;
 };

@@ -2,7 +2,8 @@
 """Work-precision benchmark of Land et al. 2015 Problems 1 and 2.
 
 Runs each problem over a ladder of meshes for two formulations
-  - mixed:   Taylor-Hood Tet10/Tet4 (u quadratic, p linear), incompressible
+  - mixed:   Taylor-Hood Tet10/Tet4 (u quadratic, p linear), incompressible (14-point rule)
+  - mixed_q2: the same with the 4-point (degree 2) rule
   - penalty: Tet4 displacement-only with a volumetric penalty (nearly incompressible)
 and writes OUT/land.csv (dofs, wall time, peak memory, result, error against the published
 reference and against the finest run of the ladder) and OUT/land_p1.png, OUT/land_p2.png
@@ -30,8 +31,8 @@ PENALTY = {
 }
 
 FULL = {
-    "land_p1": {"mixed": [10, 20, 40, 80], "penalty": [20, 40, 80, 120]},
-    "land_p2": {"mixed": [4.0, 3.0, 2.0, 1.4, 1.0], "penalty": [2.0, 1.4, 1.0, 0.7]},
+    "land_p1": {"mixed": [10, 20, 40, 80], "mixed_q2": [20, 40, 80], "penalty": [20, 40, 80, 120]},
+    "land_p2": {"mixed": [4.0, 3.0, 2.0, 1.4, 1.0], "mixed_q2": [2.0, 1.4, 1.0], "penalty": [2.0, 1.4, 1.0, 0.7]},
 }
 QUICK = {
     "land_p1": {"mixed": [10, 20, 40], "penalty": [20, 40]},
@@ -43,6 +44,8 @@ PARAM = {"land_p1": "N", "land_p2": "h"}
 def run_case(exe, problem, method, level, out):
     config = os.path.join(ROOT, "configs", "benchmarks", problem + ".yaml")
     sets = [f"mesh.parameters.{PARAM[problem]}={level}", "output.vtu=false"]
+    if method == "mixed_q2":
+        sets += ["solid.quadrature_degree=2"]
     if method == "penalty":
         sets += ["mesh.order=1", "solid.formulation=displacement", f"materials.0.tissue={PENALTY[problem]}"]
     rundir = os.path.join(out, "runs", f"{problem}_{method}_{level}")
@@ -68,11 +71,13 @@ def plot(rows, problem, out):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(6, 4.5))
-    for method, style in (("mixed", "o-"), ("penalty", "s--")):
+    for method, style in (("mixed", "o-"), ("mixed_q2", "^-"), ("penalty", "s--")):
         pts = [r for r in rows if r["problem"] == problem and r["method"] == method]
         if pts:
             ax.loglog([r["wall_time_s"] for r in pts], [max(r["error_ref"], 1e-6) for r in pts], style,
-                      label={"mixed": "Taylor-Hood Tet10/Tet4", "penalty": "Tet4 + penalty"}[method])
+                      label={"mixed": "Taylor-Hood Tet10/Tet4, quadrature degree 4",
+                             "mixed_q2": "Taylor-Hood Tet10/Tet4, quadrature degree 2",
+                             "penalty": "Tet4 + penalty"}[method])
             for r in pts:
                 ax.annotate(f"{r['dofs']}", (r["wall_time_s"], max(r["error_ref"], 1e-6)), fontsize=7)
     probe, comp, ref = REFERENCE[problem]

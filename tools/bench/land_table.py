@@ -1,0 +1,33 @@
+#!/usr/bin/env python3
+"""Markdown tables (one per problem) from the land.csv of tools/bench/land.py.
+
+  land_table.py out/bench/land.csv
+"""
+import csv
+import sys
+
+NAMES = {"mixed": "Tet10/Tet4 Taylor-Hood, 14-pt rule", "mixed_q2": "Tet10/Tet4 Taylor-Hood, 4-pt rule",
+         "penalty": "Tet4 + volumetric penalty"}
+TITLES = {"land_p1": "Problem 1 (beam): z of (10, 0.5, 1), reference 4.17 (consensus 4.15-4.19)",
+          "land_p2": "Problem 2 (ellipsoid): z of the endocardial apex, reference -26.612"}
+PARAM = {"land_p1": "N (divisions along x)", "land_p2": "h (mm)"}
+
+
+def main():
+    rows = list(csv.DictReader(open(sys.argv[1])))
+    for problem in ("land_p1", "land_p2"):
+        pr = [r for r in rows if r["problem"] == problem]
+        if not pr:
+            continue
+        print(f"**{TITLES[problem]}**\n")
+        print(f"| formulation | {PARAM[problem]} | cells | dofs | result (mm) | error vs reference | wall time (s) | peak memory (MB) | Newton its |")
+        print("|---|---|---|---|---|---|---|---|---|")
+        for r in pr:
+            print(f"| {NAMES[r['method']]} | {r['level']} | {r['cell_type']} | {r['dofs']} | {float(r['result']):.4f} | "
+                  f"{float(r['error_ref']):.4f} | {float(r['wall_time_s']):.1f} | {float(r['peak_rss_mb']):.0f} | "
+                  f"{r['newton_iterations']} |")
+        print()
+
+
+if __name__ == "__main__":
+    main()
