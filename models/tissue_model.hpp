@@ -40,7 +40,9 @@ class TissueModel {
  public:
   virtual ~TissueModel() = default;
   virtual void evaluate(const TissuePoint& point, TissueResponse& out) const = 0;
+  // History variables per point: how many, and their values in the reference state.
   virtual int state_size() const { return 0; }
+  virtual void initial_state(std::span<double>) const {}
   // True for parts that only penalise volume change (J); the mixed formulation drops them.
   virtual bool volumetric() const { return false; }
 };

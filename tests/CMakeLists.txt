@@ -55,3 +55,8 @@ set_tests_properties(bad_input PROPERTIES LABELS "unit;bad_input" TIMEOUT 600)
 add_test(NAME solve_failure COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verification/solve_failure.py
          $<TARGET_FILE:poroheart> ${VOUT}/solve_failure ${CMAKE_SOURCE_DIR})
 set_tests_properties(solve_failure PROPERTIES LABELS "coarse" TIMEOUT 300)
+
+# Point history (viscous summand): Kelvin-Voigt creep against the backward-Euler recursion.
+add_test(NAME viscous_creep COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verification/creep.py
+         $<TARGET_FILE:poroheart> ${VOUT}/creep ${CMAKE_SOURCE_DIR})
+set_tests_properties(viscous_creep PROPERTIES LABELS "coarse" TIMEOUT 300)

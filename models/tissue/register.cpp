@@ -9,6 +9,7 @@ void register_tissue_models(Registry<TissueModel>& r) {
   register_volumetric_st91(r);
   register_mooney_rivlin(r);
   register_holzapfel_ogden(r);
+  register_viscous(r);
 }
 
 }  // namespace poroheart

@@ -9,5 +9,6 @@ void register_volumetric_penalty(Registry<TissueModel>& r);
 void register_volumetric_st91(Registry<TissueModel>& r);
 void register_mooney_rivlin(Registry<TissueModel>& r);
 void register_holzapfel_ogden(Registry<TissueModel>& r);
+void register_viscous(Registry<TissueModel>& r);
 void register_tissue_models(Registry<TissueModel>& r);
 }  // namespace poroheart

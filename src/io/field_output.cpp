@@ -11,7 +11,12 @@ FieldOutput::FieldOutput(const Scene& scene, const SolidProblem& problem)
   pvd_ = std::make_unique<io::PvdSeries>(dir_ / (scene.name + ".pvd"));
 }
 
-std::filesystem::path FieldOutput::write(int step, double t, const std::vector<double>& U) {
+bool FieldOutput::needs_cell_fields() const {
+  return scene_.output.fields.count("J") || scene_.output.fields.count("cauchy_stress");
+}
+
+std::filesystem::path FieldOutput::write(int step, double t, const std::vector<double>& U,
+                                         const std::vector<double>& J, const std::vector<double>& sigma) {
   const Mesh& mesh = scene_.mesh;
   const auto& fields = scene_.output.fields;
   io::VtuPiece piece;
@@ -24,12 +29,8 @@ std::filesystem::path FieldOutput::write(int step, double t, const std::vector<d
   problem_.node_fields(U, u, p);
   if (fields.count("displacement")) piece.point_data.push_back({"displacement [mm]", 3, u});
   if (fields.count("pressure") && !p.empty()) piece.point_data.push_back({"pressure [kPa]", 1, p});
-  if (fields.count("J") || fields.count("cauchy_stress")) {
-    std::vector<double> J, sigma;
-    problem_.cell_fields(U, t, J, sigma);
-    if (fields.count("J")) piece.cell_data.push_back({"J", 1, J});
-    if (fields.count("cauchy_stress")) piece.cell_data.push_back({"cauchy_stress [kPa]", 9, sigma});
-  }
+  if (fields.count("J")) piece.cell_data.push_back({"J", 1, J});
+  if (fields.count("cauchy_stress")) piece.cell_data.push_back({"cauchy_stress [kPa]", 9, sigma});
   if (fields.count("fibers")) {
     std::vector<const Material*> by_tag;
     for (const auto& m : problem_.materials()) {

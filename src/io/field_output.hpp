@@ -13,8 +13,12 @@ namespace poroheart {
 class FieldOutput {
  public:
   FieldOutput(const Scene& scene, const SolidProblem& problem);
-  // Writes the fields the scene asks for; U is the full (gathered) solution. Returns the file.
-  std::filesystem::path write(int step, double t, const std::vector<double>& U);
+  // Writes the fields the scene asks for: U is the full (gathered) solution, J and sigma the
+  // cell fields of SolidProblem::cell_fields (empty when not asked for). Returns the file.
+  std::filesystem::path write(int step, double t, const std::vector<double>& U, const std::vector<double>& J,
+                              const std::vector<double>& sigma);
+  // Whether write() needs the cell fields.
+  bool needs_cell_fields() const;
 
  private:
   const Scene& scene_;

@@ -16,15 +16,36 @@ struct Material {
   FiberFrame frame;        // constant per region (fiber import is a later stage)
   double density = 0.0;    // kg/mm^3
 
-  // Sum of the summands' responses; `skip_volumetric` for the mixed formulation.
+  // History values per point: the summands' states one after the other.
+  int state_size() const {
+    int n = 0;
+    for (const auto& m : parts) n += m->state_size();
+    return n;
+  }
+  void initial_state(std::span<double> state) const {
+    for (const auto& m : parts) {
+      m->initial_state(state.first(m->state_size()));
+      state = state.subspan(m->state_size());
+    }
+  }
+
+  // Sum of the summands' responses; `skip_volumetric` for the mixed formulation. Each summand
+  // sees its own slice of the point's history (pt.state_n / pt.state may be empty: no history).
   void evaluate(const TissuePoint& pt, bool skip_volumetric, TissueResponse& out) const {
     out.S.setZero();
     out.dS_dE.setZero();
     out.psi = 0.0;
     TissueResponse part;
+    TissuePoint own = pt;
+    std::size_t offset = 0;
     for (const auto& m : parts) {
+      const std::size_t n = static_cast<std::size_t>(m->state_size());
+      const bool has_history = pt.state_n.size() >= offset + n;
+      own.state_n = has_history ? pt.state_n.subspan(offset, n) : std::span<const double>{};
+      own.state = has_history ? pt.state.subspan(offset, n) : std::span<double>{};
+      offset += n;
       if (skip_volumetric && m->volumetric()) continue;
-      m->evaluate(pt, part);
+      m->evaluate(own, part);
       out.S += part.S;
       out.dS_dE += part.dS_dE;
       out.psi += part.psi;

@@ -48,6 +48,14 @@ void pressure_stress(const Mat3& F, double p, TissueResponse& out) {
   }, out);
 }
 
+// The history slice of quadrature point q.
+void point_history(const SolidCellInput& in, std::size_t q, TissuePoint& pt) {
+  if (in.state_stride == 0 || in.state_n.empty()) return;
+  const std::size_t k = q * static_cast<std::size_t>(in.state_stride), n = static_cast<std::size_t>(in.state_stride);
+  pt.state_n = in.state_n.subspan(k, n);
+  pt.state = in.state.subspan(k, n);
+}
+
 Mat3 skew(const Eigen::Vector3d& a) {
   Mat3 m;
   m << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0;
@@ -74,6 +82,7 @@ void solid_cell(const SolidCellInput& in, bool want_tangent, SolidCellOutput& ou
   TissuePoint pt;
   pt.frame = in.material->frame;
   pt.t = in.t;
+  pt.dt = in.dt;
   TissueResponse resp, presp;
 
   for (std::size_t q = 0; q < tab.rule->weights.size(); ++q) {
@@ -86,6 +95,7 @@ void solid_cell(const SolidCellInput& in, bool want_tangent, SolidCellOutput& ou
     if (!(J > 0.0)) continue;  // reported through min_J; the caller rejects the state
 
     pt.F = F;
+    point_history(in, q, pt);
     in.material->evaluate(pt, mixed, resp);
     double pq = 0.0;
     if (mixed) {
@@ -151,6 +161,7 @@ void solid_cell_stress(const SolidCellInput& in, Mat3& sigma, double& J_avg) {
   TissuePoint pt;
   pt.frame = in.material->frame;
   pt.t = in.t;
+  pt.dt = in.dt;
   TissueResponse resp;
   sigma.setZero();
   J_avg = 0.0;
@@ -162,6 +173,7 @@ void solid_cell_stress(const SolidCellInput& in, Mat3& sigma, double& J_avg) {
     const Mat3 F = Mat3::Identity() + in.u.transpose() * grad;
     const double J = F.determinant();
     pt.F = F;
+    point_history(in, q, pt);
     in.material->evaluate(pt, mixed, resp);
     Mat3 S = resp.S;
     if (mixed) S -= in.p.dot(in.p_space->N[q]) * J * (F.transpose() * F).inverse();

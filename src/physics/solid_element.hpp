@@ -6,6 +6,7 @@
 //   S_total = S_dev - p J C^-1,   R_p = -int q (J - 1) dV.
 // Element dofs: [u of node 0 (ncomp), u of node 1, ...] then [p of corner 0, 1, ...].
 #include <Eigen/Dense>
+#include <span>
 
 #include "fem/reference_element.hpp"
 #include "physics/material.hpp"
@@ -24,7 +25,11 @@ struct SolidCellInput {
   const Material* material = nullptr;
   NodeMatrix X, u;                      // reference coordinates and displacement
   Eigen::VectorXd p;                    // corner pressures (mixed only)
-  double t = 0.0;
+  double t = 0.0, dt = 0.0;
+  // Point history of the cell: state_stride values per quadrature point (empty: none).
+  std::span<const double> state_n;
+  std::span<double> state;
+  int state_stride = 0;
 };
 
 struct SolidCellOutput {

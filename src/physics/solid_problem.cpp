@@ -38,6 +38,17 @@ SolidProblem::SolidProblem(const Mesh& mesh, const Topology& topo, const DofLayo
   }
   facet_space_ = &tabulate(mesh.facets.type, options.facet_quadrature_degree);
 
+  // Point history of the cells assembled here, in the reference state.
+  for (const auto& m : materials_) state_stride_ = std::max(state_stride_, m.state_size());
+  state_n_.assign(dofs.my_cells.size() * cell_state_size(), 0.0);
+  const std::size_t nq = u_space_->rule->weights.size();
+  if (state_stride_ > 0)
+    for (std::size_t i = 0; i < dofs.my_cells.size(); ++i)
+      for (std::size_t q = 0; q < nq; ++q)
+        material_of_cell(dofs.my_cells[i])
+            .initial_state(std::span<double>(state_n_).subspan((i * nq + q) * state_stride_, state_stride_));
+  state_ = state_n_;
+
   // Dirichlet rows owned here (a later condition on the same dof overrides an earlier one).
   std::map<PetscInt, std::pair<double, int>> prescribed;
   for (std::size_t b = 0; b < bcs_.size(); ++b) {
@@ -71,6 +82,8 @@ SolidCellInput SolidProblem::cell_input(double t) const {
   in.u_space = u_space_;
   in.p_space = p_space_;
   in.t = t;
+  in.dt = dt_;
+  in.state_stride = state_stride_;
   in.X.resize(nodes_per_cell(in.type), 3);
   in.u.resize(nodes_per_cell(in.type), 3);
   if (options_.mixed) in.p.resize(corner_count(in.type));
@@ -184,23 +197,37 @@ std::vector<PetscInt> SolidProblem::facet_dofs(std::size_t facet) const {
   return idx;
 }
 
-template <class Sink>
-void SolidProblem::assemble(Vec U, double t, bool want_tangent, Sink&& sink) {
+const double* SolidProblem::read_local_u(Vec U, Vec& loc) {
   check(VecCopy(U, local_u_));
   check(VecGhostUpdateBegin(local_u_, INSERT_VALUES, SCATTER_FORWARD));
   check(VecGhostUpdateEnd(local_u_, INSERT_VALUES, SCATTER_FORWARD));
-  Vec loc;
   check(VecGhostGetLocalForm(local_u_, &loc));
   const PetscScalar* lu;
   check(VecGetArrayRead(loc, &lu));
+  return lu;
+}
+
+void SolidProblem::release_local_u(Vec loc, const double* values) {
+  check(VecRestoreArrayRead(loc, &values));
+  check(VecGhostRestoreLocalForm(local_u_, &loc));
+}
+
+template <class Sink>
+void SolidProblem::assemble(Vec U, double t, bool want_tangent, Sink&& sink) {
+  Vec loc;
+  const double* lu = read_local_u(U, loc);
   auto value = [&](PetscInt g) { return lu[dofs_.local(g)]; };
 
   worst_J_ = 1e300;
   worst_cell_ = -1;
   SolidCellInput in = cell_input(t);
   SolidCellOutput out;
-  for (auto cell : dofs_.my_cells) {
+  const std::size_t stride = cell_state_size();
+  for (std::size_t i = 0; i < dofs_.my_cells.size(); ++i) {
+    const std::size_t cell = dofs_.my_cells[i];
     gather_cell(cell, value, in);
+    in.state_n = std::span<const double>(state_n_).subspan(i * stride, stride);
+    in.state = std::span<double>(state_).subspan(i * stride, stride);
     solid_cell(in, want_tangent, out);
     if (out.min_J < worst_J_) worst_J_ = out.min_J, worst_cell_ = static_cast<std::int64_t>(cell);
     sink(cell_dofs(cell), out);
@@ -233,8 +260,7 @@ void SolidProblem::assemble(Vec U, double t, bool want_tangent, Sink&& sink) {
       sink(facet_dofs(k), out);
     }
   }
-  check(VecRestoreArrayRead(loc, &lu));
-  check(VecGhostRestoreLocalForm(local_u_, &loc));
+  release_local_u(loc, lu);
 }
 
 bool SolidProblem::residual(Vec U, double t, Vec R, bool raw) {
@@ -332,18 +358,45 @@ void SolidProblem::node_fields(const std::vector<double>& U, std::vector<double>
   }
 }
 
-void SolidProblem::cell_fields(const std::vector<double>& U, double t, std::vector<double>& J,
-                               std::vector<double>& sigma) const {
-  const std::size_t n_cells = mesh_.cells.size();
-  J.assign(n_cells, 1.0);
-  sigma.assign(9 * n_cells, 0.0);
+void SolidProblem::cell_fields(Vec U, double t, std::vector<double>& J, std::vector<double>& sigma) {
+  // Each rank evaluates its cells (with their committed history); rank 0 gathers.
+  Vec loc;
+  const double* lu = read_local_u(U, loc);
   SolidCellInput in = cell_input(t);
-  for (std::size_t i = 0; i < n_cells; ++i) {
-    gather_cell(i, [&](PetscInt g) { return U[g]; }, in);
+  const std::size_t stride = cell_state_size();
+  std::vector<double> mine;  // per my cell: J, then sigma row-major
+  mine.reserve(10 * dofs_.my_cells.size());
+  for (std::size_t i = 0; i < dofs_.my_cells.size(); ++i) {
+    gather_cell(dofs_.my_cells[i], [&](PetscInt g) { return lu[dofs_.local(g)]; }, in);
+    in.state_n = std::span<const double>(state_n_).subspan(i * stride, stride);
+    in.state = std::span<double>(state_).subspan(i * stride, stride);
     Mat3 s;
-    solid_cell_stress(in, s, J[i]);
+    double Jc = 1.0;
+    solid_cell_stress(in, s, Jc);
+    mine.push_back(Jc);
     for (int r = 0; r < 3; ++r)
-      for (int q = 0; q < 3; ++q) sigma[9 * i + 3 * r + q] = s(r, q);
+      for (int q = 0; q < 3; ++q) mine.push_back(s(r, q));
+  }
+  release_local_u(loc, lu);
+
+  int count = static_cast<int>(mine.size());
+  std::vector<int> counts(dofs_.ranks), offsets(dofs_.ranks, 0);
+  MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, PETSC_COMM_WORLD);
+  for (int r = 1; r < dofs_.ranks; ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
+  std::vector<double> all(dofs_.rank == 0 ? mesh_.cells.size() * 10 : 0);
+  MPI_Gatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, 0,
+              PETSC_COMM_WORLD);
+  if (dofs_.rank != 0) return;
+  // The cells of rank r, in the order r assembles them, are the cells with cell_rank == r.
+  J.assign(mesh_.cells.size(), 1.0);
+  sigma.assign(9 * mesh_.cells.size(), 0.0);
+  std::vector<std::size_t> next(dofs_.ranks);
+  for (int r = 0; r < dofs_.ranks; ++r) next[r] = static_cast<std::size_t>(offsets[r]);
+  for (std::size_t c = 0; c < mesh_.cells.size(); ++c) {
+    const double* v = all.data() + next[dofs_.cell_rank[c]];
+    next[dofs_.cell_rank[c]] += 10;
+    J[c] = v[0];
+    std::copy(v + 1, v + 10, sigma.begin() + 9 * c);
   }
 }
 

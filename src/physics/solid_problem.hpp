@@ -45,6 +45,10 @@ class SolidProblem {
   // Inertia for the coming step: the acceleration is a = shift U + a_hist (one-step-theta,
   // endpoint form), so the residual gains M a and the Jacobian shift M.
   void set_inertia(double shift, Vec a_hist);
+  // The step size models with history see (rates are (x - x_n) / dt), and the commit of the
+  // point history after an accepted step.
+  void set_time_step(double dt) { dt_ = dt; }
+  void commit_history() { state_n_ = state_; }
   // The acceleration in equilibrium with the loads at t: M a = -(f_int - f_ext)(U), a = 0 on
   // prescribed and pressure dofs (a consistent start for the theta scheme).
   void initial_acceleration(Vec U, double t, Vec A);
@@ -55,10 +59,9 @@ class SolidProblem {
   std::int64_t worst_cell() const { return worst_cell_; }
   double worst_jacobian() const { return worst_J_; }
 
-  // Output on a full (gathered) solution vector, for all cells: cell-averaged J and Cauchy
-  // stress (9 components, row-major).
-  void cell_fields(const std::vector<double>& U_full, double t, std::vector<double>& J,
-                   std::vector<double>& sigma) const;
+  // Cell-averaged J and Cauchy stress (9 components, row-major) of every cell, with the
+  // committed point history; collective, the result is complete on rank 0.
+  void cell_fields(Vec U, double t, std::vector<double>& J, std::vector<double>& sigma);
   // Per-node displacement (3 per node) and pressure (NaN-free: mid-edge nodes interpolate).
   void node_fields(const std::vector<double>& U_full, std::vector<double>& u, std::vector<double>& p) const;
 
@@ -92,6 +95,12 @@ class SolidProblem {
   std::int64_t worst_cell_ = -1;
   double worst_J_ = 1.0;
   AssemblyTimings timings_;
+  double dt_ = 0.0;
+  int state_stride_ = 0;                   // history values per quadrature point
+  std::vector<double> state_n_, state_;    // per my cell, per quadrature point
+  std::size_t cell_state_size() const { return u_space_->rule->weights.size() * state_stride_; }
+  const double* read_local_u(Vec U, Vec& loc);  // ghost update; restore with release_local_u
+  void release_local_u(Vec loc, const double* values);
 
   const Material& material_of_cell(std::size_t cell) const;
   void assemble_mass();

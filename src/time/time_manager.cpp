@@ -161,10 +161,15 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
       problem.residual(U, t, R_raw, true);
       raw = gather(R_raw, rank);
     }
+    // Cell fields are evaluated where the cells live (collective) and gathered to rank 0.
+    int cell_fields = rank == 0 && fields && write_fields && fields->needs_cell_fields();
+    MPI_Bcast(&cell_fields, 1, MPI_INT, 0, PETSC_COMM_WORLD);
+    std::vector<double> J, sigma;
+    if (cell_fields) problem.cell_fields(U, t, J, sigma);
     if (rank == 0) {
       s.probe_values = probes->evaluate(full, raw);
       if (csv) csv->add(t, s.probe_values);
-      if (fields && write_fields) fields->write(step, t, full);
+      if (fields && write_fields) fields->write(step, t, full, J, sigma);
     }
     s.output_s += seconds(t0);
   };
@@ -197,6 +202,7 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
     const double dt_try = std::min(dt, to.t_end - t);
     check(VecCopy(U, U_prev));
     problem.apply_dirichlet(U, t + dt_try);
+    problem.set_time_step(dt_try);
     double shift = 0.0;
     if (A_hist) {
       shift = 1.0 / (theta * dt_try * theta * dt_try);
@@ -234,7 +240,8 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
     ++step;
     if (res.iterations <= to.easy_iterations) dt = std::min(to.dt, dt * to.growth);
     const bool last = t >= to.t_end - 1e-12 * to.t_end;
-    record(step, t, step % scene.output.every == 0 || last);
+    record(step, t, step % scene.output.every == 0 || last);  // before the commit: rates need the old history
+    problem.commit_history();
     if (!options.quiet && rank == 0) {
       const double elapsed = seconds(t_start);
       const double eta = elapsed / t * (to.t_end - t);

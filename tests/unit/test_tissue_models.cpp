@@ -102,10 +102,19 @@ Mat3 random_F(std::mt19937& rng) {
   }
 }
 
+// Models with history see their reference history (the state they start from) and a time
+// step, so that rate-dependent parts respond too.
+constexpr double kTimeStep = 0.1;
+
 TissueResponse eval(const TissueModel& m, const Mat3& F, const FiberFrame& fr) {
+  std::vector<double> state_n(m.state_size()), state(m.state_size());
+  m.initial_state(state_n);
   TissuePoint pt;
   pt.F = F;
   pt.frame = fr;
+  pt.dt = kTimeStep;
+  pt.state_n = state_n;
+  pt.state = state;
   TissueResponse r;
   m.evaluate(pt, r);
   return r;
@@ -210,6 +219,7 @@ TEST(TissueModels, FiniteDifferenceErrorFallsAtSecondOrder) {
       const Mat6 D = eval(*m, F, fr).dS_dE;
       const double e1 = (D - fd_tangent(*m, E, fr, 4e-3)).norm();
       const double e2 = (D - fd_tangent(*m, E, fr, 2e-3)).norm();
+      if (e1 < 1e-10 * D.norm() && e2 < 1e-10 * D.norm()) continue;  // S linear in E: differences are exact
       ASSERT_GT(e2, 0.0);
       EXPECT_NEAR(e1 / e2, 4.0, 0.4) << "e(h) = " << e1 << ", e(h/2) = " << e2;
       EXPECT_LT(e2 / D.norm(), 1e-3);  // in the asymptotic range, far above round-off
@@ -336,6 +346,7 @@ TEST(TissueModels, StressAndTangentSymmetry) {
       const TissueResponse r = eval(*m, random_F(rng), random_frame(rng));
       EXPECT_LT((r.S - r.S.transpose()).norm(), 1e-12 * r.S.norm());
       EXPECT_LT((r.dS_dE - r.dS_dE.transpose()).norm(), 1e-10 * r.dS_dE.norm()) << r.dS_dE;
+      if (m->state_size() > 0) continue;  // the pin below is about hyperelastic Hessians
       const Mat6 A = r.dS_dE * tensor_shear.asDiagonal();
       EXPECT_GT((A - A.transpose()).norm(), 1e-6 * A.norm());
     }
@@ -345,6 +356,7 @@ TEST(TissueModels, StressAndTangentSymmetry) {
 TEST(TissueModels, StressIsTheEnergyGradient) {
   for (const auto& [name, m] : all_models()) {
     SCOPED_TRACE(name);
+    if (m->state_size() > 0) continue;  // history-dependent (dissipative) parts have no stored energy
     std::mt19937 rng(4242);
     for (int s = 0; s < kSamples; ++s) {
       const Mat3 F = random_F(rng);

@@ -1,0 +1,59 @@
+// Coupled viscous pseudo-potential of the seed's heart tissue (4C "CoupViscous" style):
+//   Psi_v = eta/8 tr(Cdot^2),  S_v = 2 dPsi_v/dCdot = eta/2 Cdot,
+// with the rate from the last committed state, Cdot = (C - C_n) / dt (backward Euler).
+// History: C_n (6 values, Voigt order). Without history or time step (dt = 0) S_v = 0.
+#include "core/registry.hpp"
+#include "models/tissue/ad_tangent.hpp"
+#include "models/tissue/register.hpp"
+
+namespace poroheart {
+namespace {
+
+Mat3 from_voigt(std::span<const double> v) {
+  Mat3 m;
+  m << v[0], v[3], v[5], v[3], v[1], v[4], v[5], v[4], v[2];
+  return m;
+}
+
+class Viscous : public TissueModel {
+ public:
+  explicit Viscous(const Params& p) : eta_(p["eta"]) {}
+
+  int state_size() const override { return 6; }
+  void initial_state(std::span<double> s) const override {
+    const double identity[6] = {1, 1, 1, 0, 0, 0};
+    std::copy(identity, identity + 6, s.begin());
+  }
+
+  void evaluate(const TissuePoint& pt, TissueResponse& out) const override {
+    const Mat3 C = pt.F.transpose() * pt.F;
+    if (pt.state.size() == 6) {
+      const double c[6] = {C(0, 0), C(1, 1), C(2, 2), C(0, 1), C(1, 2), C(0, 2)};
+      std::copy(c, c + 6, pt.state.begin());
+    }
+    out.S.setZero();
+    out.dS_dE.setZero();
+    out.psi = 0.0;
+    if (pt.state_n.size() != 6 || !(pt.dt > 0.0)) return;
+    const Mat3 C_n = from_voigt(pt.state_n);
+    const Mat3 E = 0.5 * (C - Mat3::Identity());
+    const double rate = 1.0 / pt.dt;
+    stress_and_tangent(E, [&](const Mat3T<AD>& e) {
+      const Mat3T<AD> Cdot = (2.0 * e + Mat3T<AD>::Identity() - C_n.cast<AD>()) * rate;
+      return Mat3T<AD>(0.5 * eta_ * Cdot);
+    }, out);
+    out.psi = 0.0;  // a dissipation potential, not stored energy
+  }
+
+ private:
+  double eta_;
+};
+
+}  // namespace
+
+void register_viscous(Registry<TissueModel>& r) {
+  r.add<Viscous>("viscous", "viscous pseudo-potential Psi_v = eta/8 tr(Cdot^2), Cdot = (C - C_n)/dt (seed)",
+                 {{"eta", "kPa s", 0.035, Range::non_negative(), "viscosity"}});
+}
+
+}  // namespace poroheart
