@@ -5,7 +5,7 @@
 name: land_p1
 mesh:
   geo: ../../meshes/land_beam.geo
-  parameters: {N: 80}       # divisions along x; N/10 along y and z; 6 tets per box
+  parameters: {N: 60}       # divisions along x; N/10 along y and z; 6 tets per box (N: 80 for 0.12 %)
   order: 2                  # Tet10
 materials:
   - region: tissue
