@@ -1,36 +1,61 @@
 #include "io/field_output.hpp"
 
+#include <mpi.h>
+
+#include <algorithm>
 #include <cstdio>
 
+#include "core/errors.hpp"
+#include "io/pvtu_writer.hpp"
 #include "io/vtu_writer.hpp"
 
 namespace poroheart {
 
-FieldOutput::FieldOutput(const Scene& scene, const SolidProblem& problem)
+FieldOutput::FieldOutput(const Scene& scene, SolidProblem& problem)
     : scene_(scene), problem_(problem), dir_(scene.output.directory) {
-  pvd_ = std::make_unique<io::PvdSeries>(dir_ / (scene.name + ".pvd"));
+  const Mesh& mesh = scene.mesh;
+  const auto& my_cells = problem.dofs().my_cells;
+  for (auto c : my_cells)
+    for (auto n : mesh.cells.cell(c)) nodes_.push_back(n);
+  std::sort(nodes_.begin(), nodes_.end());
+  nodes_.erase(std::unique(nodes_.begin(), nodes_.end()), nodes_.end());
+  for (auto c : my_cells)
+    for (auto n : mesh.cells.cell(c))
+      connectivity_.push_back(std::lower_bound(nodes_.begin(), nodes_.end(), n) - nodes_.begin());
+  std::string error;
+  if (problem.dofs().rank == 0) {
+    try {
+      pvd_ = std::make_unique<io::PvdSeries>(dir_ / (scene.name + ".pvd"));
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+  }
+  int failed = !error.empty();
+  MPI_Bcast(&failed, 1, MPI_INT, 0, PETSC_COMM_WORLD);
+  if (failed) throw InputError(error.empty() ? "rank 0 cannot write the output index" : error);
 }
 
-bool FieldOutput::needs_cell_fields() const {
-  return scene_.output.fields.count("J") || scene_.output.fields.count("cauchy_stress");
-}
-
-std::filesystem::path FieldOutput::write(int step, double t, const std::vector<double>& U,
-                                         const std::vector<double>& J, const std::vector<double>& sigma) {
+void FieldOutput::write(int step, double t, Vec U) {
   const Mesh& mesh = scene_.mesh;
   const auto& fields = scene_.output.fields;
+  const DofLayout& d = problem_.dofs();
   io::VtuPiece piece;
-  piece.points = mesh.X;
+  for (auto n : nodes_) piece.points.push_back(mesh.X[n]);
   piece.cell_type = mesh.cells.type;
-  piece.connectivity = mesh.cells.nodes;
-  if (fields.count("region")) piece.cell_tags = mesh.cells.tags;
+  piece.connectivity = connectivity_;
+  if (fields.count("region"))
+    for (auto c : d.my_cells) piece.cell_tags.push_back(mesh.cells.tags[c]);
 
   std::vector<double> u, p;
-  problem_.node_fields(U, u, p);
+  problem_.local_node_fields(U, nodes_, u, p);
   if (fields.count("displacement")) piece.point_data.push_back({"displacement [mm]", 3, u});
   if (fields.count("pressure") && !p.empty()) piece.point_data.push_back({"pressure [kPa]", 1, p});
-  if (fields.count("J")) piece.cell_data.push_back({"J", 1, J});
-  if (fields.count("cauchy_stress")) piece.cell_data.push_back({"cauchy_stress [kPa]", 9, sigma});
+  if (fields.count("J") || fields.count("cauchy_stress")) {
+    std::vector<double> J, sigma;
+    problem_.local_cell_fields(U, t, J, sigma);
+    if (fields.count("J")) piece.cell_data.push_back({"J", 1, J});
+    if (fields.count("cauchy_stress")) piece.cell_data.push_back({"cauchy_stress [kPa]", 9, sigma});
+  }
   if (fields.count("fibers")) {
     std::vector<const Material*> by_tag;
     for (const auto& m : problem_.materials()) {
@@ -38,21 +63,38 @@ std::filesystem::path FieldOutput::write(int step, double t, const std::vector<d
       by_tag[m.tag] = &m;
     }
     io::DataArray f{"fiber", 3, {}}, s{"sheet", 3, {}};
-    for (int tag : mesh.cells.tags) {
-      const FiberFrame& fr = by_tag[tag]->frame;
+    for (auto c : d.my_cells) {
+      const FiberFrame& fr = by_tag[mesh.cells.tags[c]]->frame;
       f.values.insert(f.values.end(), {fr.f.x(), fr.f.y(), fr.f.z()});
       s.values.insert(s.values.end(), {fr.s.x(), fr.s.y(), fr.s.z()});
     }
     piece.cell_data.push_back(std::move(f));
     piece.cell_data.push_back(std::move(s));
   }
-  char name[64];
-  std::snprintf(name, sizeof name, "_%06d.vtu", step);
-  const std::string file = scene_.name + name;
-  io::write_vtu(dir_ / file, piece);
-  pvd_->add(t, file);
-  ++count_;
-  return dir_ / file;
+
+  char stem[64];
+  std::snprintf(stem, sizeof stem, "_%06d", step);
+  const std::string base = scene_.name + stem;
+  const std::string file = d.ranks == 1 ? base + ".vtu" : base + "_p" + std::to_string(d.rank) + ".vtu";
+  // A failure on one rank must stop all of them (no rank may wait for another forever).
+  std::string error;
+  try {
+    io::write_vtu(dir_ / file, piece);
+  } catch (const std::exception& e) {
+    error = e.what();
+  }
+  int failed = !error.empty(), any = 0;
+  MPI_Allreduce(&failed, &any, 1, MPI_INT, MPI_MAX, PETSC_COMM_WORLD);
+  if (any) throw InputError(error.empty() ? "writing the output of another rank failed" : error);
+  if (d.rank != 0) return;
+  if (d.ranks == 1) {
+    pvd_->add(t, file);
+    return;
+  }
+  std::vector<std::string> pieces;
+  for (int r = 0; r < d.ranks; ++r) pieces.push_back(base + "_p" + std::to_string(r) + ".vtu");
+  io::write_pvtu(dir_ / (base + ".pvtu"), piece, pieces);
+  pvd_->add(t, base + ".pvtu");
 }
 
 }  // namespace poroheart

@@ -1,5 +1,7 @@
 #pragma once
-// The VTU/PVD series of a run: one VTU per output step and the .pvd index ParaView opens.
+// The VTU/PVD series of a run: per output step one VTU (one rank) or one VTU piece per rank
+// plus a .pvtu index (several ranks), and the .pvd time index ParaView opens. Each rank writes
+// the cells it assembles, so no rank ever holds the whole solution for output. Collective.
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -12,20 +14,17 @@ namespace poroheart {
 
 class FieldOutput {
  public:
-  FieldOutput(const Scene& scene, const SolidProblem& problem);
-  // Writes the fields the scene asks for: U is the full (gathered) solution, J and sigma the
-  // cell fields of SolidProblem::cell_fields (empty when not asked for). Returns the file.
-  std::filesystem::path write(int step, double t, const std::vector<double>& U, const std::vector<double>& J,
-                              const std::vector<double>& sigma);
-  // Whether write() needs the cell fields.
-  bool needs_cell_fields() const;
+  FieldOutput(const Scene& scene, SolidProblem& problem);
+  // Writes the fields the scene asks for at step/time t (all ranks call it).
+  void write(int step, double t, Vec U);
 
  private:
   const Scene& scene_;
-  const SolidProblem& problem_;
+  SolidProblem& problem_;
   std::filesystem::path dir_;
-  std::unique_ptr<io::PvdSeries> pvd_;
-  int count_ = 0;
+  std::unique_ptr<io::PvdSeries> pvd_;        // rank 0
+  std::vector<std::int64_t> nodes_;           // nodes of this rank's cells (sorted)
+  std::vector<std::int64_t> connectivity_;    // this rank's cells, in piece-local node numbers
 };
 
 }  // namespace poroheart

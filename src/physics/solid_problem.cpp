@@ -329,75 +329,53 @@ void SolidProblem::field_rows(std::vector<PetscInt>& u_rows, std::vector<PetscIn
   std::sort(p_rows.begin(), p_rows.end());
 }
 
-void SolidProblem::node_fields(const std::vector<double>& U, std::vector<double>& u, std::vector<double>& p) const {
-  const std::size_t n_nodes = mesh_.X.size();
-  u.assign(3 * n_nodes, 0.0);
-  for (std::size_t n = 0; n < n_nodes; ++n)
-    if (dofs_.u_dof[n] >= 0)
-      for (int k = 0; k < dofs_.ncomp; ++k) u[3 * n + k] = U[dofs_.u_dof[n] + k];
-  p.clear();
-  if (!options_.mixed) return;
-  p.assign(n_nodes, 0.0);
-  std::vector<char> done(n_nodes, 0);
-  for (std::size_t n = 0; n < n_nodes; ++n)
-    if (dofs_.p_dof[n] >= 0) p[n] = U[dofs_.p_dof[n]], done[n] = 1;
-  // Mid-edge nodes: the linear pressure at the middle of the edge.
-  static const int tet_edges[6][2] = {{0, 1}, {1, 2}, {2, 0}, {0, 3}, {1, 3}, {2, 3}};
-  static const int tri_edges[3][2] = {{0, 1}, {1, 2}, {2, 0}};
-  const bool tet = mesh_.cells.type == CellType::Tet10;
-  const int n_edges = tet ? 6 : 3, first_mid = tet ? 4 : 3;
-  for (std::size_t i = 0; i < mesh_.cells.size(); ++i) {
-    const auto c = mesh_.cells.cell(i);
-    for (int e = 0; e < n_edges; ++e) {
-      const auto m = c[first_mid + e];
-      if (done[m]) continue;
-      const int* ed = tet ? tet_edges[e] : tri_edges[e];
-      p[m] = 0.5 * (p[c[ed[0]]] + p[c[ed[1]]]);
-      done[m] = 1;
-    }
-  }
-}
 
-void SolidProblem::cell_fields(Vec U, double t, std::vector<double>& J, std::vector<double>& sigma) {
-  // Each rank evaluates its cells (with their committed history); rank 0 gathers.
+void SolidProblem::local_cell_fields(Vec U, double t, std::vector<double>& J, std::vector<double>& sigma) {
   Vec loc;
   const double* lu = read_local_u(U, loc);
   SolidCellInput in = cell_input(t);
   const std::size_t stride = cell_state_size();
-  std::vector<double> mine;  // per my cell: J, then sigma row-major
-  mine.reserve(10 * dofs_.my_cells.size());
+  J.assign(dofs_.my_cells.size(), 1.0);
+  sigma.assign(9 * dofs_.my_cells.size(), 0.0);
   for (std::size_t i = 0; i < dofs_.my_cells.size(); ++i) {
     gather_cell(dofs_.my_cells[i], [&](PetscInt g) { return lu[dofs_.local(g)]; }, in);
     in.state_n = std::span<const double>(state_n_).subspan(i * stride, stride);
     in.state = std::span<double>(state_).subspan(i * stride, stride);
     Mat3 s;
-    double Jc = 1.0;
-    solid_cell_stress(in, s, Jc);
-    mine.push_back(Jc);
+    solid_cell_stress(in, s, J[i]);
     for (int r = 0; r < 3; ++r)
-      for (int q = 0; q < 3; ++q) mine.push_back(s(r, q));
+      for (int q = 0; q < 3; ++q) sigma[9 * i + 3 * r + q] = s(r, q);
   }
   release_local_u(loc, lu);
+}
 
-  int count = static_cast<int>(mine.size());
-  std::vector<int> counts(dofs_.ranks), offsets(dofs_.ranks, 0);
-  MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, PETSC_COMM_WORLD);
-  for (int r = 1; r < dofs_.ranks; ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
-  std::vector<double> all(dofs_.rank == 0 ? mesh_.cells.size() * 10 : 0);
-  MPI_Gatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, 0,
-              PETSC_COMM_WORLD);
-  if (dofs_.rank != 0) return;
-  // The cells of rank r, in the order r assembles them, are the cells with cell_rank == r.
-  J.assign(mesh_.cells.size(), 1.0);
-  sigma.assign(9 * mesh_.cells.size(), 0.0);
-  std::vector<std::size_t> next(dofs_.ranks);
-  for (int r = 0; r < dofs_.ranks; ++r) next[r] = static_cast<std::size_t>(offsets[r]);
-  for (std::size_t c = 0; c < mesh_.cells.size(); ++c) {
-    const double* v = all.data() + next[dofs_.cell_rank[c]];
-    next[dofs_.cell_rank[c]] += 10;
-    J[c] = v[0];
-    std::copy(v + 1, v + 10, sigma.begin() + 9 * c);
+void SolidProblem::local_node_fields(Vec U, const std::vector<std::int64_t>& nodes, std::vector<double>& u,
+                                     std::vector<double>& p) {
+  Vec loc;
+  const double* lu = read_local_u(U, loc);
+  auto value = [&](PetscInt g) { return lu[dofs_.local(g)]; };
+  u.assign(3 * nodes.size(), 0.0);
+  for (std::size_t i = 0; i < nodes.size(); ++i)
+    for (int k = 0; k < dofs_.ncomp; ++k) u[3 * i + k] = value(dofs_.u_dof[nodes[i]] + k);
+  p.clear();
+  if (options_.mixed) {
+    // Corner nodes carry the pressure; a mid-edge node takes the mean of its edge's ends.
+    std::vector<double> node_p(mesh_.X.size(), 0.0);
+    static const int tet_edges[6][2] = {{0, 1}, {1, 2}, {2, 0}, {0, 3}, {1, 3}, {2, 3}};
+    static const int tri_edges[3][2] = {{0, 1}, {1, 2}, {2, 0}};
+    const bool tet = mesh_.cells.type == CellType::Tet10;
+    const int n_edges = tet ? 6 : 3, first_mid = tet ? 4 : 3;
+    for (auto cell : dofs_.my_cells) {
+      const auto c = mesh_.cells.cell(cell);
+      for (int a = 0; a < first_mid; ++a) node_p[c[a]] = value(dofs_.p_dof[c[a]]);
+      for (int e = 0; e < n_edges; ++e) {
+        const int* ed = tet ? tet_edges[e] : tri_edges[e];
+        node_p[c[first_mid + e]] = 0.5 * (value(dofs_.p_dof[c[ed[0]]]) + value(dofs_.p_dof[c[ed[1]]]));
+      }
+    }
+    for (auto n : nodes) p.push_back(node_p[n]);
   }
+  release_local_u(loc, lu);
 }
 
 }  // namespace poroheart

@@ -59,11 +59,13 @@ class SolidProblem {
   std::int64_t worst_cell() const { return worst_cell_; }
   double worst_jacobian() const { return worst_J_; }
 
-  // Cell-averaged J and Cauchy stress (9 components, row-major) of every cell, with the
-  // committed point history; collective, the result is complete on rank 0.
-  void cell_fields(Vec U, double t, std::vector<double>& J, std::vector<double>& sigma);
-  // Per-node displacement (3 per node) and pressure (NaN-free: mid-edge nodes interpolate).
-  void node_fields(const std::vector<double>& U_full, std::vector<double>& u, std::vector<double>& p) const;
+  // Output fields of the cells assembled here (dofs().my_cells, in that order): cell-averaged
+  // J and Cauchy stress (9 components, row-major), with the committed point history.
+  void local_cell_fields(Vec U, double t, std::vector<double>& J, std::vector<double>& sigma);
+  // Displacement (3 per node) and pressure (1 per node, empty without a pressure field; mid-edge
+  // nodes interpolate their edge) at `nodes`, which must be nodes of this rank's cells.
+  void local_node_fields(Vec U, const std::vector<std::int64_t>& nodes, std::vector<double>& u,
+                         std::vector<double>& p);
 
   const DofLayout& dofs() const { return dofs_; }
   const std::vector<Material>& materials() const { return materials_; }

@@ -114,7 +114,6 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
       s.probe_columns = probes->columns();
       if (!scene.probes.empty())
         csv = std::make_unique<ProbeCsv>(scene.output.directory / "probes.csv", s.probe_columns);
-      if (scene.output.vtu) fields = std::make_unique<FieldOutput>(scene, problem);
     } catch (const InputError& e) {
       probe_error = 1;
       probe_message = e.what();
@@ -122,6 +121,7 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
   }
   MPI_Bcast(&probe_error, 1, MPI_INT, 0, PETSC_COMM_WORLD);
   if (probe_error) throw InputError(rank == 0 ? probe_message : "probe set-up failed on rank 0");
+  if (scene.output.vtu) fields = std::make_unique<FieldOutput>(scene, problem);
   bool needs_reactions = rank == 0 && probes->needs_reactions();
   {
     int nr = needs_reactions;
@@ -161,16 +161,11 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
       problem.residual(U, t, R_raw, true);
       raw = gather(R_raw, rank);
     }
-    // Cell fields are evaluated where the cells live (collective) and gathered to rank 0.
-    int cell_fields = rank == 0 && fields && write_fields && fields->needs_cell_fields();
-    MPI_Bcast(&cell_fields, 1, MPI_INT, 0, PETSC_COMM_WORLD);
-    std::vector<double> J, sigma;
-    if (cell_fields) problem.cell_fields(U, t, J, sigma);
     if (rank == 0) {
       s.probe_values = probes->evaluate(full, raw);
       if (csv) csv->add(t, s.probe_values);
-      if (fields && write_fields) fields->write(step, t, full, J, sigma);
     }
+    if (fields && write_fields) fields->write(step, t, U);  // every rank writes its cells
     s.output_s += seconds(t0);
   };
   record(0, 0.0, true);
@@ -237,6 +232,7 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
       check(VecWAXPY(A, shift, U, A_hist));
     }
     t += dt_try;
+    if (to.t_end - t < 1e-12 * to.t_end) t = to.t_end;  // no round-off at the end time
     ++step;
     if (res.iterations <= to.easy_iterations) dt = std::min(to.dt, dt * to.growth);
     const bool last = t >= to.t_end - 1e-12 * to.t_end;

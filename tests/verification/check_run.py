@@ -29,6 +29,25 @@ def run(exe, config, out, sets, np=1):
         return json.load(f)
 
 
+def last_output(out):
+    """Reads the last dataset of OUT/*.pvd (a .vtu, or a .pvtu with one piece per rank) with VTK:
+    cell count, and the largest |displacement| and the sorted list of node displacements norms."""
+    import glob
+    import re
+    import vtk
+    from vtk.util.numpy_support import vtk_to_numpy
+    pvd = glob.glob(os.path.join(out, "*.pvd"))[0]
+    files = re.findall(r'file="([^"]+)"', open(pvd).read())
+    path = os.path.join(out, files[-1])
+    reader = vtk.vtkXMLPUnstructuredGridReader() if path.endswith(".pvtu") else vtk.vtkXMLUnstructuredGridReader()
+    reader.SetFileName(path)
+    reader.Update()
+    grid = reader.GetOutput()
+    u = vtk_to_numpy(grid.GetPointData().GetArray("displacement [mm]"))
+    J = vtk_to_numpy(grid.GetCellData().GetArray("J"))
+    return grid.GetNumberOfCells(), float(abs(u).max()), float(J.min()), float(J.max())
+
+
 def probe_value(summary, name):
     probe, _, comp = name.partition(".")
     value = summary["probes"][probe]
@@ -77,7 +96,14 @@ def main():
             if rel > a.rtol:
                 failed += 1
                 print(f"FAIL {name}[{i}]: np=1 {x!r} vs np={a.np} {y!r} (relative {rel:.2e})")
-    print(f"np=1 vs np={a.np}: {checked} probe components compared, rtol {a.rtol}")
+    # The written fields: the pieces of all ranks together are the whole mesh, with the same values.
+    o1, on = last_output(a.out + "_np1"), last_output(a.out + f"_np{a.np}")
+    checked += 1
+    if o1[0] != on[0] or o1[0] != serial["mesh"]["cells"] or \
+            any(abs(x - y) > a.rtol * max(abs(x), 1.0) for x, y in zip(o1[1:], on[1:])):
+        failed += 1
+        print(f"FAIL output: np=1 (cells, max|u|, min J, max J) = {o1}, np={a.np}: {on}")
+    print(f"np=1 vs np={a.np}: {checked} probe components and the output fields compared, rtol {a.rtol}")
     print(f"{checked - failed} passed, {failed} failed")
     sys.exit(1 if failed or not checked else 0)
 
