@@ -1,6 +1,7 @@
 #include "io/pvd_series.hpp"
 
 #include "core/errors.hpp"
+#include "io/xml_escape.hpp"
 
 #include <cerrno>
 #include <cmath>
@@ -11,22 +12,6 @@
 
 namespace poroheart::io {
 namespace {
-
-std::string xml_escape(const std::string& s) {
-  std::string out;
-  out.reserve(s.size());
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 std::string format_time(double t) {
   char buf[64];

@@ -3,23 +3,10 @@
 #include <fstream>
 
 #include "core/errors.hpp"
+#include "io/xml_escape.hpp"
 
 namespace poroheart::io {
 namespace {
-
-std::string xml_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 void declare(std::ofstream& out, const std::vector<DataArray>& arrays) {
   for (const auto& a : arrays)

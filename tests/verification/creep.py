@@ -12,8 +12,9 @@ per accepted step and read back as the rate.
 import csv
 import math
 import os
-import subprocess
 import sys
+
+from checks import report, run_config
 
 MU, LAM, ETA, T, DT, T_END = 1.0, 1.0, 3.0, 3.0e-4, 0.1, 2.0
 M = LAM + 2 * MU
@@ -22,9 +23,7 @@ M = LAM + 2 * MU
 def main():
     exe, out, root = sys.argv[1:4]
     os.makedirs(out, exist_ok=True)
-    cfg = os.path.join(out, "creep.yaml")
-    with open(cfg, "w") as f:
-        f.write(f"""name: creep
+    run, _ = run_config(exe, out, "creep", f"""name: creep
 mesh: {{geo: {os.path.join(root, 'meshes', 'unit_box.geo')}, parameters: {{n: 1, hex: 1}}, order: 1}}
 materials:
   - {{region: body, tissue: [{{type: neo_hooke, mu: {MU}, lambda: {LAM}}}, {{type: viscous, eta: {ETA}}}]}}
@@ -41,10 +40,6 @@ output: {{vtu: false}}
 probes:
   - {{name: tip, type: displacement, point: [1, 0.5, 0.5]}}
 """)
-    run = os.path.join(out, "creep")
-    proc = subprocess.run([exe, "run", cfg, "-o", run, "--quiet"], capture_output=True, text=True, timeout=300)
-    if proc.returncode != 0:
-        sys.exit(f"FAIL: exit {proc.returncode}: {proc.stderr}")
     rows = list(csv.DictReader(open(os.path.join(run, "probes.csv"))))
     e, worst = 0.0, 0.0
     for r in rows[1:]:
@@ -60,12 +55,7 @@ probes:
         (f"the strain still grows at the end (viscous, not elastic): {final:.4e} < T/M = {T / M:.4e}",
          final < 0.99 * T / M),
     ]
-    failed = 0
-    for text, ok in checks:
-        failed += not ok
-        print(("ok   " if ok else "FAIL ") + text)
-    print(f"{len(checks) - failed} passed, {failed} failed")
-    return 1 if failed else 0
+    return report(checks)
 
 
 if __name__ == "__main__":

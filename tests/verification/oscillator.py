@@ -9,8 +9,9 @@ is second-order and does not damp; backward Euler (theta = 1) damps the oscillat
 import csv
 import math
 import os
-import subprocess
 import sys
+
+from checks import report, run_config
 
 RHO, K, T = 1.0e-6, 1.0, 1.0e-3          # kg/mm^3, kPa/mm, kPa  -> w = 1000 rad/s
 W = math.sqrt(K / RHO)
@@ -18,10 +19,8 @@ PERIOD = 2 * math.pi / W
 
 
 def run(exe, out, root, theta, steps_per_period):
-    cfg = os.path.join(out, f"osc_{theta}_{steps_per_period}.yaml")
     dt = PERIOD / steps_per_period
-    with open(cfg, "w") as f:
-        f.write(f"""name: oscillator
+    rundir, _ = run_config(exe, out, f"osc_{theta}_{steps_per_period}", f"""name: oscillator
 mesh: {{geo: {os.path.join(root, 'meshes', 'unit_box.geo')}, parameters: {{n: 1, hex: 1}}, order: 1}}
 materials:
   - {{region: body, density: {RHO}, tissue: [{{type: neo_hooke, mu: 1.0e6, lambda: 1.0e6}}]}}
@@ -37,10 +36,6 @@ output: {{vtu: false}}
 probes:
   - {{name: tip, type: displacement, point: [1, 0.5, 0.5]}}
 """)
-    rundir = cfg[:-5]
-    proc = subprocess.run([exe, "run", cfg, "-o", rundir, "--quiet"], capture_output=True, text=True, timeout=300)
-    if proc.returncode != 0:
-        sys.exit(f"FAIL: exit {proc.returncode}: {proc.stderr}")
     with open(os.path.join(rundir, "probes.csv")) as f:
         rows = list(csv.DictReader(f))
     # Largest error over the period against the analytic motion, relative to the amplitude.
@@ -63,12 +58,7 @@ def main():
         (f"theta 0.5: peak {p200:.4f} of the amplitude (no damping, > 0.999)", p200 > 0.999),
         (f"theta 1.0: peak {p_be:.4f} of the amplitude (backward Euler damps: < 0.97 at 100 steps/period)", p_be < 0.97),
     ]
-    failed = 0
-    for text, ok in checks:
-        failed += not ok
-        print(("ok   " if ok else "FAIL ") + text)
-    print(f"{len(checks) - failed} passed, {failed} failed")
-    return 1 if failed else 0
+    return report(checks)
 
 
 if __name__ == "__main__":

@@ -8,16 +8,15 @@ time, residual history), after cutting the step down to dt_min; summary.json say
 import json
 import math
 import os
-import subprocess
 import sys
+
+from checks import report, run_config
 
 
 def main():
     exe, out, root = sys.argv[1:4]
     os.makedirs(out, exist_ok=True)
-    cfg = os.path.join(out, "crush.yaml")
-    with open(cfg, "w") as f:
-        f.write(f"""name: crush
+    run, proc = run_config(exe, out, "crush", f"""name: crush
 mesh: {{geo: {os.path.join(root, 'meshes', 'land_beam.geo')}, parameters: {{N: 10}}, order: 1}}
 materials:
   - {{region: tissue, tissue: [{{type: neo_hooke, mu: 1.0, lambda: 1.0}}]}}
@@ -29,11 +28,8 @@ solver: {{newton: {{max_iterations: 8}}}}
 output: {{vtu: false}}
 probes:
   - {{name: tip, type: position, point: [10, 0.5, 1]}}
-""")
-    run = os.path.join(out, "crush")
-    proc = subprocess.run([exe, "run", cfg, "-o", run, "--quiet"], capture_output=True, text=True, timeout=300)
+""", expect_code=3)
     checks = []
-    checks.append((f"exit code {proc.returncode} (expected 3)", proc.returncode == 3))
     msg = proc.stderr
     checks.append(("the message names the step, the time and the residuals",
                    "step" in msg and "t =" in msg and "Newton residuals" in msg))
@@ -50,14 +46,10 @@ probes:
         for line in f.readlines()[1:]:
             values += [float(v) for v in line.strip().split(",")]
     checks.append((f"probes.csv: {len(values)} values, all finite", all(math.isfinite(v) for v in values)))
-    failed = 0
-    for text, ok in checks:
-        failed += not ok
-        print(("ok   " if ok else "FAIL ") + text)
-    if failed:
+    code = report(checks)
+    if code:
         print(msg)
-    print(f"{len(checks) - failed} passed, {failed} failed")
-    return 1 if failed else 0
+    return code
 
 
 if __name__ == "__main__":

@@ -1,0 +1,29 @@
+"""Shared by the verification scripts: run poroheart on a generated config, report checks."""
+import os
+import subprocess
+import sys
+
+
+def run_config(exe, out, name, text, expect_code=0):
+    """Writes OUT/NAME.yaml, runs it into OUT/NAME; returns (run directory, completed process).
+    Exits the script with a failure when the exit code is not expect_code."""
+    cfg = os.path.join(out, name + ".yaml")
+    with open(cfg, "w") as f:
+        f.write(text)
+    run = os.path.join(out, name)
+    proc = subprocess.run([exe, "run", cfg, "-o", run, "--quiet"], capture_output=True, text=True, timeout=300)
+    if proc.returncode != expect_code:
+        print(f"FAIL {name}: exit {proc.returncode} (expected {expect_code}): {proc.stderr.strip()}")
+        print("0 passed, 1 failed")
+        sys.exit(1)
+    return run, proc
+
+
+def report(checks):
+    """checks: list of (text, ok). Prints them and the closing count; returns the exit code."""
+    failed = 0
+    for text, ok in checks:
+        failed += not ok
+        print(("ok   " if ok else "FAIL ") + text)
+    print(f"{len(checks) - failed} passed, {failed} failed")
+    return 1 if failed else 0
