@@ -148,6 +148,8 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
     problem.initial_acceleration(U, 0.0, A);
   }
   const double theta = scene.time.theta;
+  Vec U_older = scene.solid.inertia ? nullptr : problem.create_vector();  // u_{n-1}, for the predictor
+  double dt_last = 0.0;
   Gather gather(U);
   std::vector<int> widths;
   if (rank == 0)
@@ -191,11 +193,19 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
     VecDestroy(&V);
     VecDestroy(&A);
     VecDestroy(&A_hist);
+    VecDestroy(&U_older);
   };
 
   while (t < to.t_end - 1e-12 * to.t_end) {
     const double dt_try = std::min(dt, to.t_end - t);
     check(VecCopy(U, U_prev));
+    // Quasi-static predictor: extrapolate the last accepted increment (saves about one Newton
+    // iteration per step); kept only if the extrapolated state is admissible.
+    if (U_older && dt_last > 0.0) {
+      check(VecAXPBYPCZ(U, dt_try / dt_last, -dt_try / dt_last, 1.0, U_prev, U_older));
+      problem.apply_dirichlet(U, t + dt_try);
+      if (!problem.residual(U, t + dt_try, R_raw)) check(VecCopy(U_prev, U));
+    }
     problem.apply_dirichlet(U, t + dt_try);
     problem.set_time_step(dt_try);
     double shift = 0.0;
@@ -231,6 +241,8 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
       check(VecAXPBYPCZ(V, 1.0 / (theta * dt_try), -1.0 / (theta * dt_try), -(1.0 - theta) / theta, U, U_prev));
       check(VecWAXPY(A, shift, U, A_hist));
     }
+    if (U_older) check(VecCopy(U_prev, U_older));
+    dt_last = dt_try;
     t += dt_try;
     if (to.t_end - t < 1e-12 * to.t_end) t = to.t_end;  // no round-off at the end time
     ++step;
