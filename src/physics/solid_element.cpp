@@ -18,7 +18,7 @@ void reference_gradients(const Eigen::MatrixXd& dN, const NodeMatrix& X, Eigen::
   const Mat3 inv = jac.inverse();
   grad.resize(dN.rows(), 3);
   grad.setZero();
-  grad.leftCols(dim) = dN * inv.topLeftCorner(dim, dim);
+  grad.leftCols(dim).noalias() = dN * inv.topLeftCorner(dim, dim);
 }
 
 // Strain-displacement matrix of node a, component k: dE_voigt = B(:, k) du_k (Bonet & Wood 9.4).
@@ -39,13 +39,19 @@ inline Vec6 to_voigt(const Mat3& S) {
   return v;
 }
 
-// The Lagrange-multiplier stress -p J C^-1 and its tangent, from the same AD helper as the models.
+// The Lagrange-multiplier stress S_p = -p J C^-1 and its tangent (Holzapfel 2000, eq. 6.166):
+//   dS_p/dE = -p J (C^-1 (x) C^-1 - 2 I_{C^-1}),  I_{C^-1}_ijkl = (C^-1_ik C^-1_jl + C^-1_il C^-1_jk)/2,
+// which in the Voigt form with engineering-shear columns is D(ij, kl) = dS_p_ij/dE_kl.
 void pressure_stress(const Mat3& F, double p, TissueResponse& out) {
-  const Mat3 E = 0.5 * (F.transpose() * F - Mat3::Identity());
-  stress_and_tangent(E, [&](const Mat3T<AD>& e) {
-    const Kinematics<AD> k(e);
-    return Mat3T<AD>((-p * k.J) * k.Cinv);
-  }, out);
+  static const int index[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {1, 2}, {0, 2}};
+  const double J = F.determinant();
+  const Mat3 Ci = (F.transpose() * F).inverse();
+  out.S = -p * J * Ci;
+  for (int I = 0; I < 6; ++I)
+    for (int K = 0; K < 6; ++K) {
+      const int i = index[I][0], j = index[I][1], k = index[K][0], l = index[K][1];
+      out.dS_dE(I, K) = -p * J * (Ci(i, j) * Ci(k, l) - (Ci(i, k) * Ci(j, l) + Ci(i, l) * Ci(j, k)));
+    }
 }
 
 // The history slice of quadrature point q.
@@ -130,8 +136,10 @@ void solid_cell(const SolidCellInput& in, bool want_tangent, SolidCellOutput& ou
       for (int b = 0; b < n; ++b)
         for (int k = 0; k < nc; ++k) out.K(a * nc + k, b * nc + k) += w * GS(a, b);
     if (mixed) {
-      const Eigen::VectorXd BtJ = B.transpose() * JCinv;  // dJ/du
-      const Eigen::MatrixXd Kup = -w * BtJ * in.p_space->N[q].transpose();
+      const Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, 3 * kMaxNodes, 1> BtJ =
+          B.transpose() * JCinv;  // dJ/du
+      const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, 3 * kMaxNodes, kMaxNodes> Kup =
+          -w * BtJ * in.p_space->N[q].transpose();
       out.K.topRightCorner(n * nc, np) += Kup;
       out.K.bottomLeftCorner(np, n * nc) += Kup.transpose();
     }
