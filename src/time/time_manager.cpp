@@ -157,15 +157,17 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
 
   auto record = [&](int step, double t, bool write_fields) {
     const auto t0 = Clock::now();
-    const std::vector<double> full = gather(U, rank);
-    std::vector<double> raw;
-    if (needs_reactions) {
-      problem.residual(U, t, R_raw, true);
-      raw = gather(R_raw, rank);
-    }
-    if (rank == 0) {
-      s.probe_values = probes->evaluate(full, raw);
-      if (csv) csv->add(t, s.probe_values);
+    if (!scene.probes.empty()) {  // probes see the whole solution on rank 0
+      const std::vector<double> full = gather(U, rank);
+      std::vector<double> raw;
+      if (needs_reactions) {
+        problem.residual(U, t, R_raw, true);
+        raw = gather(R_raw, rank);
+      }
+      if (rank == 0) {
+        s.probe_values = probes->evaluate(full, raw);
+        csv->add(t, s.probe_values);
+      }
     }
     if (fields && write_fields) fields->write(step, t, U);  // every rank writes its cells
     s.output_s += seconds(t0);

@@ -4,12 +4,13 @@
   land_table.py out/bench/land.csv
 """
 import csv
+import json
 import sys
 
 NAMES = {"mixed": "Tet10/Tet4 Taylor-Hood, 14-pt rule", "mixed_q2": "Tet10/Tet4 Taylor-Hood, 4-pt rule",
          "penalty": "Tet4 + volumetric penalty"}
 TITLES = {"land_p1": "Problem 1 (beam): z of (10, 0.5, 1), reference 4.17 (consensus 4.15-4.19)",
-          "land_p2": "Problem 2 (ellipsoid): z of the endocardial apex, reference -26.612"}
+          "land_p2": "Problem 2 (ellipsoid): z of the endocardial apex, reference -26.612 (epicardial -28.279, cavity 10 734 mm³)"}
 PARAM = {"land_p1": "N (divisions along x)", "land_p2": "h (mm)"}
 
 
@@ -20,11 +21,18 @@ def main():
         if not pr:
             continue
         print(f"**{TITLES[problem]}**\n")
-        print(f"| formulation | {PARAM[problem]} | cells | dofs | result (mm) | error vs reference | wall time (s) | peak memory (MB) | Newton its |")
-        print("|---|---|---|---|---|---|---|---|---|")
+        extra = problem == "land_p2"  # also the epicardial apex (reference -28.279) and the cavity volume
+        head = " epi apex z (mm) | cavity (mm³) |" if extra else ""
+        print(f"| formulation | {PARAM[problem]} | cells | dofs | result (mm) | error vs reference |{head} "
+              "wall time (s) | peak memory (MB) | Newton its |")
+        print("|---|---|---|---|---|---|" + ("---|---|" if extra else "") + "---|---|---|")
         for r in pr:
+            cols = ""
+            if extra:
+                p = json.loads(r["probes"])
+                cols = f" {p['apex_epi'][2]:.4f} | {p['cavity']:.0f} |"
             print(f"| {NAMES[r['method']]} | {r['level']} | {r['cell_type']} | {r['dofs']} | {float(r['result']):.4f} | "
-                  f"{float(r['error_ref']):.4f} | {float(r['wall_time_s']):.1f} | {float(r['peak_rss_mb']):.0f} | "
+                  f"{float(r['error_ref']):.4f} |{cols} {float(r['wall_time_s']):.1f} | {float(r['peak_rss_mb']):.0f} | "
                   f"{r['newton_iterations']} |")
         print()
 
