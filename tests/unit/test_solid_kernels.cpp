@@ -20,18 +20,13 @@
 #include "physics/material.hpp"
 #include "physics/solid_element.hpp"
 
+#include "builtin_registries.hpp"
+
 using namespace poroheart;
 
 namespace {
 
-const Registries& builtin() {
-  static const Registries r = [] {
-    Registries reg;
-    register_builtin(reg);
-    return reg;
-  }();
-  return r;
-}
+using poroheart::testing::builtin;
 
 Material make_material(const std::vector<std::string>& names, const FiberFrame& frame = {}) {
   Material m;

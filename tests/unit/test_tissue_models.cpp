@@ -17,6 +17,8 @@
 #include "core/registries.hpp"
 #include "models/tissue_model.hpp"
 
+#include "builtin_registries.hpp"
+
 using namespace poroheart;
 
 namespace {
@@ -151,14 +153,7 @@ struct NamedModel {
   std::shared_ptr<const TissueModel> model;
 };
 
-const Registries& builtin() {
-  static const Registries r = [] {
-    Registries reg;
-    register_builtin(reg);
-    return reg;
-  }();
-  return r;
-}
+using poroheart::testing::builtin;
 
 std::vector<NamedModel> all_models() {
   std::vector<NamedModel> out;

@@ -1,0 +1,16 @@
+#pragma once
+// The registries with every built-in model, built once for the unit tests.
+#include "core/registries.hpp"
+
+namespace poroheart::testing {
+
+inline const Registries& builtin() {
+  static const Registries r = [] {
+    Registries reg;
+    register_builtin(reg);
+    return reg;
+  }();
+  return r;
+}
+
+}  // namespace poroheart::testing
