@@ -21,6 +21,9 @@ find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
 pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5-openmpi)
 # CVODE for the cell models (Debian libsundials-dev; only src/time/cell_cvode.cpp includes it).
 find_package(SUNDIALS 6 REQUIRED COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense)
+# muParser for activation signals given as expressions (Debian libmuparser-dev; only
+# models/activation/activation_signal.cpp includes it).
+pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
 
 # The engine, the models and the fiber tools form one library; the CLI and tests link it.
 file(GLOB_RECURSE PH_SOURCES CONFIGURE_DEPENDS
@@ -33,7 +36,7 @@ target_compile_options(poroheart_core PRIVATE -Wall -Wextra)
 target_link_libraries(poroheart_core PUBLIC PkgConfig::PETSc MPI::MPI_CXX Eigen3::Eigen yaml-cpp
   nlohmann_json::nlohmann_json ${VTK_LIBRARIES} ${GMSH_LIBRARY} PkgConfig::HDF5)
 target_link_libraries(poroheart_core PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
-  SUNDIALS::sunlinsoldense)
+  SUNDIALS::sunlinsoldense PkgConfig::MUPARSER)
 vtk_module_autoinit(TARGETS poroheart_core MODULES ${VTK_LIBRARIES})
 
 add_executable(poroheart src/app/main.cpp)

@@ -14,7 +14,10 @@
 //     dV_m/dt = -I_ion/C_m + I_stim. The monodomain diffuses that state between cell steps.
 //   - tension models: read V_m or Ca_i from their inputs (an ionic model chained before them, or
 //     the monodomain) and give tension().
-//   - activation laws of time alone (the seed's): neither input; no states = prescribed.
+//   - activation laws of time alone (the seed's): neither input; no states = prescribed. The
+//     seed's may also be given as a signal u(t, X) in space and time: such a model says so
+//     (varies_in_space) and reads the point's reference position X from its inputs.
+#include <Eigen/Core>
 #include <span>
 #include <string>
 #include <vector>
@@ -33,6 +36,7 @@ struct ActivationInputs {
   double Vm = 0.0;      // transmembrane potential (mV), from electrophysiology or a chained model
   double Ca_i = 0.0;    // intracellular calcium (uM), from a chained ionic model
   double I_stim = 0.0;  // applied stimulus current per capacitance (uA/uF = mV/ms), > 0 depolarises
+  Eigen::Vector3d X = Eigen::Vector3d::Zero();  // reference position of the point (mm)
 };
 
 class ActivationModel {
@@ -55,6 +59,9 @@ class ActivationModel {
   // Active tension (kPa, 2nd Piola–Kirchhoff along the fiber) of state y at time t; 0 for models
   // that only do electrophysiology.
   virtual double tension(double t, std::span<const double> y) const = 0;
+  // Whether rhs depends on the position inputs.X: the solid then integrates the model at each
+  // quadrature point, not once for its whole region.
+  virtual bool varies_in_space() const { return false; }
   // Index of the V_m state (mV) for electrophysiology models; -1 otherwise.
   virtual int membrane_potential() const { return -1; }
   // What this model hands to a tension model chained after it: V_m and Ca_i of state y

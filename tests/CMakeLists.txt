@@ -97,6 +97,19 @@ set_tests_properties(fibers_cli PROPERTIES LABELS "coarse" TIMEOUT 300)
 add_test(NAME activation_seed COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verification/activation.py
          $<TARGET_FILE:poroheart> ${VOUT}/activation ${CMAKE_SOURCE_DIR})
 set_tests_properties(activation_seed PROPERTIES LABELS "coarse" TIMEOUT 300)
+# The same law driven by a given signal: an expression or a table of the built-in curve, a
+# travelling activation integrated at each quadrature point, and its restart from a checkpoint.
+add_test(NAME activation_signal COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verification/activation_signal.py
+         $<TARGET_FILE:poroheart> ${VOUT}/activation_signal ${CMAKE_SOURCE_DIR})
+set_tests_properties(activation_signal PROPERTIES LABELS "coarse" TIMEOUT 300)
+# An activation travelling from the apex (z = -50 mm) through the coarse porous heart: np = 1 and
+# np = 2 agree (the per-point states and the region's volume-mean tension across ranks).
+add_test(NAME activation_signal_mpi COMMAND ${CHECK_RUN} parallel $<TARGET_FILE:poroheart>
+         ${CMAKE_SOURCE_DIR}/configs/porous_heart.yaml ${VOUT}/activation_signal_mpi --set mesh.parameters.h=5
+         --set time.t_end=0.2 --set time.dt=0.005 --set solver.newton.jacobian_reuse=0
+         --set "materials.0.activation.signal={expression: '-30 + 35*(t > 0.1 + 0.002*(z + 50))'}" --np 2 --rtol 1e-8)
+set_tests_properties(activation_signal_mpi PROPERTIES LABELS "mpi" TIMEOUT 900 PROCESSORS 2
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMP_NUM_THREADS=1")
 
 # The porous heart on a coarse mesh (h = 5 mm, dt = 2 ms): contraction following the activation,
 # pressure peaking in the septum, not simply following the activation.

@@ -10,7 +10,7 @@ packages=(
   libsundials-dev
   libhdf5-openmpi-dev
   libvtk9-dev
-  libyaml-cpp-dev nlohmann-json3-dev
+  libyaml-cpp-dev nlohmann-json3-dev libmuparser-dev
   gmsh libgmsh-dev
   googletest libgtest-dev
   openmpi-bin

@@ -315,7 +315,7 @@ int cell_command(const std::vector<std::string>& args, const Registries& reg) {
 
   CellIntegrator step_model(*model, a.options);
   std::unique_ptr<CellIntegrator> step_ionic = ionic ? std::make_unique<CellIntegrator>(*ionic, a.options) : nullptr;
-  ActivationInputs fixed;
+  ActivationInputs fixed;  // one cell, at the origin (X = 0)
   if (a.input) (a.input->first == "Vm" ? fixed.Vm : fixed.Ca_i) = a.input->second;
   const auto& ep_y = ionic ? yi : y;
   std::vector<double> trace_t = {0.0}, trace_V;

@@ -196,6 +196,9 @@ void describe(const Registry<Base>& r, const typename Registry<Base>::Entry& e) 
     std::printf("  %-10s %-8s %-12s %-14s %s\n", p.name.c_str(), p.unit.c_str(), def.str().c_str(),
                 p.range.describe().c_str(), p.doc.c_str());
   }
+  if (e.keys.empty()) return;
+  std::printf("  %-10s %s\n", "key", "meaning");
+  for (const auto& k : e.keys) std::printf("  %-10s %s\n", k.name.c_str(), k.doc.c_str());
 }
 
 template <class Base>

@@ -18,6 +18,13 @@ struct ParamSpec {
   bool required = false;  // no default: the config must give it
 };
 
+// A key that is not a number (a file, a sub-block), read by the model itself from its config
+// block; declared so that `poroheart models --describe` lists it.
+struct KeySpec {
+  std::string name;
+  std::string doc;
+};
+
 class Params {
  public:
   double operator[](const std::string& name) const;  // throws std::out_of_range for undeclared names

@@ -22,16 +22,25 @@ class Registry {
     std::string name;
     std::string doc;
     std::vector<ParamSpec> params;
-    std::function<std::unique_ptr<Base>(const Params&)> make;
+    std::vector<KeySpec> keys;  // the model's own keys, which it reads from its block
+    std::function<std::unique_ptr<Base>(const Params&, const ConfigNode*)> build;
+    // block: the model's config block; null when it is built from parameters alone.
+    std::unique_ptr<Base> make(const Params& p, const ConfigNode* block = nullptr) const { return build(p, block); }
   };
 
   explicit Registry(std::string family) : family_(std::move(family)) {}
 
+  // A model is built as Model(params), or, if it reads keys of its own, as Model(params, block).
   template <std::derived_from<Base> Model>
-  void add(std::string name, std::string doc, std::vector<ParamSpec> params) {
+  void add(std::string name, std::string doc, std::vector<ParamSpec> params, std::vector<KeySpec> keys = {}) {
     if (entries_.count(name)) throw std::logic_error(family_ + " model '" + name + "' registered twice");
-    Entry e{name, std::move(doc), std::move(params),
-            [](const Params& p) -> std::unique_ptr<Base> { return std::make_unique<Model>(p); }};
+    Entry e{name, std::move(doc), std::move(params), std::move(keys),
+            [](const Params& p, const ConfigNode* block) -> std::unique_ptr<Base> {
+              if constexpr (std::constructible_from<Model, const Params&, const ConfigNode*>)
+                return std::make_unique<Model>(p, block);
+              else
+                return std::make_unique<Model>(p);
+            }};
     entries_.emplace(std::move(name), std::move(e));
   }
 
@@ -46,7 +55,7 @@ class Registry {
     return it->second;
   }
 
-  // Builds the model named by block.type with its parameters read from the block.
+  // Builds the model named by block.type with its parameters (and own keys) read from the block.
   std::unique_ptr<Base> create(const ConfigNode& block) const {
     const ConfigNode type = block.child("type");
     const std::string name = type.as_string();
@@ -56,7 +65,7 @@ class Registry {
     } catch (const InputError& err) {
       type.fail(err.what());
     }
-    return e->make(read_params(block, e->params));
+    return e->make(read_params(block, e->params), &block);
   }
 
   std::unique_ptr<Base> create_default(const std::string& name) const {

@@ -230,6 +230,7 @@ void Monodomain::step(double t, double h) {
     V_old[k] = y[vm_index_];
     ActivationInputs in;
     in.Vm = y[vm_index_];
+    in.X = mesh_.X[owned_nodes_[k]];
     for (std::size_t s = 0; s < ns; ++s)
       if (stimulated_[k * ns + s] && options_.stimuli[s].active(t)) in.I_stim += options_.stimuli[s].current;
     cell_integrator_->step(t, h, in, {y, n_cell_});

@@ -111,7 +111,7 @@ void solid_cell(const SolidCellInput& in, bool want_tangent, SolidCellOutput& ou
 
     pt.F = F;
     pt.frame = frame_of(in, q);
-    pt.Ta = in.Ta;
+    pt.Ta = tension_of(in, q);
     point_history(in, q, pt);
     in.material->evaluate(pt, has_p && !poro, resp);  // the mixed formulation replaces volumetric parts
     double pq = 0.0;
@@ -206,7 +206,7 @@ void solid_cell_stress(const SolidCellInput& in, Mat3& sigma, double& J_avg) {
     const double J = F.determinant();
     pt.F = F;
     pt.frame = frame_of(in, q);
-    pt.Ta = in.Ta;
+    pt.Ta = tension_of(in, q);
     point_history(in, q, pt);
     in.material->evaluate(pt, has_p && !in.perfusion, resp);
     Mat3 S = resp.S;

@@ -35,6 +35,7 @@ struct SolidCellInput {
   Eigen::VectorXd p;                    // corner pressures (mixed or perfusion)
   double t = 0.0, dt = 0.0;
   double Ta = 0.0;  // active tension of the cell's region (kPa), from its activation model
+  std::span<const double> point_Ta;     // per quadrature point (kPa), where the activation varies in space
   // Perfusion: the laws, the last accepted state (u_n, p_n), theta and the stabilisation tau.
   const Perfusion* perfusion = nullptr;
   NodeMatrix u_n;
@@ -48,6 +49,10 @@ struct SolidCellInput {
 
 inline const FiberFrame& frame_of(const SolidCellInput& in, std::size_t q) {
   return in.frames.empty() ? in.material->frame : in.frames[q];
+}
+
+inline double tension_of(const SolidCellInput& in, std::size_t q) {
+  return in.point_Ta.empty() ? in.Ta : in.point_Ta[q];
 }
 
 struct SolidCellOutput {

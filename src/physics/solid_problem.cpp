@@ -2,6 +2,7 @@
 
 #include <petscksp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -66,6 +67,11 @@ SolidProblem::SolidProblem(const Mesh& mesh, const Topology& topo, const DofLayo
       }
     }
   }
+
+  const bool point_tensions = std::any_of(materials_.begin(), materials_.end(), [](const Material& m) {
+    return m.activation && m.activation->varies_in_space();
+  });
+  if (point_tensions) tension_of_point_.assign(dofs.my_cells.size() * u_space_->rule->weights.size(), 0.0);
 
   // Point history of the cells assembled here, in the reference state.
   for (const auto& m : materials_) state_stride_ = std::max(state_stride_, m.state_size());
@@ -154,10 +160,35 @@ void SolidProblem::gather_cell(std::size_t cell, Value&& value, SolidCellInput& 
   in.material = &material_of_cell(cell);
   in.Ta = tension_of_cell_.empty() ? tension_of_tag_[mesh_.cells.tags[cell]]
                                    : tension_of_cell_[static_cast<std::size_t>(my_index_[cell])];
+  in.point_Ta = {};
+  if (tension_of_cell_.empty() && in.material->activation && in.material->activation->varies_in_space()) {
+    const std::size_t nq = u_space_->rule->weights.size();
+    in.point_Ta =
+        std::span<const double>(tension_of_point_).subspan(static_cast<std::size_t>(my_index_[cell]) * nq, nq);
+  }
   if (!point_frames_.empty()) {
     const std::size_t nq = u_space_->rule->weights.size();
     in.frames = std::span<const FiberFrame>(point_frames_).subspan(static_cast<std::size_t>(my_index_[cell]) * nq, nq);
   }
+}
+
+std::vector<SolidProblem::QuadraturePoint> SolidProblem::region_points(int tag) const {
+  std::vector<QuadraturePoint> points;
+  const Tabulation& tab = *u_space_;
+  NodeMatrix X(nodes_per_cell(mesh_.cells.type), 3);
+  GradientMatrix grad;
+  for (std::size_t i = 0; i < dofs_.my_cells.size(); ++i) {
+    const std::size_t cell = dofs_.my_cells[i];
+    if (mesh_.cells.tags[cell] != tag) continue;
+    const auto c = mesh_.cells.cell(cell);
+    for (std::size_t a = 0; a < c.size(); ++a) X.row(a) = mesh_.X[c[a]].transpose();
+    for (std::size_t q = 0; q < tab.rule->weights.size(); ++q) {
+      double detJ0 = 0.0;
+      reference_gradients(tab.dN[q], X, grad, detJ0);
+      points.push_back({i * tab.rule->weights.size() + q, X.transpose() * tab.N[q], tab.rule->weights[q] * detJ0});
+    }
+  }
+  return points;
 }
 
 FiberFrame SolidProblem::cell_frame(std::size_t i) const {

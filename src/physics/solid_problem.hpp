@@ -68,6 +68,16 @@ class SolidProblem {
   // Active tension per cell assembled here (dofs.my_cells order), from electrophysiology; it
   // replaces the regions' tension from then on.
   void set_cell_tensions(std::vector<double> Ta) { tension_of_cell_ = std::move(Ta); }
+  // Regions whose activation varies in space take their tension per quadrature point instead:
+  // the points of my cells in region `tag`, with their index (my cell i, point q: i nq + q),
+  // reference position X (mm) and volume w_q det J0 (mm^3); and the tension (kPa) at one of them.
+  struct QuadraturePoint {
+    std::size_t index;
+    Vec3 X;
+    double volume;
+  };
+  std::vector<QuadraturePoint> region_points(int tag) const;
+  void set_point_tension(std::size_t index, double Ta) { tension_of_point_.at(index) = Ta; }
   // Perfusion: the last accepted state U_n, which the fluid mass balance of the step starts from.
   void set_previous_state(Vec U_n);
   // The acceleration in equilibrium with the loads at t: M a = -(f_int - f_ext)(U), a = 0 on
@@ -121,6 +131,7 @@ class SolidProblem {
   std::vector<const Material*> material_of_tag_;  // indexed by cell tag
   std::vector<double> tension_of_tag_;            // active tension per cell tag (kPa)
   std::vector<double> tension_of_cell_;           // per my cell, if electrophysiology gives it
+  std::vector<double> tension_of_point_;          // per my cell, per quadrature point, if an activation varies in space
   std::vector<BoundaryCondition> bcs_;
   SolidOptions options_;
   const Tabulation* u_space_ = nullptr;

@@ -20,6 +20,7 @@
 #include "io/summary.hpp"
 #include "mesh/topology.hpp"
 #include "solve/newton.hpp"
+#include "time/region_activation.hpp"
 #include "verification/analytic.hpp"
 
 namespace poroheart {
@@ -104,27 +105,14 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
     s.stages.insert(s.stages.begin(), {scene.electrophysiology->tension_model ? "cell_ode+tension" : "cell_ode",
                                        "monodomain_diffusion"});
   }
-  // Activation: each region's cell model (uniform over the region without electrophysiology),
-  // its committed state y_n and the trial state of the step being solved.
-  struct RegionActivation {
-    const Material* material;
-    std::vector<double> y_n, y;
-    double Ta = 0.0;
-    std::unique_ptr<CellIntegrator> integrator;
-  };
+  // Activation: each region's cell model (uniform over the region without electrophysiology,
+  // unless the model varies in space), time/region_activation.hpp.
   std::vector<RegionActivation> activations;
-  for (const auto& m : problem.materials()) {
-    if (!m.activation) continue;
-    RegionActivation a{&m, {}, {}, 0.0, std::make_unique<CellIntegrator>(*m.activation, scene.time.cell)};
-    for (const auto& st : m.activation->states()) a.y_n.push_back(st.initial);
-    a.y = a.y_n;
-    a.Ta = m.activation->tension(0.0, a.y_n);
-    problem.set_active_tension(m.tag, a.Ta);
-    activations.push_back(std::move(a));
-  }
+  for (const auto& m : problem.materials())
+    if (m.activation) activations.emplace_back(m, problem, scene.time.cell);
   if (!activations.empty()) {
     const bool ode = std::any_of(activations.begin(), activations.end(), [](const RegionActivation& a) {
-      return !a.y_n.empty();
+      return a.integrates_ode();
     });
     s.stages.insert(s.stages.begin(), ode ? "activation_ode" : "activation_prescribed");
   }
@@ -211,7 +199,7 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
           collective[i] = problem.prescribed_inflow(scene.probes[i].tag, t);
         if (scene.probes[i].kind == ProbeKind::ActiveTension)
           for (const auto& a : activations)
-            if (a.material->tag == scene.probes[i].tag) collective[i] = a.Ta;
+            if (a.material().tag == scene.probes[i].tag) collective[i] = a.tension();
         if (scene.probes[i].kind == ProbeKind::ActivationTime) collective[i] = ep->point_activation_time(tracked[i]);
         if (scene.probes[i].kind == ProbeKind::Potential) collective[i] = ep->point_potential(tracked[i]);
       }
@@ -237,9 +225,7 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
   int step = 0;
   // Checkpoint (after a commit): everything the next step reads, so that a restart continues
   // exactly as the uninterrupted run would.
-  auto activation_key = [](std::size_t region, const std::string& what) {
-    return "activation_" + std::to_string(region) + "_" + what;
-  };
+  auto activation_key = [](std::size_t region) { return "activation_" + std::to_string(region) + "_"; };
   auto write_checkpoint = [&] {
     CheckpointFile f(checkpoint_path(scene.output.directory, step), CheckpointFile::Mode::Write);
     f.write("t", t);
@@ -253,9 +239,7 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
       f.write("A", A);
     }
     f.write("solid_history", problem.history());
-    for (std::size_t i = 0; i < activations.size(); ++i)
-      for (std::size_t k = 0; k < activations[i].y_n.size(); ++k)
-        f.write(activation_key(i, std::to_string(k)), activations[i].y_n[k]);
+    for (std::size_t i = 0; i < activations.size(); ++i) activations[i].write(f, activation_key(i));
     if (ep) ep->write_checkpoint(f);
     f.write("error2", error2);
     f.write("reference2", reference2);
@@ -285,12 +269,7 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
     std::vector<double> history(problem.history().size());
     f.read("solid_history", history);
     problem.restore_history(history);
-    for (std::size_t i = 0; i < activations.size(); ++i) {
-      for (std::size_t k = 0; k < activations[i].y_n.size(); ++k)
-        activations[i].y_n[k] = f.read_scalar(activation_key(i, std::to_string(k)));
-      activations[i].y = activations[i].y_n;
-      activations[i].Ta = activations[i].material->activation->tension(t, activations[i].y_n);
-    }
+    for (std::size_t i = 0; i < activations.size(); ++i) activations[i].read(f, activation_key(i), t);
     if (ep) ep->read_checkpoint(f);
     error2 = f.read_scalar("error2");
     reference2 = f.read_scalar("reference2");
@@ -331,12 +310,7 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
     const double dt_try = std::min(dt, to.t_end - t);
     check(VecCopy(U, U_prev));
     // Cell stage: the activation ODEs over [t, t + dt] from the committed state, then the tension.
-    for (auto& a : activations) {
-      a.y = a.y_n;
-      a.integrator->step(t, dt_try, {}, a.y);
-      a.Ta = a.material->activation->tension(t + dt_try, a.y);
-      problem.set_active_tension(a.material->tag, a.Ta);
-    }
+    for (auto& a : activations) a.step(t, dt_try);
     if (ep) {
       ep->advance(t, dt_try);
       if (scene.electrophysiology->tension_model) problem.set_cell_tensions(ep->cell_tensions());
@@ -403,7 +377,7 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
     const bool last = t >= to.t_end - 1e-12 * to.t_end;
     record(step, t, step % scene.output.every == 0 || last);  // before the commit: rates need the old history
     problem.commit_history();
-    for (auto& a : activations) a.y_n = a.y;
+    for (auto& a : activations) a.commit();
     if (ep) ep->commit();
     if (scene.checkpoint_every > 0 && step % scene.checkpoint_every == 0) write_checkpoint();
     if (!options.quiet && rank == 0) {

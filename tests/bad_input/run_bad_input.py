@@ -544,6 +544,57 @@ def make_cases(base, geo, order2_mesh):
     add(Case("cell_integrator_unknown", edited(B, ("time.cell_integrator", "rk4")),
              err=["unknown value 'rk4'", "backward_euler, forward_euler, rush_larsen, cvode"]))
 
+    # -- The seed's law driven by a given signal: a table u(t) (CSV) or an expression u(t, x, y, z).
+    def signal(value):
+        return edited(B, ("materials.0.activation", {"type": "seed_active_stress", "signal": value}))
+
+    def table(text):
+        return {"config": signal({"table": "u.csv"}), "files": {"u.csv": text}}
+
+    sig = "materials[0].activation.signal"
+    add(Case("control_signal_table_check", **table("t,u\n0,-30\n0.2,5\n"), cmd=CHECK, rc=0, out=["valid"]))
+    add(Case("control_signal_expression_run", signal({"expression": "-30 + 35*(t > 0.05*x)"}), rc=0, results=True))
+    add(Case("control_models_describe_signal", None, cmd=["models", "--describe", "seed_active_stress"], rc=0,
+             out=["signal", "{table: FILE.csv}", "{expression:", "x, y, z (mm)"]))
+    add(Case("signal_table_missing", signal({"table": "nosuch.csv"}), err=["file not found", "nosuch.csv"],
+             at=(sig + ".table", r"table: nosuch.csv")))
+    add(Case("signal_table_is_a_directory", signal({"table": "."}), err=[sig + ".table", "file not found"]))
+    add(Case("signal_table_empty", **table(""), err=["u.csv: the file is empty", "header line"],
+             at=(sig + ".table", r"table: u.csv")))
+    add(Case("signal_table_header_missing", **table("0,-30\n0.2,5\n"),
+             err=["u.csv:1: the header line is missing", "t (s), u (1/s)"], at=(sig + ".table", r"table: u.csv")))
+    add(Case("signal_table_header_one_column", **table("time\n0\n"), err=["u.csv:1:", "got 1 column"]))
+    add(Case("signal_table_not_a_number", **table("t,u\n0,-30\n0.2,fast\n"),
+             err=["u.csv:3: column u: 'fast' is not a number"]))
+    add(Case("signal_table_three_values", **table("t,u\n0,-30\n0.2,5,1\n"),
+             err=["u.csv:3: expected 2 values (t, u), got 3"]))
+    add(Case("signal_table_one_row", **table("t,u\n0,-30\n"), err=["u.csv", "at least 2 rows", "got 1"]))
+    add(Case("signal_table_t_not_increasing", **table("t,u\n0,-30\n0.2,5\n0.2,4\n"),
+             err=["u.csv:4: t = 0.2 does not increase", "must increase strictly"]))
+    add(Case("signal_table_nan", **table("t,u\n0,-30\n0.2,nan\n"),
+             err=["u.csv:3: column u: 'nan' is not a finite number"]))
+    add(Case("signal_table_inf_time", **table("t,u\n0,-30\ninf,5\n"), err=["u.csv:3: column t: 'inf' is not a finite"]))
+    add(Case("signal_table_binary_garbage", **table(garbage(5)), err=["u.csv:", sig + ".table"]))
+    add(Case("signal_table_and_expression", signal({"table": "u.csv", "expression": "t"}),
+             files={"u.csv": "t,u\n0,-30\n0.2,5\n"}, err=[sig, "either 'table' or 'expression', not both"]))
+    add(Case("signal_unknown_key", signal({"tabel": "u.csv"}),
+             err=[sig, "unknown key 'tabel'", "did you mean 'table'", "{table: FILE.csv}"]))
+    add(Case("signal_not_a_map", signal("u.csv"), err=[sig, "expected {table: FILE.csv}", "{expression: TEXT}"]))
+    add(Case("signal_expression_syntax_error", signal({"expression": "-30 + 35*(t > "}),
+             err=['the expression "-30 + 35*(t > " is not valid', "Unexpected end of expression"],
+             at=(sig + ".expression", r"expression:")))
+    add(Case("signal_expression_unknown_variable", signal({"expression": "-30 + 35*(time > 0.1)"}),
+             err=["unknown variable 'time'", "t (s) and x, y, z (mm)"], at=(sig + ".expression", r"expression:")))
+    add(Case("signal_expression_two_values", signal({"expression": "t, x"}), err=["gives 2 values", "expected one"]))
+    # Finite when read, NaN at t = 0.5 (the first step): stops with the time (and the point, for an
+    # expression in x) and writes no NaN (no output before the first step here).
+    quiet = (("output", {"vtu": False}), ("probes", DELETE))
+    add(Case("signal_expression_nan_at_run_time", edited(signal({"expression": "5*sqrt(0.4 - t)"}), *quiet),
+             err=[sig + '.expression: the expression "5*sqrt(0.4 - t)" gives NaN at t = 0.5 s;', "must be finite"]))
+    add(Case("signal_expression_nan_at_a_point", edited(signal({"expression": "log(x - 5*t)"}), *quiet),
+             err=[sig + '.expression: the expression "log(x - 5*t)" gives NaN at t = 0.5 s, (x, y, z) = (',
+                  "must be finite"]))
+
     # -- The cell command: one cell of an activation model.
     seed = ["cell", "seed_active_stress", "--dt", "1e-3", "--t-end", "0.3"]
     tt06 = ["cell", "ten_tusscher_2006_epi", "--t-end", "0.02"]

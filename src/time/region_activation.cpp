@@ -1,0 +1,112 @@
+#include "time/region_activation.hpp"
+
+#include <mpi.h>
+#include <petscsys.h>
+
+#include "core/errors.hpp"
+
+namespace poroheart {
+namespace {
+
+// Runs f on every rank. An InputError or SolveError on some ranks is thrown on all of them, with
+// the message of the lowest of those ranks, so that none waits for the others in a collective call.
+template <class F>
+void collectively(F&& f) {
+  int code = 0;  // 1: InputError, 2: SolveError
+  std::string message;
+  try {
+    f();
+  } catch (const InputError& e) {
+    code = 1;
+    message = e.what();
+  } catch (const SolveError& e) {
+    code = 2;
+    message = e.what();
+  }
+  int rank = 0, ranks = 1;
+  MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
+  MPI_Comm_size(PETSC_COMM_WORLD, &ranks);
+  int first = code ? rank : ranks;
+  MPI_Allreduce(MPI_IN_PLACE, &first, 1, MPI_INT, MPI_MIN, PETSC_COMM_WORLD);
+  if (first == ranks) return;
+  int size = static_cast<int>(message.size());
+  MPI_Bcast(&code, 1, MPI_INT, first, PETSC_COMM_WORLD);
+  MPI_Bcast(&size, 1, MPI_INT, first, PETSC_COMM_WORLD);
+  message.resize(static_cast<std::size_t>(size));
+  MPI_Bcast(message.data(), size, MPI_CHAR, first, PETSC_COMM_WORLD);
+  if (code == 1) throw InputError(message);
+  throw SolveError(message);
+}
+
+}  // namespace
+
+RegionActivation::RegionActivation(const Material& material, SolidProblem& problem,
+                                   const CellIntegratorOptions& options)
+    : material_(material),
+      problem_(problem),
+      integrator_(std::make_unique<CellIntegrator>(*material.activation, options)),
+      n_(material.activation->states().size()),
+      varies_(material.activation->varies_in_space()) {
+  if (varies_) points_ = problem.region_points(material.tag);
+  for (std::size_t k = 0; k < (varies_ ? points_.size() : 1); ++k)
+    for (const auto& st : material.activation->states()) y_n_.push_back(st.initial);
+  y_ = y_n_;
+  if (varies_) {
+    Ta_ = apply_point_tensions(0.0);
+  } else {
+    Ta_ = material.activation->tension(0.0, y_n_);
+    problem.set_active_tension(material.tag, Ta_);
+  }
+}
+
+void RegionActivation::step(double t, double dt) {
+  y_ = y_n_;
+  if (!varies_) {
+    integrator_->step(t, dt, {}, y_);
+    Ta_ = material_.activation->tension(t + dt, y_);
+    problem_.set_active_tension(material_.tag, Ta_);
+    return;
+  }
+  collectively([&] {
+    ActivationInputs in;
+    for (std::size_t k = 0; k < points_.size(); ++k) {
+      in.X = points_[k].X;
+      integrator_->step(t, dt, in, std::span<double>(y_).subspan(k * n_, n_));
+    }
+  });
+  Ta_ = apply_point_tensions(t + dt);
+}
+
+double RegionActivation::apply_point_tensions(double t) {
+  double local[2] = {0.0, 0.0}, global[2];  // int Ta dV, int dV
+  for (std::size_t k = 0; k < points_.size(); ++k) {
+    const double Ta = material_.activation->tension(t, std::span<const double>(y_).subspan(k * n_, n_));
+    problem_.set_point_tension(points_[k].index, Ta);
+    local[0] += Ta * points_[k].volume;
+    local[1] += points_[k].volume;
+  }
+  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD);
+  return global[1] > 0.0 ? global[0] / global[1] : 0.0;
+}
+
+void RegionActivation::write(CheckpointFile& f, const std::string& key) const {
+  if (varies_) {
+    f.write(key + "points", y_n_);
+    return;
+  }
+  for (std::size_t k = 0; k < y_n_.size(); ++k) f.write(key + std::to_string(k), y_n_[k]);
+}
+
+void RegionActivation::read(CheckpointFile& f, const std::string& key, double t) {
+  if (varies_) {
+    f.read(key + "points", y_n_);
+    y_ = y_n_;
+    Ta_ = apply_point_tensions(t);
+    return;
+  }
+  for (std::size_t k = 0; k < y_n_.size(); ++k) y_n_[k] = f.read_scalar(key + std::to_string(k));
+  y_ = y_n_;
+  Ta_ = material_.activation->tension(t, y_n_);
+}
+
+}  // namespace poroheart
