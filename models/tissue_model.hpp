@@ -3,6 +3,8 @@
 // configuration. Given F and the fiber frame it returns the 2nd Piola–Kirchhoff stress S and
 // its tangent dS/dE (Chaste, 4C and svMultiPhysics return the same pair). History lives in
 // explicit spans (state_n: last committed, state: being computed), so Newton may re-evaluate.
+// A residual-only evaluation (tangent = false) leaves dS_dE unwritten; S, psi and the state it
+// writes are bit for bit those of the evaluation with the tangent.
 //
 // Voigt order used for dS_dE: (11, 22, 33, 12, 23, 13); the strain side uses engineering
 // shears (2 E12, 2 E23, 2 E13), so dS = dS_dE * dE_voigt.
@@ -26,13 +28,14 @@ struct TissuePoint {
   double Ta = 0.0;  // active tension from an activation model (kPa)
   double p = 0.0;   // pore / Lagrange pressure (kPa), for models that need it
   double t = 0.0, dt = 0.0;
+  bool tangent = true;  // false: the caller needs S only (a residual), dS_dE is not written
   std::span<const double> state_n;
   std::span<double> state;
 };
 
 struct TissueResponse {
   Mat3 S = Mat3::Zero();     // 2nd Piola–Kirchhoff stress (kPa)
-  Mat6 dS_dE = Mat6::Zero();  // tangent (kPa)
+  Mat6 dS_dE = Mat6::Zero();  // tangent (kPa), written only when TissuePoint::tangent
   double psi = 0.0;           // stored energy density (kPa = mJ/mm^3·1e3), 0 where not defined
 };
 

@@ -20,7 +20,7 @@ class ActiveFiberStress : public TissueModel {
     const double r = ramp_ > 0.0 ? std::clamp(pt.t / ramp_, 0.0, 1.0) : 1.0;
     const double T = pt.Ta + T0_ * r;
     out.S = T * pt.frame.f * pt.frame.f.transpose();
-    out.dS_dE.setZero();
+    if (pt.tangent) out.dS_dE.setZero();
     const Mat3 C = pt.F.transpose() * pt.F;
     out.psi = 0.5 * T * (pt.frame.f.dot(C * pt.frame.f) - 1.0);
   }

@@ -14,9 +14,14 @@ using AD = Eigen::AutoDiffScalar<Vec6>;
 template <class T>
 using Mat3T = Eigen::Matrix<T, 3, 3>;
 
-// Evaluates stress(E) for Voigt-seeded E and fills S and dS/dE.
+// Fills S = stress(E) and, when `tangent`, dS/dE from stress(E) on Voigt-seeded AD scalars
+// (`stress` is generic over the scalar type). S always comes from the evaluation in doubles:
+// the value part of the AD evaluation rounds differently (Eigen vectorises sums of doubles, not
+// of AD scalars), and the residual must not depend on whether a tangent was asked for.
 template <class StressFn>
-void stress_and_tangent(const Mat3& E, StressFn&& stress, TissueResponse& out) {
+void stress_and_tangent(const Mat3& E, bool tangent, StressFn&& stress, TissueResponse& out) {
+  out.S = stress(E);
+  if (!tangent) return;
   Mat3T<AD> Ead;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) {
@@ -25,8 +30,6 @@ void stress_and_tangent(const Mat3& E, StressFn&& stress, TissueResponse& out) {
       Ead(i, j) = AD(E(i, j), Vec6::Unit(v) * (i == j ? 1.0 : 0.5));
     }
   const Mat3T<AD> S = stress(Ead);
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) out.S(i, j) = S(i, j).value();
   for (int i = 0; i < 3; ++i)
     for (int j = i; j < 3; ++j) out.dS_dE.row(voigt_index(i, j)) = S(i, j).derivatives().transpose();
 }

@@ -24,7 +24,7 @@ class HolzapfelOgden : public TissueModel {
   void evaluate(const TissuePoint& pt, TissueResponse& out) const override {
     const Mat3 E = 0.5 * (pt.F.transpose() * pt.F - Mat3::Identity());
     const Vec3 f = pt.frame.f, s = pt.frame.s;
-    stress_and_tangent(E, [&](const Mat3T<AD>& e) { return stress<AD>(e, f, s); }, out);
+    stress_and_tangent(E, pt.tangent, [&](const auto& e) { return stress(e, f, s); }, out);
     const Kinematics<double> k(E);
     const double I1 = std::pow(k.J, -2.0 / 3.0) * k.C.trace();
     const double I4f = f.dot(k.C * f), I4s = s.dot(k.C * s), I8 = f.dot(k.C * s);

@@ -17,7 +17,7 @@ class MooneyRivlinIsochoric : public TissueModel {
 
   void evaluate(const TissuePoint& pt, TissueResponse& out) const override {
     const Mat3 E = 0.5 * (pt.F.transpose() * pt.F - Mat3::Identity());
-    stress_and_tangent(E, [&](const Mat3T<AD>& e) { return stress<AD>(e); }, out);
+    stress_and_tangent(E, pt.tangent, [&](const auto& e) { return stress(e); }, out);
     const Kinematics<double> k(E);
     const Mat3 Cbar = std::pow(k.J, -2.0 / 3.0) * k.C;
     const double I1 = Cbar.trace(), I2 = 0.5 * (I1 * I1 - (Cbar * Cbar).trace());

@@ -14,11 +14,12 @@ class SaintVenantKirchhoff : public TissueModel {
   void evaluate(const TissuePoint& pt, TissueResponse& out) const override {
     const Mat3 E = 0.5 * (pt.F.transpose() * pt.F - Mat3::Identity());
     out.S = lambda_ * E.trace() * Mat3::Identity() + 2.0 * mu_ * E;
+    out.psi = 0.5 * lambda_ * E.trace() * E.trace() + mu_ * (E * E).trace();
+    if (!pt.tangent) return;
     out.dS_dE.setZero();
     out.dS_dE.topLeftCorner<3, 3>().setConstant(lambda_);
     for (int i = 0; i < 3; ++i) out.dS_dE(i, i) += 2.0 * mu_;
     for (int i = 3; i < 6; ++i) out.dS_dE(i, i) = mu_;  // engineering shear: S_12 = 2 mu E_12 = mu gamma_12
-    out.psi = 0.5 * lambda_ * E.trace() * E.trace() + mu_ * (E * E).trace();
   }
 
  private:

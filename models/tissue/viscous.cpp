@@ -32,16 +32,16 @@ class Viscous : public TissueModel {
       std::copy(c, c + 6, pt.state.begin());
     }
     out.S.setZero();
-    out.dS_dE.setZero();
-    out.psi = 0.0;
+    if (pt.tangent) out.dS_dE.setZero();
+    out.psi = 0.0;  // a dissipation potential, not stored energy
     if (pt.state_n.size() != 6 || !(pt.dt > 0.0)) return;
     // S_v is linear in E (C = 2 E + I): dS_ij/dE_kl = eta/dt on each component, i.e. eta/dt on
     // the normal Voigt entries and eta/(2 dt) on the engineering shears (closed form, no AD).
     const Mat3 Cdot = (C - from_voigt(pt.state_n)) / pt.dt;
     out.S = 0.5 * eta_ * Cdot;
+    if (!pt.tangent) return;
     const double d = eta_ / pt.dt;
     out.dS_dE.diagonal() << d, d, d, 0.5 * d, 0.5 * d, 0.5 * d;
-    out.psi = 0.0;  // a dissipation potential, not stored energy
   }
 
  private:

@@ -21,16 +21,18 @@ class VolumetricPenalty : public TissueModel {
     const double J = pt.F.determinant();
     const Mat3 Ci = (pt.F.transpose() * pt.F).inverse();
     const double Jg = std::pow(J, gamma_);
-    const double dW = eps_ * gamma_ * (Jg - 1.0 / Jg) / J;                                   // W'(J)
-    const double d2W = eps_ * gamma_ * ((gamma_ - 1.0) * Jg + (gamma_ + 1.0) / Jg) / (J * J);  // W''(J)
-    const double g = J * dW, h = g + J * J * d2W;
+    const double dW = eps_ * gamma_ * (Jg - 1.0 / Jg) / J;  // W'(J)
+    const double g = J * dW;
     out.S = g * Ci;
+    out.psi = eps_ * (Jg + 1.0 / Jg - 2.0);
+    if (!pt.tangent) return;
+    const double d2W = eps_ * gamma_ * ((gamma_ - 1.0) * Jg + (gamma_ + 1.0) / Jg) / (J * J);  // W''(J)
+    const double h = g + J * J * d2W;
     for (int I = 0; I < 6; ++I)
       for (int K = 0; K < 6; ++K) {
         const int i = index[I][0], j = index[I][1], k = index[K][0], l = index[K][1];
         out.dS_dE(I, K) = h * Ci(i, j) * Ci(k, l) - g * (Ci(i, k) * Ci(j, l) + Ci(i, l) * Ci(j, k));
       }
-    out.psi = eps_ * (Jg + 1.0 / Jg - 2.0);
   }
   bool volumetric() const override { return true; }
 

@@ -36,12 +36,12 @@ bool mass_balance_point(const SolidCellInput& in, const MassBalancePoint& pt, co
   return true;
 }
 
-void fluid_inflow(const FacetInput& in, double qbar_dt, SolidCellOutput& out) {
+void fluid_inflow(const FacetInput& in, double qbar_dt, bool want_tangent, SolidCellOutput& out) {
   const Tabulation& tab = *in.space;
   const int n = static_cast<int>(in.X.rows());
   const bool line = cell_dimension(in.type) == 1;
   out.R.setZero(n);
-  out.K.setZero(n, n);
+  if (want_tangent) out.K.setZero(n, n);
   for (std::size_t q = 0; q < tab.rule->weights.size(); ++q) {
     const Eigen::Vector3d A1 = in.X.transpose() * tab.dN[q].col(0);
     const Eigen::Vector3d A2 = line ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d(in.X.transpose() * tab.dN[q].col(1));

@@ -35,7 +35,8 @@ bool mass_balance_point(const SolidCellInput& in, const MassBalancePoint& pt, co
 
 // Prescribed inflow qbar (volume per reference area and time) on a facet, over a step:
 // R_a += dt int N_a qbar dA on the facet's corner (pressure) nodes; `in` uses the linear facet.
-void fluid_inflow(const FacetInput& in, double qbar_dt, SolidCellOutput& out);
+// Its tangent is zero (K set only when want_tangent).
+void fluid_inflow(const FacetInput& in, double qbar_dt, bool want_tangent, SolidCellOutput& out);
 
 // Point values of the perfusion fields of one cell, averaged over its quadrature points:
 // porosity, fluid content J phi, and the relative Darcy flux in the current configuration,

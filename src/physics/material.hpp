@@ -35,9 +35,10 @@ struct Material {
 
   // Sum of the summands' responses; `skip_volumetric` for the mixed formulation. Each summand
   // sees its own slice of the point's history (pt.state_n / pt.state may be empty: no history).
+  // dS_dE only when pt.tangent.
   void evaluate(const TissuePoint& pt, bool skip_volumetric, TissueResponse& out) const {
     out.S.setZero();
-    out.dS_dE.setZero();
+    if (pt.tangent) out.dS_dE.setZero();
     out.psi = 0.0;
     TissueResponse part;
     TissuePoint own = pt;
@@ -51,7 +52,7 @@ struct Material {
       if (skip_volumetric && m->volumetric()) continue;
       m->evaluate(own, part);
       out.S += part.S;
-      out.dS_dE += part.dS_dE;
+      if (pt.tangent) out.dS_dE += part.dS_dE;
       out.psi += part.psi;
     }
   }

@@ -48,11 +48,12 @@ inline Vec6 to_voigt(const Mat3& S) {
 // The Lagrange-multiplier stress S_p = -p J C^-1 and its tangent (Holzapfel 2000, eq. 6.166):
 //   dS_p/dE = -p J (C^-1 (x) C^-1 - 2 I_{C^-1}),  I_{C^-1}_ijkl = (C^-1_ik C^-1_jl + C^-1_il C^-1_jk)/2,
 // which in the Voigt form with engineering-shear columns is D(ij, kl) = dS_p_ij/dE_kl.
-void pressure_stress(const Mat3& F, double p, TissueResponse& out) {
+void pressure_stress(const Mat3& F, double p, bool tangent, TissueResponse& out) {
   static const int index[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {1, 2}, {0, 2}};
   const double J = F.determinant();
   const Mat3 Ci = (F.transpose() * F).inverse();
   out.S = -p * J * Ci;
+  if (!tangent) return;
   for (int I = 0; I < 6; ++I)
     for (int K = 0; K < 6; ++K) {
       const int i = index[I][0], j = index[I][1], k = index[K][0], l = index[K][1];
@@ -98,6 +99,7 @@ void solid_cell(const SolidCellInput& in, bool want_tangent, SolidCellOutput& ou
   TissuePoint pt;
   pt.t = in.t;
   pt.dt = in.dt;
+  pt.tangent = want_tangent;
   TissueResponse resp, presp;
 
   for (std::size_t q = 0; q < tab.rule->weights.size(); ++q) {
@@ -117,9 +119,9 @@ void solid_cell(const SolidCellInput& in, bool want_tangent, SolidCellOutput& ou
     double pq = 0.0;
     if (has_p) {
       pq = in.p.dot(in.p_space->N[q]);
-      pressure_stress(F, pq, presp);
+      pressure_stress(F, pq, want_tangent, presp);
       resp.S += presp.S;
-      resp.dS_dE += presp.dS_dE;
+      if (want_tangent) resp.dS_dE += presp.dS_dE;
     }
     const Vec6 Sv = to_voigt(resp.S);
     for (int a = 0; a < n; ++a) {
@@ -128,13 +130,11 @@ void solid_cell(const SolidCellInput& in, bool want_tangent, SolidCellOutput& ou
     }
     out.R.head(n * nc).noalias() += w * (B.transpose() * Sv);
 
-    // J C^-1 couples pressure and displacement.
-    Vec6 JCinv = Vec6::Zero();
+    // J C^-1 couples pressure and displacement in the tangent.
     DofVector BtJ;  // dJ/du
-    if (has_p) {
-      const Mat3 Cinv = (F.transpose() * F).inverse();
-      JCinv = J * to_voigt(Cinv);
-      if (want_tangent) BtJ.noalias() = B.transpose() * JCinv;
+    if (has_p && want_tangent) {
+      const Vec6 JCinv = J * to_voigt((F.transpose() * F).inverse());
+      BtJ.noalias() = B.transpose() * JCinv;
     }
     if (poro) {
       mb.w = w;
@@ -194,6 +194,7 @@ void solid_cell_stress(const SolidCellInput& in, Mat3& sigma, double& J_avg) {
   TissuePoint pt;
   pt.t = in.t;
   pt.dt = in.dt;
+  pt.tangent = false;
   TissueResponse resp;
   sigma.setZero();
   J_avg = 0.0;
@@ -300,12 +301,12 @@ void reference_measure(const FacetInput& in, std::size_t q, bool line, double& d
 }
 }  // namespace
 
-void dead_traction(const FacetInput& in, const Vec3& t0, SolidCellOutput& out) {
+void dead_traction(const FacetInput& in, const Vec3& t0, bool want_tangent, SolidCellOutput& out) {
   const Tabulation& tab = *in.space;
   const int n = static_cast<int>(in.X.rows()), nc = in.ncomp;
   const bool line = cell_dimension(in.type) == 1;
   out.R.setZero(n * nc);
-  out.K.setZero(n * nc, n * nc);
+  if (want_tangent) out.K.setZero(n * nc, n * nc);
   for (std::size_t q = 0; q < tab.rule->weights.size(); ++q) {
     double dA;
     Eigen::Vector3d N0;

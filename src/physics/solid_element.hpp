@@ -87,8 +87,8 @@ struct FacetInput {
 };
 // Follower pressure p on the deformed facet: R_a += p int N_a n da (n outward).
 void follower_pressure(const FacetInput& in, double p, bool want_tangent, SolidCellOutput& out);
-// Dead traction t0 per reference area: R_a -= int N_a t0 dA.
-void dead_traction(const FacetInput& in, const Vec3& t0, SolidCellOutput& out);
+// Dead traction t0 per reference area: R_a -= int N_a t0 dA (its tangent is zero).
+void dead_traction(const FacetInput& in, const Vec3& t0, bool want_tangent, SolidCellOutput& out);
 // Robin spring: R_a += k int N_a u dA (or k (u.N) N for normal_only).
 void spring(const FacetInput& in, double k, bool normal_only, bool want_tangent, SolidCellOutput& out);
 

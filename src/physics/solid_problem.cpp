@@ -334,7 +334,7 @@ double SolidProblem::inflow_rate(const BoundaryCondition& bc, double t) const {
 
 // Fluid inflow on the corner (pressure) nodes of the surface's facets, over the step.
 template <class Sink>
-void SolidProblem::assemble_inflow(const BoundaryCondition& bc, double t, Sink&& sink) {
+void SolidProblem::assemble_inflow(const BoundaryCondition& bc, double t, bool want_tangent, Sink&& sink) {
   FacetInput fin;
   fin.type = linear_type(mesh_.facets.type);
   fin.space = facet_p_space_;
@@ -350,7 +350,7 @@ void SolidProblem::assemble_inflow(const BoundaryCondition& bc, double t, Sink&&
       fin.X.row(a) = mesh_.X[f[a]].transpose();
       idx[a] = dofs_.p_dof[f[a]];
     }
-    fluid_inflow(fin, qbar_dt, out);
+    fluid_inflow(fin, qbar_dt, want_tangent, out);
     sink(idx, out);
   }
 }
@@ -404,7 +404,7 @@ void SolidProblem::assemble(Vec U, double t, bool want_tangent, Sink&& sink) {
   for (const auto& bc : bcs_) {
     if (bc.kind == BcKind::Dirichlet || bc.kind == BcKind::FluidPressure) continue;
     if (bc.kind == BcKind::FluidInflow) {
-      assemble_inflow(bc, t, sink);
+      assemble_inflow(bc, t, want_tangent, sink);
       continue;
     }
     const double s = bc.scale(t);
@@ -418,7 +418,7 @@ void SolidProblem::assemble(Vec U, double t, bool want_tangent, Sink&& sink) {
       }
       switch (bc.kind) {
         case BcKind::Pressure: follower_pressure(fin, s * bc.magnitude, want_tangent, out); break;
-        case BcKind::Traction: dead_traction(fin, s * bc.value, out); break;
+        case BcKind::Traction: dead_traction(fin, s * bc.value, want_tangent, out); break;
         case BcKind::Spring: spring(fin, s * bc.magnitude, bc.normal_only, want_tangent, out); break;
         default: break;
       }
@@ -589,7 +589,7 @@ double SolidProblem::prescribed_inflow(int tag, double t) {
     auto sink = [&](const std::vector<PetscInt>&, const SolidCellOutput& out) { volume += out.R.sum(); };
     const double saved = dt_;
     dt_ = saved > 0.0 ? saved : 1.0;
-    assemble_inflow(bc, t, sink);
+    assemble_inflow(bc, t, false, sink);
     local += volume / dt_;
     dt_ = saved;
   }

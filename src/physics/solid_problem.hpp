@@ -166,7 +166,7 @@ class SolidProblem {
   template <class Sink>
   void assemble(Vec U, double t, bool want_tangent, Sink&& sink);
   template <class Sink>
-  void assemble_inflow(const BoundaryCondition& bc, double t, Sink&& sink);
+  void assemble_inflow(const BoundaryCondition& bc, double t, bool want_tangent, Sink&& sink);
   double inflow_rate(const BoundaryCondition& bc, double t) const;  // theta-weighted qbar (mm/s)
   SolidCellInput cell_input(double t) const;  // sized for this mesh, no cell yet
   // Reads cell's coordinates, displacement and pressure; value(g) is the value of global dof g.

@@ -257,8 +257,6 @@ TEST(SolidKernels, CellTangentMatchesFiniteDifferences) {
     EXPECT_LT((out.K - Kfd).norm() / out.K.norm(), 1e-6);
     // A hyperelastic cell (and the Lagrange-multiplier term) has a symmetric tangent.
     EXPECT_LT((out.K - out.K.transpose()).norm() / out.K.norm(), 1e-10);
-    // want_tangent = false gives the same residual.
-    EXPECT_LT((run_cell(c.in, x0, false).R - out.R).norm(), 1e-14 * out.R.norm());
     if (c.in.p_space) {
       // The pressure block: R_p = -int q (J - 1) does not depend on p.
       const Eigen::Index np = c.in.p.size();
@@ -502,7 +500,8 @@ TEST(SolidKernels, DeadTractionHasNoTangent) {
   const Vec3 t0(0.3, -1.2, 0.7);
   for (const auto& c : facet_cases(rng)) {
     SCOPED_TRACE(c.name);
-    check_facet_tangent(c, [&](const FacetInput& in, bool, SolidCellOutput& o) { dead_traction(in, t0, o); }, false);
+    check_facet_tangent(c, [&](const FacetInput& in, bool t, SolidCellOutput& o) { dead_traction(in, t0, t, o); },
+                        false);
   }
 }
 
@@ -523,7 +522,7 @@ TEST(SolidKernels, FacetTotalLoads) {
       return s;
     };
     SolidCellOutput out;
-    dead_traction(c.in, t0, out);
+    dead_traction(c.in, t0, false, out);
     Vec3 expected = Vec3::Zero();
     expected.head(nc) = -A * t0.head(nc);
     EXPECT_LT((total(out.R) - expected).norm(), 1e-12) << total(out.R).transpose();
@@ -772,4 +771,52 @@ TEST(DarcyKernels, UniformPressureAtRestHasNoFlux) {
     solid_cell(c.in, false, out);
     EXPECT_GT(out.R.tail(np).norm(), 1e-8);
   }
+}
+
+// The residual does not depend on whether the tangent is computed, bit for bit (modified Newton
+// and line searches evaluate residuals only): every solid and poroelastic case above, and the
+// porous heart's tissue (Mooney-Rivlin + viscous + penalty + active stress) with fibers, an active
+// tension and a history.
+TEST(SolidKernels, ResidualIsBitIdenticalWithoutTangent) {
+  // Both evaluations start from the history state_n (empty: none) and write their own.
+  auto check = [](SolidCellInput in, const std::vector<double>& state_n) {
+    std::vector<double> with(state_n.size()), without(state_n.size());
+    in.state_n = state_n;
+    SolidCellOutput a, b;
+    in.state = with;
+    solid_cell(in, true, a);
+    in.state = without;
+    solid_cell(in, false, b);
+    ASSERT_GT(a.R.norm(), 0.0);
+    EXPECT_TRUE(a.R == b.R) << "max |R - R_residual_only| = " << (a.R - b.R).cwiseAbs().maxCoeff();
+    EXPECT_EQ(a.min_J, b.min_J);
+    EXPECT_EQ(a.porosity_ok, b.porosity_ok);
+    EXPECT_EQ(with, without);
+  };
+  std::mt19937 rng(515);
+  auto cells = cell_cases(rng);
+  for (auto& c : cells) {
+    SCOPED_TRACE(c.name);
+    c.in.material = &c.material;
+    check(c.in, {});
+  }
+  auto poro = poro_cases(rng);
+  for (auto& c : poro) {
+    SCOPED_TRACE(c.name);
+    c.in.material = &c.material;
+    c.in.perfusion = &c.perfusion;
+    check(c.in, {});
+  }
+  SCOPED_TRACE("porous heart tissue, Tet4 P1-P1");
+  PoroCase& c = poro.front();
+  c.material = make_material({"mooney_rivlin_isochoric", "viscous", "volumetric_penalty", "active_fiber_stress"},
+                             random_frame(rng));
+  c.in.Ta = 35.0;
+  c.in.t = 0.2;
+  c.in.state_stride = c.material.state_size();
+  const std::size_t stride = static_cast<std::size_t>(c.in.state_stride);
+  std::vector<double> state_n(c.in.u_space->rule->weights.size() * stride);
+  for (std::size_t k = 0; k < state_n.size(); k += stride)
+    c.material.initial_state(std::span<double>(state_n).subspan(k, stride));
+  check(c.in, state_n);
 }

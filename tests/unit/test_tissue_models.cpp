@@ -205,6 +205,48 @@ TEST(TissueModels, TangentMatchesCentralDifferences) {
   }
 }
 
+// A residual-only evaluation (TissuePoint::tangent = false) gives S, psi and the written history
+// bit for bit as the evaluation with the tangent, and leaves dS_dE alone: every registered model,
+// active ones included, with fibers, an active tension, a time and a history from an earlier state.
+TEST(TissueModels, StressOnlyEvaluationIsBitIdentical) {
+  const Mat6 untouched = Mat6::Constant(7.0);
+  for (const auto& name : builtin().tissue.names()) {
+    SCOPED_TRACE(name);
+    const auto m = builtin().tissue.create_default(name);
+    std::mt19937 rng(1717);
+    for (int s = 0; s < kSamples; ++s) {
+      SCOPED_TRACE("sample " + std::to_string(s));
+      const std::size_t n = static_cast<std::size_t>(m->state_size());
+      std::vector<double> reference(n), state_n(n), with(n), without(n);
+      m->initial_state(reference);
+      TissuePoint pt;
+      pt.frame = random_frame(rng);
+      pt.Ta = 12.5 + s;
+      pt.t = 0.3;
+      pt.dt = kTimeStep;
+      TissueResponse r;
+      pt.F = random_F(rng);  // the earlier state: its history becomes state_n
+      pt.state_n = reference;
+      pt.state = state_n;
+      m->evaluate(pt, r);
+      pt.F = random_F(rng);
+      pt.state_n = state_n;
+      pt.state = with;
+      TissueResponse a, b;
+      m->evaluate(pt, a);
+      pt.tangent = false;
+      pt.state = without;
+      b.dS_dE = untouched;
+      m->evaluate(pt, b);
+      ASSERT_GT(a.S.norm(), 0.0);
+      EXPECT_TRUE(a.S == b.S) << "S - S_stress_only =\n" << a.S - b.S;
+      EXPECT_EQ(a.psi, b.psi);
+      EXPECT_EQ(with, without);
+      EXPECT_TRUE(b.dS_dE == untouched) << "dS_dE written by a stress-only evaluation:\n" << b.dS_dE;
+    }
+  }
+}
+
 // The FD error must fall at second order toward the returned tangent: if the tangent were wrong,
 // the error would level off at the size of the mistake and the ratio would be near 1.
 TEST(TissueModels, FiniteDifferenceErrorFallsAtSecondOrder) {
