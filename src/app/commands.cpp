@@ -92,10 +92,12 @@ bool is_run_output(const std::filesystem::path& p) {
 void prepare_output_directory(const SceneArgs& a, const Scene& scene) {
   const auto& dir = scene.output.directory;
   std::error_code ec;
-  if (!std::filesystem::is_directory(dir, ec)) return;
   std::vector<std::filesystem::path> previous;
-  for (const auto& e : std::filesystem::directory_iterator(dir, ec))
-    if (e.is_regular_file() && is_run_output(e.path())) previous.push_back(e.path());
+  if (std::filesystem::is_directory(dir, ec))
+    for (const auto& e : std::filesystem::directory_iterator(dir, ec))
+      if (e.is_regular_file() && is_run_output(e.path())) previous.push_back(e.path());
+  // Every rank decides on the same listing: nothing is removed before all of them have looked.
+  MPI_Barrier(MPI_COMM_WORLD);
   if (previous.empty() || !a.restart_dir.empty()) return;
   if (!a.overwrite)
     throw InputError("the output directory " + dir.string() + " holds a previous run (" +
