@@ -140,21 +140,33 @@ add_test(NAME restart COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verif
 set_tests_properties(restart PROPERTIES LABELS "coarse;mpi" TIMEOUT 1200 PROCESSORS 2
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMP_NUM_THREADS=1")
 
-# Niederer et al. 2011 monodomain benchmark (ten Tusscher 2006 epi, 20 x 7 x 3 mm slab, Hex8).
-# dx = 0.5 mm here: P8 is 61.9 ms (a regression guard at our coarse value; published reproductions
-# report 55.8-56.0 ms at this dx, see README), P1 at the stimulus 1.24 ms; np = 2 agrees to 1e-8.
-# The default dx = 0.2 mm, dt = 0.01 ms under "verification" must meet the published 38.8 +- 1 ms.
+# Niederer et al. 2011 monodomain benchmark (ten Tusscher 2006 epi, 20 x 7 x 3 mm slab of
+# structured Tet4). dx = 0.5 mm here, where the 1.5 mm stimulus cube is made of whole cells: P8
+# must meet the published 55.8-56.0 ms within 1 ms, P1 (in the stimulus) 1.24 ms; np = 2 agrees to
+# 1e-8 (with CG at rtol 1e-12: the block-Jacobi preconditioner differs with the partition, and the
+# upstroke amplifies the solver's tolerance in the potential field). Under "verification", the default dx = 0.2 mm, dt = 0.01 ms: P8 within 1 ms of the published
+# same-resolution reproduction (FEniCS beat's table, P1 tetrahedra, dx 0.2, dt 0.01: 38.42 ms); and,
+# with the stimulus on the cells inside the cube as that reproduction has it (the cube [0, 1.4]^3
+# at this dx), all nine points within 0.5 ms of its table (README).
 add_test(NAME niederer_coarse COMMAND ${CHECK_RUN} expect $<TARGET_FILE:poroheart> ${BENCH}/niederer.yaml
          ${VOUT}/niederer_coarse --set mesh.parameters.h=0.5 --expect activation_P1=0.00124:0.0001
-         --expect activation_P8=0.0619:0.0005)
+         --expect activation_P8=0.0559:0.001)
 add_test(NAME niederer_mpi COMMAND ${CHECK_RUN} parallel $<TARGET_FILE:poroheart> ${BENCH}/niederer.yaml
-         ${VOUT}/niederer_mpi --set mesh.parameters.h=0.5 --set time.t_end=0.04 --np 2 --rtol 1e-8)
+         ${VOUT}/niederer_mpi --set mesh.parameters.h=0.5 --set time.t_end=0.04 --set electrophysiology.linear_rtol=1e-12
+         --np 2 --rtol 1e-8)
 add_test(NAME niederer COMMAND ${CHECK_RUN} expect $<TARGET_FILE:poroheart> ${BENCH}/niederer.yaml
-         ${VOUT}/niederer --expect activation_P8=0.0388:0.001)
+         ${VOUT}/niederer --expect activation_P8=0.03842:0.001)
+add_test(NAME niederer_cells_stimulus COMMAND ${CHECK_RUN} expect $<TARGET_FILE:poroheart> ${BENCH}/niederer.yaml
+         ${VOUT}/niederer_cells_stimulus --set "electrophysiology.stimuli.0.box={min: [0, 0, 0], max: [1.4, 1.4, 1.4]}"
+         --set output.fields=[] --expect activation_P1=0.00124:0.0005 --expect activation_P2=0.02909:0.0005
+         --expect activation_P3=0.03125:0.0005 --expect activation_P4=0.03866:0.0005
+         --expect activation_P5=0.00934:0.0005 --expect activation_P6=0.0294:0.0005
+         --expect activation_P7=0.03129:0.0005 --expect activation_P8=0.03842:0.0005
+         --expect activation_P9=0.01814:0.0005)
 set_tests_properties(niederer_coarse PROPERTIES LABELS "coarse" TIMEOUT 600)
 set_tests_properties(niederer_mpi PROPERTIES LABELS "mpi" TIMEOUT 900 PROCESSORS 2
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMP_NUM_THREADS=1")
-set_tests_properties(niederer PROPERTIES LABELS "verification" TIMEOUT 5400)
+set_tests_properties(niederer niederer_cells_stimulus PROPERTIES LABELS "verification" TIMEOUT 5400)
 
 # The porous heart's variants (issue 6): no perfusion (no pressure field, no Darcy stage), and
 # electromechanics (monodomain EP drives the active stress; cell model swapped by --set; the

@@ -6,10 +6,13 @@
 # [0, 1.5]^3 mm. Activation time: V crossing 0 mV. P1..P8 are the slab's corners, P8 the far one
 # (20, 7, 3), P9 its centre. Published reproductions (VERIFICATION.md): P8 = 38.2 ms (dx 0.1-0.2,
 # dt 0.005 ms), 38.8 ms (dt 0.01 ms), 43.2 ms (dx 0.1, dt 0.05), 55.8-56.0 ms (dx 0.5).
+# The mesh: a structured grid of cubes of edge h, each split into six tetrahedra (P1, as the
+# reproductions'); tetrahedra=0 gives trilinear hexahedra, whose front across the fibers is much
+# slower at the same h (README: P8 63.6 ms at h = 0.5).
 name: niederer
 mesh:
   geo: ../../meshes/slab.geo
-  parameters: {Lx: 20, Ly: 7, Lz: 3, h: 0.2}
+  parameters: {Lx: 20, Ly: 7, Lz: 3, h: 0.2, tetrahedra: 1}
 electrophysiology:
   cell_model: {type: ten_tusscher_2006_epi}
   conductivity:

@@ -66,25 +66,7 @@ Monodomain::Monodomain(const Mesh& mesh, const Topology& topo, Electrophysiology
   states_n_ = states_;
   activation_n_ = activation_;
 
-  // Which nodes each stimulus reaches: those in its box, or the corners of its region's cells.
-  stimulated_.assign(owned_nodes_.size() * options_.stimuli.size(), 0);
-  for (std::size_t s = 0; s < options_.stimuli.size(); ++s) {
-    const Stimulus& st = options_.stimuli[s];
-    std::vector<char> in_region;
-    if (st.region >= 0) {
-      in_region.assign(mesh.X.size(), 0);
-      for (std::size_t c = 0; c < mesh.cells.size(); ++c)
-        if (mesh.cells.tags[c] == st.region)
-          for (auto n : mesh.cells.cell(c)) in_region[n] = 1;
-    }
-    for (std::size_t k = 0; k < owned_nodes_.size(); ++k) {
-      const Vec3& X = mesh.X[owned_nodes_[k]];
-      const bool inside = st.region >= 0 ? in_region[owned_nodes_[k]]
-                                         : (X.array() >= st.box_min.array() - 1e-9).all() &&
-                                               (X.array() <= st.box_max.array() + 1e-9).all();
-      stimulated_[k * options_.stimuli.size() + s] = inside;
-    }
-  }
+  stimulus_weights(mesh);
 
   cell_integrator_ = std::make_unique<CellIntegrator>(*options_.cell_model, options_.integrator);
   if (options_.tension_model)
@@ -213,6 +195,61 @@ double Monodomain::local_value(std::int64_t node) const {
   return value;
 }
 
+// The weight of node i for each stimulus: w_i = int N_i chi / int N_i over this rank's cells (summed
+// across ranks), chi the stimulus's indicator (its box, or its region's cells), by a degree-7 rule
+// so that cells the box's faces cut are split near their true fractions.
+void Monodomain::stimulus_weights(const Mesh& mesh) {
+  const std::size_t ns = options_.stimuli.size();
+  stimulus_weight_.assign(owned_nodes_.size() * ns, 0.0);
+  if (ns == 0) return;
+  const Tabulation& tab = tabulate(mesh.cells.type, 7);
+  const int nn = nodes_per_cell(mesh.cells.type), dim = mesh.dim;
+  Eigen::MatrixXd Xe(nn, dim);
+  std::vector<PetscInt> idx(static_cast<std::size_t>(nn));
+  std::vector<double> fe(static_cast<std::size_t>(nn)), me(static_cast<std::size_t>(nn));
+  for (std::size_t s = 0; s < ns; ++s) {
+    const Stimulus& st = options_.stimuli[s];
+    Vec f, m;
+    check(VecCreateMPI(PETSC_COMM_WORLD, dofs_.n_owned, dofs_.n_global, &f));
+    check(VecDuplicate(f, &m));
+    for (auto c : dofs_.my_cells) {
+      const auto cell = mesh.cells.cell(c);
+      for (int a = 0; a < nn; ++a) {
+        Xe.row(a) = mesh.X[cell[a]].head(dim).transpose();
+        idx[static_cast<std::size_t>(a)] = dofs_.p_dof[cell[a]];
+      }
+      std::fill(fe.begin(), fe.end(), 0.0);
+      std::fill(me.begin(), me.end(), 0.0);
+      for (std::size_t q = 0; q < tab.rule->weights.size(); ++q) {
+        const double w = tab.rule->weights[q] * (Xe.transpose() * tab.dN[q]).determinant();
+        Vec3 X = Vec3::Zero();
+        for (int a = 0; a < nn; ++a) X += tab.N[q](a) * mesh.X[cell[a]];
+        const bool inside = st.region >= 0 ? mesh.cells.tags[c] == st.region
+                                           : (X.array() >= st.box_min.array()).all() &&
+                                                 (X.array() <= st.box_max.array()).all();
+        for (int a = 0; a < nn; ++a) {
+          me[static_cast<std::size_t>(a)] += w * tab.N[q](a);
+          if (inside) fe[static_cast<std::size_t>(a)] += w * tab.N[q](a);
+        }
+      }
+      check(VecSetValues(f, nn, idx.data(), fe.data(), ADD_VALUES));
+      check(VecSetValues(m, nn, idx.data(), me.data(), ADD_VALUES));
+    }
+    for (Vec v : {f, m}) {
+      check(VecAssemblyBegin(v));
+      check(VecAssemblyEnd(v));
+    }
+    const PetscScalar *fv, *mv;
+    check(VecGetArrayRead(f, &fv));
+    check(VecGetArrayRead(m, &mv));
+    for (std::size_t k = 0; k < owned_nodes_.size(); ++k) stimulus_weight_[k * ns + s] = fv[k] / mv[k];
+    check(VecRestoreArrayRead(f, &fv));
+    check(VecRestoreArrayRead(m, &mv));
+    VecDestroy(&f);
+    VecDestroy(&m);
+  }
+}
+
 void Monodomain::advance(double t, double dt) {
   const int n = std::max(1, static_cast<int>(std::ceil(dt / options_.dt - 1e-9)));
   const double h = dt / n;
@@ -232,7 +269,7 @@ void Monodomain::step(double t, double h) {
     in.Vm = y[vm_index_];
     in.X = mesh_.X[owned_nodes_[k]];
     for (std::size_t s = 0; s < ns; ++s)
-      if (stimulated_[k * ns + s] && options_.stimuli[s].active(t)) in.I_stim += options_.stimuli[s].current;
+      if (options_.stimuli[s].active(t)) in.I_stim += stimulus_weight_[k * ns + s] * options_.stimuli[s].current;
     cell_integrator_->step(t, h, in, {y, n_cell_});
     if (options_.tension_model) {
       const ActivationInputs out = options_.cell_model->outputs({y, n_cell_}, in);

@@ -10,8 +10,11 @@
 // with P1 elements on the corner nodes (consistent or lumped mass M), CG + block-Jacobi ICC (the matrix is
 // dominated by M for the small h of electrophysiology). A tension model may be chained after the
 // cell model (its inputs: the cell model's outputs, V_m and Ca_i), giving the active tension at the
-// nodes. The activation time of a node is the first upward crossing of `threshold`, interpolated
-// linearly within the step.
+// nodes. A stimulus in a box or region (indicator chi) reaches node i with the weight
+// int N_i chi / int N_i, the lumped finite-element load of the source term, so the stimulated
+// volume is the box's whatever the mesh; nodes on the box's faces get part of the current. The
+// activation time of a node is the first upward crossing of `threshold`, interpolated linearly
+// within the step.
 #include <petscksp.h>
 
 #include <functional>
@@ -97,6 +100,7 @@ class Monodomain {
  private:
   void step(double t, double h);
   void build_system(double h);
+  void stimulus_weights(const Mesh& mesh);
   double local_value(std::int64_t node) const;  // V at a node of this rank's cells (ghosted)
 
   const Mesh& mesh_;
@@ -108,7 +112,7 @@ class Monodomain {
   std::vector<double> states_, states_n_;  // per owned node: cell model states, then tension states
   std::vector<double> activation_, activation_n_;  // per owned node: activation time, -1 if none
   std::vector<double> tension_;            // per owned node (kPa)
-  std::vector<char> stimulated_;           // per owned node and stimulus: inside its box/region
+  std::vector<double> stimulus_weight_;    // per owned node and stimulus: int N_i chi / int N_i
   std::unique_ptr<CellIntegrator> cell_integrator_, tension_integrator_;
   Mat M_ = nullptr, K_ = nullptr, A_ = nullptr, B_ = nullptr;  // A = M + theta h K, B = M - (1 - theta) h K
   KSP ksp_ = nullptr;

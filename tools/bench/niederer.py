@@ -1,15 +1,17 @@
 #!/usr/bin/env python3
 """Work-precision benchmark of the Niederer et al. 2011 slab (monodomain, ten Tusscher 2006 epi,
-Rush-Larsen cell stage): activation time of P8 (the far corner) over a ladder of
-dx (mesh.parameters.h, mm) x electrophysiology.dt (ms), against the published 38.2 ms (dx 0.1-0.2,
-dt 0.005 ms) and against the finest run of the ladder. Writes OUT/niederer.csv and
-OUT/niederer.png (P8 error against wall time, log-log, one line per dx) and prints which run
-reaches 1 ms (and 5 %) of the reference fastest.
+Rush-Larsen cell stage): activation time of P8 (the far corner) over a ladder of element type
+(structured Tet4, the config's default, or Hex8) x dx (mesh.parameters.h, mm) x
+electrophysiology.dt (ms), against the published 38.2 ms (dx 0.1-0.2, dt 0.005 ms) and against the
+finest run of the ladder. Writes OUT/niederer.csv and OUT/niederer.png (P8 error against wall
+time, log-log, one line per element and dx) and prints which run reaches 1 ms (and 5 %) of the
+reference fastest.
 
   tools/bench/niederer.py [--quick] [--out DIR] [--exe build/poroheart]
 
-Full: dx in {0.5, 0.25, 0.2} x dt in {0.05, 0.02, 0.01, 0.005} ms (dx 0.2 takes minutes a run);
-quick: dx in {0.5, 0.25}, the dx = 0.25 runs only at dt >= 0.02 ms (--quick-all-dt: all four).
+Full: Tet4 dx in {0.5, 0.25, 0.2} x dt in {0.05, 0.02, 0.01, 0.005} ms (dx 0.2 takes minutes a run),
+Hex8 dx in {0.5, 0.25, 0.2} at dt 0.01 ms; quick: Tet4 dx in {0.5, 0.25}, the dx = 0.25 runs only at
+dt >= 0.02 ms (--quick-all-dt: all four), Hex8 dx 0.5 at dt 0.01 ms.
 """
 import argparse
 import math
@@ -20,20 +22,23 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import common  # noqa: E402
 
 PUBLISHED_P8_MS = 38.2
-FULL = {0.5: [0.05, 0.02, 0.01, 0.005], 0.25: [0.05, 0.02, 0.01, 0.005], 0.2: [0.05, 0.02, 0.01, 0.005]}
-QUICK = {0.5: [0.05, 0.02, 0.01, 0.005], 0.25: [0.05, 0.02]}
+ALL_DT = [0.05, 0.02, 0.01, 0.005]
+FULL = {("Tet4", 0.5): ALL_DT, ("Tet4", 0.25): ALL_DT, ("Tet4", 0.2): ALL_DT,
+        ("Hex8", 0.5): [0.01], ("Hex8", 0.25): [0.01], ("Hex8", 0.2): [0.01]}
+QUICK = {("Tet4", 0.5): ALL_DT, ("Tet4", 0.25): [0.05, 0.02], ("Hex8", 0.5): [0.01]}
 TARGET_MS = 1.0
 
 
-def run(exe, dx, dt_ms, out):
-    rundir = os.path.join(out, "runs", f"niederer_dx{dx:g}_dt{dt_ms:g}")
-    sets = [f"mesh.parameters.h={dx}", f"electrophysiology.dt={dt_ms * 1e-3!r}", "output.vtu=false"]
+def run(exe, element, dx, dt_ms, out):
+    rundir = os.path.join(out, "runs", f"niederer_{element}_dx{dx:g}_dt{dt_ms:g}")
+    sets = [f"mesh.parameters.h={dx}", f"mesh.parameters.tetrahedra={int(element == 'Tet4')}",
+            f"electrophysiology.dt={dt_ms * 1e-3!r}", "output.vtu=false"]
     res = common.run_poroheart(exe, common.config_path("niederer"), rundir, sets)
     s = res["summary"]
     if res["rc"] != 0 or not s:
-        print(f"  dx {dx} dt {dt_ms} ms: failed ({res['rc']}): {common.first_line(res['stderr'])}", flush=True)
+        print(f"  {element} dx {dx} dt {dt_ms} ms: failed ({res['rc']}): {common.first_line(res['stderr'])}", flush=True)
         return None
-    row = {"method": f"dx {dx:g} mm", "dx_mm": dx, "dt_ms": dt_ms, "cell_integrator": "rush_larsen"}
+    row = {"method": f"{element} dx {dx:g} mm", "element": element, "dx_mm": dx, "dt_ms": dt_ms, "cell_integrator": "rush_larsen"}
     row.update(common.metrics(s))
     t = s.get("timings", {})
     row["cell_stage_s"] = round(t.get("cell_stage", float("nan")), 3)
@@ -56,22 +61,22 @@ def main():
     os.makedirs(a.out, exist_ok=True)
     ladder = dict(QUICK) if a.quick else FULL
     if a.quick and a.quick_all_dt:
-        ladder[0.25] = FULL[0.25]
+        ladder[("Tet4", 0.25)] = ALL_DT
     rows = []
-    for dx, dts in ladder.items():
+    for (element, dx), dts in ladder.items():
         for dt in dts:
-            r = run(a.exe, dx, dt, a.runs)
+            r = run(a.exe, element, dx, dt, a.runs)
             if r:
                 rows.append(r)
-                print(f"  dx {dx:4g} mm dt {dt:5g} ms: {r['dofs']:7d} dofs, wall {r['wall_time_s']:8.1f} s "
+                print(f"  {element} dx {dx:4g} mm dt {dt:5g} ms: {r['dofs']:7d} dofs, wall {r['wall_time_s']:8.1f} s "
                       f"(cell {r['cell_stage_s']:.1f}, diffusion {r['ep_diffusion_s']:.1f}), P8 {r['p8_ms']:.2f} ms "
                       f"[load {r['load_average']}]", flush=True)
     if not rows:
         sys.exit("no run succeeded")
-    finest = min(rows, key=lambda r: (r["dx_mm"], r["dt_ms"]))
+    finest = min((r for r in rows if r["element"] == "Tet4"), key=lambda r: (r["dx_mm"], r["dt_ms"]))
     for r in rows:
         r["error_finest_ms"] = abs(r["p8_ms"] - finest["p8_ms"])
-        r["finest"] = f"dx {finest['dx_mm']:g} dt {finest['dt_ms']:g}"
+        r["finest"] = f"Tet4 dx {finest['dx_mm']:g} dt {finest['dt_ms']:g}"
     common.write_csv(os.path.join(a.out, "niederer.csv"), rows)
     series = {}
     for r in rows:
@@ -85,7 +90,7 @@ def main():
         for target in (TARGET_MS, 0.05 * PUBLISHED_P8_MS):
             _, (m, best) = common.fastest_to_target(rows, "method", key, target)
             if best:
-                print(f"  within {target:.2g} ms of the {name}: fastest dx {best['dx_mm']:g} dt {best['dt_ms']:g} ms "
+                print(f"  within {target:.2g} ms of the {name}: fastest {best['method']} dt {best['dt_ms']:g} ms "
                       f"({best['wall_time_s']:.1f} s, P8 {best['p8_ms']:.2f})")
             else:
                 print(f"  within {target:.2g} ms of the {name}: not reached by any run")

@@ -129,20 +129,21 @@ def section_niederer(res, out, decisions):
     out += ["## Niederer et al. 2011 slab (monodomain, ten Tusscher 2006 epi, Rush-Larsen): P8 activation time", "",
             "Published P8: 38.2 ms (dx 0.1-0.2 mm, dt 0.005 ms), 38.8 (dt 0.01), 43.2 (dx 0.1, dt 0.05), "
             f"55.8-56.0 (dx 0.5). Finest run here: {rows[0].get('finest', '')}.", "", "![niederer](niederer.png)", ""]
-    out += table(rows, [("dx (mm)", "dx_mm"), ("dt (ms)", "dt_ms"), ("dofs", "dofs"), ("steps", "steps"),
+    out += table(rows, [("element", "element"), ("dx (mm)", "dx_mm"), ("dt (ms)", "dt_ms"), ("dofs", "dofs"), ("steps", "steps"),
                         ("CG its", "linear_iterations"), ("wall (s)", "wall_time_s"), ("CPU (s)", "cpu_time_s"),
                         ("cell stage (s)", "cell_stage_s"), ("diffusion (s)", "ep_diffusion_s"),
                         ("RSS (MB)", "peak_rss_mb"), ("P8 (ms)", lambda r: fmt(r["p8_ms"], ".4g")),
                         ("vs 38.2 (ms)", lambda r: fmt(r["error_published_ms"])),
                         ("vs finest (ms)", lambda r: fmt(r["error_finest_ms"])), ("load", "load_average")])
     out.append("")
-    lv = lambda r: f"dx {r['dx_mm']} mm, dt {r['dt_ms']} ms"  # noqa: E731
+    lv = lambda r: f"{r['element']} dx {r['dx_mm']} mm, dt {r['dt_ms']} ms"  # noqa: E731
     for key, what in (("error_published_ms", "ms from the published 38.2"), ("error_finest_ms", "ms from the finest run")):
         l, _ = fastest_lines(rows, "method", key, [1.0, 0.05 * 38.2], what, lv, None)
         out += l
     out.append("")
-    decisions.append("niederer (config: h 0.2 mm, electrophysiology.dt 0.01 ms): see the table — the dx error "
-                     "dominates; the dt ladder at a fixed dx shows the time-step error left.")
+    decisions.append("niederer (config: Tet4, h 0.2 mm, electrophysiology.dt 0.01 ms): see the table — the dx "
+                     "error dominates (Hex8 converges from far above at the same dx); the dt ladder at a fixed dx "
+                     "shows the time-step error left.")
 
 
 def reason(r):
