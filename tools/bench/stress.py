@@ -5,11 +5,14 @@
   pressure, 10 kPa), and a distorted mesh (interior nodes moved by up to 20 % of h, mesh.perturb=0.2).
 
 Every run must either finish (exit 0) or stop with the solver's clear exit-3 message; a crash,
-another exit code, an exit 3 without a message, or a NaN/inf in probes.csv or summary.json is a
-FAIL. Recorded per run: outcome, t reached, steps, step cuts, Newton iterations, wall time, the
-fluid-mass change (heart; the epicardium is drained, so this is the exchange with the outside,
-not a conservation error), the end value of the watched probe (LV volume / endocardial apex z) and
-the number of sign changes of its increments (a measure of spurious oscillation). The runs are
+another exit code, an exit 3 without a message, a NaN/inf in probes.csv or summary.json, or a
+fluid-mass balance broken by more than 1e-6 of the fluid mass is a FAIL. Recorded per run:
+outcome, t reached, steps, step cuts, Newton iterations, wall time, the fluid-mass change (heart;
+the epicardium is drained, so this is the exchange with the outside, not a conservation error),
+the fluid-mass balance (heart: the largest |m(t) - m(0) + rho_f V_out(t)| / m(0) over the run,
+V_out the volume that left through the epicardium, from the fluid_outflow probe: zero up to
+Newton's tolerance when the discrete mass balance holds), the end value of the watched probe
+(LV volume / endocardial apex z) and the number of sign changes of its increments (a measure of spurious oscillation). The runs are
 short (t_end below) to keep the matrix affordable:
   - heart: configs/porous_heart.yaml at h = 5 mm, t in [0, 0.3] s (the seed activation u(t) turns
     positive at t = 0.128 s and sigma_a rises towards its peak), except dt = 0.1 ms, which runs
@@ -41,6 +44,10 @@ DTS = [0.1, 1, 5, 20]
 THETAS = [0.5, 0.66, 1.0]
 EPS = [1e2, 1e4, 1e6]
 LOADS = [1, 2, 5]
+FLUID_DENSITY = 1.0e-6  # kg/mm^3, configs/porous_heart.yaml
+# Every accepted step satisfies the discrete fluid balance to Newton's tolerance (rtol 1e-8 of a
+# residual that the storage term dominates), so the accumulated imbalance stays far below this.
+MASS_BALANCE_TOL = 1.0e-6
 BASE = {"dt": 5, "theta": 1.0, "eps": 1e4, "load": 1, "perturb": 0.0}
 
 P2_TISSUE = "[{type: guccione_isochoric, C: 10.0, bf: 1.0, bt: 1.0, bfs: 1.0}, {type: volumetric_penalty, eps: %g, gamma: 1}]"
@@ -48,7 +55,7 @@ P2_TISSUE = "[{type: guccione_isochoric, C: 10.0, bf: 1.0, bt: 1.0, bfs: 1.0}, {
 
 FIELDS = ["geometry", "mesh_h_mm", "dt_ms", "theta", "eps_kPa", "load_factor", "perturb", "outcome", "rc", "status", "t_end",
           "t_reached", "steps", "step_cuts", "newton_iterations", "wall_time_s", "nan", "watch", "watch_end",
-          "oscillations", "fluid_mass_change_rel", "fluid_mass_min", "message", "load_average"]
+          "oscillations", "fluid_mass_change_rel", "fluid_mass_min", "fluid_mass_balance_rel", "message", "load_average"]
 
 
 def sets_for(geom, c):
@@ -146,7 +153,19 @@ def run_one(exe, geom, c, runs, timeout):
         m = [r[i] for r in data]
         row["fluid_mass_change_rel"] = (m[-1] - m[0]) / m[0] if m[0] else float("nan")
         row["fluid_mass_min"] = min(m)
-    if res["rc"] == 0 and not nan and s.get("status") == "success":
+        if "fluid_outflow" in header and m[0]:
+            q, t = header.index("fluid_outflow"), header.index("time")
+            out, worst = 0.0, 0.0
+            for prev, r in zip(data, data[1:]):
+                out += r[q] * (r[t] - prev[t])  # mm^3 left during the step
+                worst = max(worst, abs(r[i] - m[0] + FLUID_DENSITY * out))
+            row["fluid_mass_balance_rel"] = worst / m[0]
+    balance_broken = row.get("fluid_mass_balance_rel", 0.0) > MASS_BALANCE_TOL
+    if balance_broken:
+        row["outcome"] = "FAIL"
+        row["message"] = (f"fluid mass balance broken: |m - m0 + rho_f V_out| / m0 = "
+                          f"{row['fluid_mass_balance_rel']:.3g} > {MASS_BALANCE_TOL:g}")
+    elif res["rc"] == 0 and not nan and s.get("status") == "success":
         row["outcome"] = "finished"
     elif res["rc"] == 3 and not nan and (row["message"] or res["stderr"].strip()):
         row["outcome"] = "stopped (exit 3)"
