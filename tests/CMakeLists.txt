@@ -111,6 +111,12 @@ add_test(NAME activation_signal_mpi COMMAND ${CHECK_RUN} parallel $<TARGET_FILE:
 set_tests_properties(activation_signal_mpi PROPERTIES LABELS "mpi" TIMEOUT 900 PROCESSORS 2
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMP_NUM_THREADS=1")
 
+# An error in one rank's monodomain cell stage stops every rank (exit 2, no hang).
+add_test(NAME ep_error_mpi COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verification/ep_error_mpi.py
+         $<TARGET_FILE:poroheart> ${VOUT}/ep_error_mpi ${CMAKE_SOURCE_DIR})
+set_tests_properties(ep_error_mpi PROPERTIES LABELS "mpi" TIMEOUT 300 PROCESSORS 2
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMP_NUM_THREADS=1")
+
 # The porous heart on a coarse mesh (h = 5 mm, dt = 2 ms): contraction following the activation,
 # pressure peaking in the septum, not simply following the activation.
 add_test(NAME porous_heart_coarse COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verification/porous_heart.py

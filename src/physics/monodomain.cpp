@@ -7,6 +7,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/collectively.hpp"
 #include "core/errors.hpp"
 #include "fem/reference_element.hpp"
 #include "io/probes.hpp"
@@ -261,22 +262,26 @@ void Monodomain::step(double t, double h) {
   const std::size_t stride = states_per_node(), ns = options_.stimuli.size();
   V_old_.resize(owned_nodes_.size());
   std::vector<double>& V_old = V_old_;
-  // 1. Cell stage: each node's ODEs over [t, t + h], then the chained tension model.
-  for (std::size_t k = 0; k < owned_nodes_.size(); ++k) {
-    double* y = states_.data() + k * stride;
-    V_old[k] = y[vm_index_];
-    ActivationInputs in;
-    in.Vm = y[vm_index_];
-    in.X = mesh_.X[owned_nodes_[k]];
-    for (std::size_t s = 0; s < ns; ++s)
-      if (options_.stimuli[s].active(t)) in.I_stim += stimulus_weight_[k * ns + s] * options_.stimuli[s].current;
-    cell_integrator_->step(t, h, in, {y, n_cell_});
-    if (options_.tension_model) {
-      const ActivationInputs out = options_.cell_model->outputs({y, n_cell_}, in);
-      tension_integrator_->step(t, h, out, {y + n_cell_, n_tension_});
-      tension_[k] = options_.tension_model->tension(t + h, {y + n_cell_, n_tension_});
+  // 1. Cell stage: each node's ODEs over [t, t + h], then the chained tension model (an error at
+  // one rank's node stops every rank, none is left waiting in the diffusion solve).
+  collectively([&] {
+    for (std::size_t k = 0; k < owned_nodes_.size(); ++k) {
+      double* y = states_.data() + k * stride;
+      V_old[k] = y[vm_index_];
+      ActivationInputs in;
+      in.Vm = y[vm_index_];
+      in.X = mesh_.X[owned_nodes_[k]];
+      for (std::size_t s = 0; s < ns; ++s)
+        if (options_.stimuli[s].active(t)) in.I_stim += stimulus_weight_[k * ns + s] * options_.stimuli[s].current;
+      cell_integrator_->step(t, h, in, {y, n_cell_});
+      if (options_.tension_model) {
+        ActivationInputs out = options_.cell_model->outputs({y, n_cell_}, in);
+        out.X = in.X;
+        tension_integrator_->step(t, h, out, {y + n_cell_, n_tension_});
+        tension_[k] = options_.tension_model->tension(t + h, {y + n_cell_, n_tension_});
+      }
     }
-  }
+  });
   cell_s_ += seconds(t0);
 
   // 2. Diffusion: (M + theta h K) V_new = M V - (1 - theta) h K V.
