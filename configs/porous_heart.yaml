@@ -55,5 +55,4 @@ probes:
   - {name: p_septum, type: pressure, point: [23.0, 0.0, -10.0]}
   - {name: p_free_wall, type: pressure, point: [-23.0, 0.0, -10.0]}
   - {name: fluid_mass, type: fluid_mass}
-  - {name: fluid_outflow, type: fluid_outflow, surface: epi}
   - {name: sigma_a, type: active_tension, region: myocardium}

@@ -58,12 +58,26 @@ FIELDS = ["geometry", "mesh_h_mm", "dt_ms", "theta", "eps_kPa", "load_factor", "
           "oscillations", "fluid_mass_change_rel", "fluid_mass_min", "fluid_mass_balance_rel", "message", "load_average"]
 
 
-def sets_for(geom, c):
-    """--set list of one run; c: dt (ms), theta, eps (None: the default), load, perturb."""
+def write_heart_with_outflow(runs):
+    """configs/porous_heart.yaml plus a fluid_outflow probe on the epicardium (for the mass balance;
+    the scene itself leaves it out: the probe costs one residual assembly per step), in RUNS."""
+    text = open(os.path.join(common.ROOT, "configs", "porous_heart.yaml")).read()
+    text = text.replace("geo: ../meshes/", f"geo: {os.path.join(common.ROOT, 'meshes')}/")
+    text = text.rstrip("\n") + "\n  - {name: fluid_outflow, type: fluid_outflow, surface: epi}\n"
+    assert text.rstrip("\n").split("\n")[-1].startswith("  - {name:"), "the probes must be the config's last block"
+    os.makedirs(runs, exist_ok=True)
+    path = os.path.join(runs, "porous_heart_outflow.yaml")
+    with open(path, "w") as f:
+        f.write(text)
+    return path
+
+
+def sets_for(geom, c, runs):
+    """(config, --set list) of one run; c: dt (ms), theta, eps (None: the default), load, perturb."""
     dt = c["dt"] * 1e-3
     if geom == "heart":
         t_end = 0.15 if c["dt"] < 1 else 0.3
-        s = [os.path.join(common.ROOT, "configs", "porous_heart.yaml"),
+        s = [write_heart_with_outflow(runs),
              ["mesh.parameters.h=5", f"time.t_end={t_end}", f"time.dt={dt!r}", f"time.theta={c['theta']}",
               f"materials.0.activation.sigma0={400.0 * c['load']}", "output.vtu=false"]]
         if c["eps"] is not None:
@@ -122,7 +136,7 @@ def label(geom, c):
 
 
 def run_one(exe, geom, c, runs, timeout):
-    config, sets = sets_for(geom, c)
+    config, sets = sets_for(geom, c, runs)
     name = label(geom, c)
     rundir = os.path.join(runs, name)
     res = common.run_poroheart(exe, config, rundir, sets, timeout=timeout)
