@@ -29,6 +29,7 @@ struct TissuePoint {
   double p = 0.0;   // pore / Lagrange pressure (kPa), for models that need it
   double t = 0.0, dt = 0.0;
   bool tangent = true;  // false: the caller needs S only (a residual), dS_dE is not written
+  bool energy = true;   // false: the caller does not need psi (assembly), which may be left 0
   std::span<const double> state_n;
   std::span<double> state;
 };

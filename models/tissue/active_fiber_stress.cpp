@@ -21,6 +21,7 @@ class ActiveFiberStress : public TissueModel {
     const double T = pt.Ta + T0_ * r;
     out.S = T * pt.frame.f * pt.frame.f.transpose();
     if (pt.tangent) out.dS_dE.setZero();
+    if (!pt.energy) return;
     const Mat3 C = pt.F.transpose() * pt.F;
     out.psi = 0.5 * T * (pt.frame.f.dot(C * pt.frame.f) - 1.0);
   }

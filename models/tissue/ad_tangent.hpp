@@ -3,6 +3,9 @@
 // its stress S(E) once, as a template over the scalar type, and gets the exact dS/dE.
 // This removes the hand-derived tangent as a source of error; tests still compare it with
 // finite differences.
+#include <cmath>
+#include <type_traits>
+
 #include <Eigen/Dense>
 #include <unsupported/Eigen/AutoDiff>
 
@@ -34,16 +37,20 @@ void stress_and_tangent(const Mat3& E, bool tangent, StressFn&& stress, TissueRe
     for (int j = i; j < 3; ++j) out.dS_dE.row(voigt_index(i, j)) = S(i, j).derivatives().transpose();
 }
 
-// Right Cauchy–Green tensor, its determinant's square root J and inverse, from E.
+// Right Cauchy–Green tensor, its determinant's square root J, J^(-2/3) = det(C)^(-1/3) (the
+// isochoric scaling) and C^-1, from E.
 template <class T>
 struct Kinematics {
   Mat3T<T> C, Cinv;
-  T J;
+  T J, Jm23;
   explicit Kinematics(const Mat3T<T>& E) {
+    using std::pow;
     using std::sqrt;
     C = 2.0 * E + Mat3T<T>::Identity();
     const T detC = C.determinant();
     J = sqrt(detC);
+    if constexpr (std::is_same_v<T, double>) Jm23 = 1.0 / std::cbrt(detC);  // cheaper than pow
+    else Jm23 = pow(detC, -1.0 / 3.0);                                       // AD scalars have no cbrt
     Cinv = C.inverse();
   }
 };
@@ -52,16 +59,13 @@ struct Kinematics {
 // Dev(A) = A - 1/3 (A : C) C^-1, where S_bar = dW/dE_bar and E_bar = (J^(-2/3) C - I) / 2.
 template <class T>
 Mat3T<T> isochoric_projection(const Kinematics<T>& k, const Mat3T<T>& S_bar) {
-  using std::pow;
-  const T Jm23 = pow(k.J, -2.0 / 3.0);
   const T trace_SC = (S_bar.cwiseProduct(k.C)).sum();
-  return Jm23 * (S_bar - (trace_SC / 3.0) * k.Cinv);
+  return k.Jm23 * (S_bar - (trace_SC / 3.0) * k.Cinv);
 }
 
 template <class T>
 Mat3T<T> isochoric_green_strain(const Kinematics<T>& k) {
-  using std::pow;
-  return 0.5 * (pow(k.J, -2.0 / 3.0) * k.C - Mat3T<T>::Identity());
+  return 0.5 * (k.Jm23 * k.C - Mat3T<T>::Identity());
 }
 
 // Rotation into the fiber frame: R = [f s n] (columns), E_frame = R^T E R.

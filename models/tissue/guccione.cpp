@@ -32,6 +32,7 @@ class Guccione : public TissueModel {
     const Mat3 R = frame_rotation(pt.frame);
     const Mat3 E = 0.5 * (pt.F.transpose() * pt.F - Mat3::Identity());
     stress_and_tangent(E, pt.tangent, [&](const auto& e) { return stress(e, R); }, out);
+    if (!pt.energy) return;
     const Mat3 Ef = R.transpose() * (isochoric_ ? isochoric_green_strain(Kinematics<double>(E)) : E) * R;
     out.psi = 0.5 * C_ * (std::exp(exponent(Ef)) - 1.0);
   }

@@ -25,8 +25,9 @@ class HolzapfelOgden : public TissueModel {
     const Mat3 E = 0.5 * (pt.F.transpose() * pt.F - Mat3::Identity());
     const Vec3 f = pt.frame.f, s = pt.frame.s;
     stress_and_tangent(E, pt.tangent, [&](const auto& e) { return stress(e, f, s); }, out);
+    if (!pt.energy) return;
     const Kinematics<double> k(E);
-    const double I1 = std::pow(k.J, -2.0 / 3.0) * k.C.trace();
+    const double I1 = k.Jm23 * k.C.trace();
     const double I4f = f.dot(k.C * f), I4s = s.dot(k.C * s), I8 = f.dot(k.C * s);
     out.psi = a_ / (2.0 * b_) * std::exp(b_ * (I1 - 3.0)) +
               fiber_energy(af_, bf_, I4f) + fiber_energy(as_, bs_, I4s) +
@@ -54,9 +55,8 @@ class HolzapfelOgden : public TissueModel {
   template <class T>
   Mat3T<T> stress(const Mat3T<T>& E, const Vec3& f, const Vec3& s) const {
     using std::exp;
-    using std::pow;
     const Kinematics<T> k(E);
-    const T I1 = pow(k.J, -2.0 / 3.0) * k.C.trace();
+    const T I1 = k.Jm23 * k.C.trace();
     const Mat3T<T> S_iso = isochoric_projection(k, Mat3T<T>((a_ * exp(b_ * (I1 - 3.0))) * Mat3T<T>::Identity()));
     const Eigen::Matrix<T, 3, 1> fv = f.cast<T>(), sv = s.cast<T>();
     const T I8 = fv.dot(k.C * sv);

@@ -23,6 +23,7 @@ class NeoHooke : public TissueModel {
   void evaluate(const TissuePoint& pt, TissueResponse& out) const override {
     const Mat3 E = 0.5 * (pt.F.transpose() * pt.F - Mat3::Identity());
     stress_and_tangent(E, pt.tangent, [&](const auto& e) { return stress(e); }, out);
+    if (!pt.energy) return;
     const Kinematics<double> k(E);
     const double lnJ = std::log(k.J);
     out.psi = 0.5 * mu_ * (k.C.trace() - 3.0) - mu_ * lnJ + 0.5 * lambda_ * lnJ * lnJ;
@@ -45,8 +46,9 @@ class NeoHookeIsochoric : public TissueModel {
   void evaluate(const TissuePoint& pt, TissueResponse& out) const override {
     const Mat3 E = 0.5 * (pt.F.transpose() * pt.F - Mat3::Identity());
     stress_and_tangent(E, pt.tangent, [&](const auto& e) { return stress(e); }, out);
+    if (!pt.energy) return;
     const Kinematics<double> k(E);
-    out.psi = 0.5 * mu_ * (std::pow(k.J, -2.0 / 3.0) * k.C.trace() - 3.0);
+    out.psi = 0.5 * mu_ * (k.Jm23 * k.C.trace() - 3.0);
   }
 
  private:
@@ -66,6 +68,7 @@ class NeoHookeBeta : public TissueModel {
   void evaluate(const TissuePoint& pt, TissueResponse& out) const override {
     const Mat3 E = 0.5 * (pt.F.transpose() * pt.F - Mat3::Identity());
     stress_and_tangent(E, pt.tangent, [&](const auto& e) { return stress(e); }, out);
+    if (!pt.energy) return;
     const Kinematics<double> k(E);
     out.psi = c_ * (k.C.trace() - 3.0) + c_ / beta_ * (std::pow(k.J, -2.0 * beta_) - 1.0);
   }

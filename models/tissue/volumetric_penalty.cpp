@@ -20,7 +20,7 @@ class VolumetricPenalty : public TissueModel {
     static const int index[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {1, 2}, {0, 2}};
     const double J = pt.F.determinant();
     const Mat3 Ci = (pt.F.transpose() * pt.F).inverse();
-    const double Jg = std::pow(J, gamma_);
+    const double Jg = gamma_ == 1.0 ? J : std::pow(J, gamma_);  // the seed's gamma = 1 without pow
     const double dW = eps_ * gamma_ * (Jg - 1.0 / Jg) / J;  // W'(J)
     const double g = J * dW;
     out.S = g * Ci;

@@ -16,6 +16,7 @@ class VolumetricST91 : public TissueModel {
   void evaluate(const TissuePoint& pt, TissueResponse& out) const override {
     const Mat3 E = 0.5 * (pt.F.transpose() * pt.F - Mat3::Identity());
     stress_and_tangent(E, pt.tangent, [&](const auto& e) { return stress(e); }, out);
+    if (!pt.energy) return;
     const double J = pt.F.determinant();
     out.psi = 0.25 * kappa_ * (J * J - 1.0 - 2.0 * std::log(J));
   }

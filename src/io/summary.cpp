@@ -34,6 +34,11 @@ void write_summary(const std::filesystem::path& file, const Scene& scene, const 
   j["mpi_ranks"] = s.mpi_ranks;
   j["peak_rss_mb"] = s.peak_rss_mb;
   j["timings"] = {{"assembly", s.assembly_s}, {"solve", s.solve_s}, {"output", s.output_s}};
+  if (scene.mechanics) {
+    j["timings"]["residual_assembly"] = s.residual_assembly_s;
+    j["timings"]["jacobian_assembly"] = s.jacobian_assembly_s;
+    j["assemblies"] = {{"residual", s.residual_assemblies}, {"jacobian", s.jacobian_assemblies}};
+  }
   if (scene.verification) j["timings"]["verification"] = s.verification_s;
   if (scene.electrophysiology) {
     j["timings"]["cell_stage"] = s.cell_stage_s;

@@ -7,12 +7,16 @@ bool mass_balance_point(const SolidCellInput& in, const MassBalancePoint& pt, co
   const Perfusion& perf = *in.perfusion;
   Porosity now, before;
   if (!perf.porosity->evaluate(pt.J, pt.p, now) || !perf.porosity->evaluate(pt.J_n, pt.p_n, before)) return false;
-  Permeability k, k_n;
-  perf.permeability->evaluate(now.phi, *pt.frame, k);
-  perf.permeability->evaluate(before.phi, *pt.frame, k_n);
   const double m = pt.J * now.phi, m_n = pt.J_n * before.phi;
   const double a = in.dt * in.theta / perf.viscosity, b = in.dt * (1.0 - in.theta) / perf.viscosity;
-  const Vec3 flux = a * (k.K * pt.grad_p) + b * (k_n.K * pt.grad_p_n) + in.tau * (pt.grad_p - pt.grad_p_n);
+  Permeability k;
+  perf.permeability->evaluate(now.phi, *pt.frame, k);
+  Vec3 flux = a * (k.K * pt.grad_p) + in.tau * (pt.grad_p - pt.grad_p_n);
+  if (b != 0.0) {  // the last step's flux (not for backward Euler, theta = 1)
+    Permeability k_n;
+    perf.permeability->evaluate(before.phi, *pt.frame, k_n);
+    flux += b * (k_n.K * pt.grad_p_n);
+  }
 
   const Eigen::VectorXd& N = *pt.N;
   const int np = static_cast<int>(N.size());

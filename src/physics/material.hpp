@@ -50,6 +50,7 @@ struct Material {
       own.state = has_history ? pt.state.subspan(offset, n) : std::span<double>{};
       offset += n;
       if (skip_volumetric && m->volumetric()) continue;
+      part.psi = 0.0;
       m->evaluate(own, part);
       out.S += part.S;
       if (pt.tangent) out.dS_dE += part.dS_dE;

@@ -48,10 +48,9 @@ inline Vec6 to_voigt(const Mat3& S) {
 // The Lagrange-multiplier stress S_p = -p J C^-1 and its tangent (Holzapfel 2000, eq. 6.166):
 //   dS_p/dE = -p J (C^-1 (x) C^-1 - 2 I_{C^-1}),  I_{C^-1}_ijkl = (C^-1_ik C^-1_jl + C^-1_il C^-1_jk)/2,
 // which in the Voigt form with engineering-shear columns is D(ij, kl) = dS_p_ij/dE_kl.
-void pressure_stress(const Mat3& F, double p, bool tangent, TissueResponse& out) {
+// J = det F, Ci = C^-1.
+void pressure_stress(double J, const Mat3& Ci, double p, bool tangent, TissueResponse& out) {
   static const int index[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {1, 2}, {0, 2}};
-  const double J = F.determinant();
-  const Mat3 Ci = (F.transpose() * F).inverse();
   out.S = -p * J * Ci;
   if (!tangent) return;
   for (int I = 0; I < 6; ++I)
@@ -68,6 +67,10 @@ void point_history(const SolidCellInput& in, std::size_t q, TissuePoint& pt) {
   pt.state_n = in.state_n.subspan(k, n);
   pt.state = in.state.subspan(k, n);
 }
+
+// Linear simplices map affinely onto the reference cell: their shape-function gradients, and so
+// F and J, are the same at every quadrature point.
+bool affine(CellType t) { return t == CellType::Tet4 || t == CellType::Tri3 || t == CellType::Line2; }
 
 Mat3 skew(const Eigen::Vector3d& a) {
   Mat3 m;
@@ -100,14 +103,30 @@ void solid_cell(const SolidCellInput& in, bool want_tangent, SolidCellOutput& ou
   pt.t = in.t;
   pt.dt = in.dt;
   pt.tangent = want_tangent;
+  pt.energy = false;
   TissueResponse resp, presp;
 
+  const bool constant_geometry = affine(in.type);
+  double detJ0 = 0.0, J = 1.0, J_n = 1.0;
+  Mat3 F, Ci;
   for (std::size_t q = 0; q < tab.rule->weights.size(); ++q) {
-    double detJ0 = 0.0;
-    reference_gradients(tab.dN[q], in.X, grad, detJ0, &jac_inv);
+    if (q == 0 || !constant_geometry) {
+      reference_gradients(tab.dN[q], in.X, grad, detJ0, &jac_inv);
+      F = Mat3::Identity() + in.u.transpose() * grad;
+      J = F.determinant();
+      if (has_p) Ci = (F.transpose() * F).inverse();
+      for (int a = 0; a < n; ++a) {
+        fill_B(F, grad.row(a).transpose(), Ba);
+        B.middleCols(a * nc, nc) = Ba.leftCols(nc);
+      }
+      if (poro) {
+        pressure_gradients(in.p_space->dN[q], jac_inv, mb.G);
+        J_n = (Mat3::Identity() + in.u_n.transpose() * grad).determinant();
+        mb.grad_p = mb.G.transpose() * in.p;
+        mb.grad_p_n = mb.G.transpose() * in.p_n;
+      }
+    }
     const double w = tab.rule->weights[q] * detJ0;
-    const Mat3 F = Mat3::Identity() + in.u.transpose() * grad;
-    const double J = F.determinant();
     out.min_J = std::min(out.min_J, J);
     if (!(J > 0.0)) continue;  // reported through min_J; the caller rejects the state
 
@@ -119,34 +138,27 @@ void solid_cell(const SolidCellInput& in, bool want_tangent, SolidCellOutput& ou
     double pq = 0.0;
     if (has_p) {
       pq = in.p.dot(in.p_space->N[q]);
-      pressure_stress(F, pq, want_tangent, presp);
+      pressure_stress(J, Ci, pq, want_tangent, presp);
       resp.S += presp.S;
       if (want_tangent) resp.dS_dE += presp.dS_dE;
     }
     const Vec6 Sv = to_voigt(resp.S);
-    for (int a = 0; a < n; ++a) {
-      fill_B(F, grad.row(a).transpose(), Ba);
-      B.middleCols(a * nc, nc) = Ba.leftCols(nc);
-    }
     out.R.head(n * nc).noalias() += w * (B.transpose() * Sv);
 
     // J C^-1 couples pressure and displacement in the tangent.
     DofVector BtJ;  // dJ/du
     if (has_p && want_tangent) {
-      const Vec6 JCinv = J * to_voigt((F.transpose() * F).inverse());
+      const Vec6 JCinv = J * to_voigt(Ci);
       BtJ.noalias() = B.transpose() * JCinv;
     }
     if (poro) {
       mb.w = w;
       mb.frame = &pt.frame;
       mb.N = &in.p_space->N[q];
-      pressure_gradients(in.p_space->dN[q], jac_inv, mb.G);
       mb.J = J;
-      mb.J_n = (Mat3::Identity() + in.u_n.transpose() * grad).determinant();
+      mb.J_n = J_n;
       mb.p = pq;
       mb.p_n = in.p_n.dot(*mb.N);
-      mb.grad_p = mb.G.transpose() * in.p;
-      mb.grad_p_n = mb.G.transpose() * in.p_n;
       if (!mass_balance_point(in, mb, want_tangent ? &BtJ : nullptr, out)) out.porosity_ok = false;
     } else if (has_p) {
       out.R.tail(np) -= w * (J - 1.0) * in.p_space->N[q];
@@ -225,19 +237,24 @@ void perfusion_cell_fields(const SolidCellInput& in, PerfusionCellFields& out) {
   GradientMatrix grad, G;
   Mat3 jac_inv;
   out = PerfusionCellFields{};
-  double volume = 0.0;
+  double volume = 0.0, detJ0 = 0.0, J = 1.0;
+  Mat3 F;
+  Vec3 grad_p = Vec3::Zero();
+  const bool constant_geometry = affine(in.type);
   for (std::size_t q = 0; q < tab.rule->weights.size(); ++q) {
-    double detJ0 = 0.0;
-    reference_gradients(tab.dN[q], in.X, grad, detJ0, &jac_inv);
+    if (q == 0 || !constant_geometry) {
+      reference_gradients(tab.dN[q], in.X, grad, detJ0, &jac_inv);
+      F = Mat3::Identity() + in.u.transpose() * grad;
+      J = F.determinant();
+      pressure_gradients(in.p_space->dN[q], jac_inv, G);
+      grad_p = G.transpose() * in.p;
+    }
     const double w = tab.rule->weights[q] * detJ0;
-    const Mat3 F = Mat3::Identity() + in.u.transpose() * grad;
-    const double J = F.determinant();
-    pressure_gradients(in.p_space->dN[q], jac_inv, G);
     Porosity phi;
     if (!in.perfusion->porosity->evaluate(J, in.p.dot(in.p_space->N[q]), phi)) phi.phi = 0.0;
     Permeability k;
     in.perfusion->permeability->evaluate(phi.phi, frame_of(in, q), k);
-    const Vec3 Q = -(k.K * (G.transpose() * in.p)) / in.perfusion->viscosity;
+    const Vec3 Q = -(k.K * grad_p) / in.perfusion->viscosity;
     out.porosity += w * phi.phi;
     out.fluid_content += w * J * phi.phi;
     out.flux += w * (F * Q) / J;

@@ -456,6 +456,7 @@ bool SolidProblem::residual(Vec U, double t, Vec R, bool raw) {
   double local_min = porosity_failed_ ? -1.0 : worst_J_, global_min = 0.0;
   MPI_Allreduce(&local_min, &global_min, 1, MPI_DOUBLE, MPI_MIN, PETSC_COMM_WORLD);
   timings_.residual_s += seconds_since(t0);
+  ++timings_.residuals;
   return global_min > options_.min_jacobian;
 }
 
@@ -473,6 +474,7 @@ void SolidProblem::jacobian(Vec U, double t, Mat J) {
   check(MatZeroRowsColumns(J, static_cast<PetscInt>(dirichlet_rows_.size()), dirichlet_rows_.data(), 1.0,
                            nullptr, nullptr));
   timings_.jacobian_s += seconds_since(t0);
+  ++timings_.jacobians;
 }
 
 void SolidProblem::apply_dirichlet(Vec U, double t) const {

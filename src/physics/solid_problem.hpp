@@ -31,6 +31,7 @@ struct SolidOptions {
 
 struct AssemblyTimings {
   double residual_s = 0.0, jacobian_s = 0.0;
+  long long residuals = 0, jacobians = 0;  // how many of each were assembled
 };
 
 class SolidProblem {

@@ -286,6 +286,10 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
     s.t_final = t;
     s.steps = step;
     s.assembly_s = problem.timings().residual_s + problem.timings().jacobian_s;
+    s.residual_assembly_s = problem.timings().residual_s;
+    s.jacobian_assembly_s = problem.timings().jacobian_s;
+    s.residual_assemblies = problem.timings().residuals;
+    s.jacobian_assemblies = problem.timings().jacobians;
     s.solve_s = newton.linear_solve_seconds();
     s.wall_time_s = seconds(t_start);
     s.peak_rss_mb = peak_rss_mb();

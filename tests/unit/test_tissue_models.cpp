@@ -206,7 +206,8 @@ TEST(TissueModels, TangentMatchesCentralDifferences) {
 }
 
 // A residual-only evaluation (TissuePoint::tangent = false) gives S, psi and the written history
-// bit for bit as the evaluation with the tangent, and leaves dS_dE alone: every registered model,
+// bit for bit as the evaluation with the tangent, and leaves dS_dE alone (and with energy = false
+// too, S and the history): every registered model,
 // active ones included, with fibers, an active tension, a time and a history from an earlier state.
 TEST(TissueModels, StressOnlyEvaluationIsBitIdentical) {
   const Mat6 untouched = Mat6::Constant(7.0);
@@ -243,6 +244,14 @@ TEST(TissueModels, StressOnlyEvaluationIsBitIdentical) {
       EXPECT_EQ(a.psi, b.psi);
       EXPECT_EQ(with, without);
       EXPECT_TRUE(b.dS_dE == untouched) << "dS_dE written by a stress-only evaluation:\n" << b.dS_dE;
+      // Without the energy (TissuePoint::energy = false, as assembly asks): the same S and history.
+      std::vector<double> no_energy(n);
+      pt.energy = false;
+      pt.state = no_energy;
+      TissueResponse c;
+      m->evaluate(pt, c);
+      EXPECT_TRUE(a.S == c.S) << "S - S_without_energy =\n" << a.S - c.S;
+      EXPECT_EQ(with, no_energy);
     }
   }
 }
