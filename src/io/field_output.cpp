@@ -98,7 +98,7 @@ void FieldOutput::write(int step, double t, Vec U) {
   // A failure on one rank must stop all of them (no rank may wait for another forever).
   std::string error;
   try {
-    io::write_vtu(dir_ / file, piece);
+    io::write_vtu(dir_ / file, piece, scene_.output.compression);
   } catch (const std::exception& e) {
     error = e.what();
   }

@@ -73,7 +73,7 @@ void set_attributes(vtkDataSetAttributes* attrs, const std::vector<DataArray>& a
 
 }  // namespace
 
-void write_vtu(const std::filesystem::path& file, const VtuPiece& piece) {
+void write_vtu(const std::filesystem::path& file, const VtuPiece& piece, Compression compression) {
   // ---- consistency of the piece (caller bugs) ----
   const std::size_t npts = piece.points.size();
   const std::size_t npc = static_cast<std::size_t>(nodes_per_cell(piece.cell_type));
@@ -146,7 +146,11 @@ void write_vtu(const std::filesystem::path& file, const VtuPiece& piece) {
     writer->SetFileName(tmp.string().c_str());
     writer->SetDataModeToAppended();
     writer->EncodeAppendedDataOff();
-    writer->SetCompressorTypeToZLib();
+    switch (compression) {
+      case Compression::ZLib: writer->SetCompressorTypeToZLib(); break;
+      case Compression::LZ4: writer->SetCompressorTypeToLZ4(); break;
+      case Compression::None: writer->SetCompressorTypeToNone(); break;
+    }
     writer->SetHeaderTypeToUInt64();
     writer->SetIdTypeToInt64();
     int ok = 0;

@@ -33,10 +33,14 @@ struct VtuPiece {
   std::vector<int> cell_tags;                   // written as an Int32 cell array "region" (may be empty)
 };
 
+// How the appended binary data is compressed: zlib (smallest files), LZ4 (about 20x faster to
+// write, files about 1.5x larger), or none. ParaView reads all three.
+enum class Compression { ZLib, LZ4, None };
+
 // Writes `piece` to `file` (tmp + atomic rename).
 // Throws poroheart::InputError naming the path when the file cannot be written (missing or
 // unwritable directory, disk full), std::invalid_argument when the piece is inconsistent
 // (sizes, node ids out of range, empty or duplicate array names) -- a bug of the caller.
-void write_vtu(const std::filesystem::path& file, const VtuPiece& piece);
+void write_vtu(const std::filesystem::path& file, const VtuPiece& piece, Compression compression = Compression::ZLib);
 
 }  // namespace poroheart::io

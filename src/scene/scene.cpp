@@ -504,6 +504,10 @@ Scene build_scene(const Config& config, const Registries& registries) {
                             : std::filesystem::path("out/" + sc.name);
   sc.output.every = out ? out->integer("every", 1, Range::closed(1, 1e9)) : 1;
   sc.output.vtu = out ? out->flag("vtu", true) : true;
+  if (out && out->has("compression")) {
+    const std::string c = out->child("compression").as_choice({"zlib", "lz4", "none"});
+    sc.output.compression = c == "lz4" ? io::Compression::LZ4 : c == "none" ? io::Compression::None : io::Compression::ZLib;
+  }
   const std::vector<std::string> all_fields = {
       "displacement", "pressure",  "J",          "cauchy_stress",   "fibers",        "region",
       "porosity",     "fluid_content", "darcy_flux", "potential", "activation_time", "active_tension"};

@@ -10,6 +10,7 @@
 
 #include "core/config.hpp"
 #include "core/registries.hpp"
+#include "io/vtu_writer.hpp"
 #include "mesh/mesh.hpp"
 #include "physics/monodomain.hpp"
 #include "physics/solid_problem.hpp"
@@ -36,6 +37,7 @@ struct OutputOptions {
   std::set<std::string> fields;  // of: displacement, pressure, J, cauchy_stress, fibers, region,
                                  // porosity, fluid_content, darcy_flux (perfusion)
   bool vtu = true;
+  io::Compression compression = io::Compression::ZLib;
 };
 
 enum class ProbeKind {

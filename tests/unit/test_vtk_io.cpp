@@ -34,6 +34,7 @@ namespace fs = std::filesystem;
 using poroheart::CellType;
 using poroheart::InputError;
 using poroheart::Mesh;
+using poroheart::io::Compression;
 using poroheart::io::DataArray;
 using poroheart::io::PvdSeries;
 using poroheart::io::VtuPiece;
@@ -223,6 +224,28 @@ TEST_F(VtkIo, TwoTetsRoundTripThroughMeshReader) {
   EXPECT_EQ(m.facets.type, CellType::Tri3);
   EXPECT_EQ(m.region_names, (std::map<std::string, int>{{"tag3", 3}, {"tag7", 7}}));
   EXPECT_TRUE(m.surface_names.empty());
+}
+
+// LZ4 and uncompressed output (output.compression) read back the same arrays, and through our own
+// mesh reader (a run's output may be the next run's mesh).
+TEST_F(VtkIo, Lz4AndUncompressedRoundTrip) {
+  const VtuPiece piece = two_tets();
+  const std::pair<Compression, const char*> kinds[] = {{Compression::LZ4, "compressor=\"vtkLZ4DataCompressor\""},
+                                                       {Compression::None, nullptr}};
+  for (const auto& [compression, marker] : kinds) {
+    const fs::path file = dir_ / "two_tets.vtu";
+    write_vtu(file, piece, compression);
+    const std::string text = slurp(file);
+    if (marker) EXPECT_NE(text.find(marker), std::string::npos);
+    else EXPECT_EQ(text.find("compressor="), std::string::npos);
+    auto grid = read_with_vtk(file);
+    ASSERT_EQ(grid->GetNumberOfPoints(), 5);
+    for (const auto& a : piece.point_data) expect_array(grid->GetPointData()->GetArray(a.name.c_str()), a);
+    for (const auto& a : piece.cell_data) expect_array(grid->GetCellData()->GetArray(a.name.c_str()), a);
+    const Mesh m = poroheart::read_vtu_mesh(file.string());
+    EXPECT_EQ(m.cells.nodes, piece.connectivity);
+    EXPECT_EQ(m.cells.tags, (std::vector<int>{3, 7}));
+  }
 }
 
 TEST_F(VtkIo, Tet10RoundTrip) {
