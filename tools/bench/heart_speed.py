@@ -1,12 +1,16 @@
 """Speed of the porous heart scene (configs/porous_heart.yaml) and the accuracy of its fast settings.
 
 Runs each case once (one heavy job at a time) and reads its summary.json and probes.csv:
-  fast       the scene as configured (Jacobian reuse, the configured linear solver)
-  reference  Newton proper (a fresh Jacobian every iteration), MUMPS LU, rtol 1e-8: the tightest
-             reachable here; the residual of this scene stagnates in round-off about 1e-8 below its
-             first value (rtol 1e-9 or 1e-10 never converge, with or without these changes)
+  fast       the scene as configured (Jacobian reuse, its rtol, the configured linear solver)
+  reference  quick mesh: Newton proper (a fresh Jacobian every iteration), MUMPS LU, rtol 1e-8: the
+             tightest reachable here; the residual of this scene stagnates in round-off about 1e-8
+             below its first value (rtol 1e-9 or 1e-10 never converge).
+             full mesh: the scene's own solver at rtol 1e-8 (Newton proper would take hours there;
+             on the quick mesh the two references agree to 6e-9), on 2 ranks.
+  dt/2       quick mesh, the fast settings at half the time step: how far the time discretisation
+             moves the probes, the scale the solver error is to be compared with.
 on the quick mesh (h = 4, 900 steps) and the full mesh (h = 1.6, --full-steps steps), np = 1 and 2.
-The probe difference is max_t |fast - reference| / max_t |reference| per probe column.
+The probe difference is max_t |run - reference| / max_t |reference| per probe column.
 Timings on a shared machine are noisy: the table gives the load average and the CPU time.
 """
 import argparse
@@ -21,8 +25,9 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
 CONFIG = ROOT / "configs" / "porous_heart.yaml"
-REFERENCE = ["solver.newton.rtol=1.0e-8", "solver.linear.type=direct",
-             "solver.linear.petsc_options=-newton_jacobian_reuse 0"]
+REFERENCE = {"quick": ["solver.newton.rtol=1.0e-8", "solver.linear.type=direct", "solver.newton.jacobian_reuse=0"],
+             "full": ["solver.newton.rtol=1.0e-8"]}
+REFERENCE_RANKS = {"quick": 1, "full": 2}
 
 
 def run(binary, out, h, steps, ranks, extra):
@@ -45,12 +50,14 @@ def probes(out):
 
 
 def difference(fast, ref):
+    """Per probe column; a run with a finer time step is compared at the reference's times."""
+    stride = max(1, round((len(fast["time"]) - 1) / max(1, len(ref["time"]) - 1)))
     d = {}
     for k in ref:
         if k == "time":
             continue
         scale = max(abs(v) for v in ref[k]) or 1.0
-        d[k] = max(abs(a - b) for a, b in zip(fast[k], ref[k])) / scale
+        d[k] = max(abs(a - b) for a, b in zip(fast[k][::stride], ref[k])) / scale
     return d
 
 
@@ -75,14 +82,19 @@ def main():
     for mesh, h, steps in cases:
         runs, ref = [], None
         if not (mesh == "full" and a.no_reference):
-            ref_dir = Path(a.out) / f"{mesh}_reference_np1"
-            ref_summary, ref_load = run(a.binary, ref_dir, h, steps, 1, REFERENCE)
+            ranks = REFERENCE_RANKS[mesh]
+            ref_dir = Path(a.out) / f"{mesh}_reference_np{ranks}"
+            ref_summary, ref_load = run(a.binary, ref_dir, h, steps, ranks, REFERENCE[mesh])
             ref = probes(ref_dir)
-            runs = [("reference", 1, ref_dir, ref_summary, ref_load)]
+            runs = [("reference", ranks, ref_dir, ref_summary, ref_load)]
         for ranks in ([1] if a.no_np2 else [1, 2]):
             out = Path(a.out) / f"{mesh}_fast_np{ranks}"
             s, load = run(a.binary, out, h, steps, ranks, [])
             runs.append(("fast", ranks, out, s, load))
+        if mesh == "quick":
+            out = Path(a.out) / "quick_dt_half_np1"
+            s, load = run(a.binary, out, h, steps, 1, ["time.dt=0.0005"])
+            runs.append(("dt/2", 1, out, s, load))
         for setting, ranks, out, s, load in runs:
             n = max(s["steps"], 1)
             t = s["timings"]
@@ -97,8 +109,9 @@ def main():
                 "cell_stage_ms_per_step": round(1e3 * t.get("cell_stage", 0.0) / n, 3),
                 "output_ms_per_step": round(1e3 * t["output"] / n, 2),
                 "newton_per_step": round(s["newton_iterations"] / n, 3),
+                "residual_assemblies": s["assemblies"]["residual"], "jacobian_assemblies": s["assemblies"]["jacobian"],
                 "krylov_per_step": round(s["linear_iterations"] / n, 3),
-                "wall_900_steps_s": round(s["wall_time_s"] * 900 / n, 0),
+                "wall_900_steps_s": round(s["wall_time_s"] * 0.9 / max(s["t_final"], 1e-9), 0),
                 "max_probe_rel_diff": f"{max(diff.values()):.2e}",
                 "worst_probe": max(diff, key=diff.get),
             })
@@ -111,15 +124,17 @@ def main():
         w.writerows(rows)
     cols = ["mesh", "cells", "steps", "setting", "np", "load_avg", "wall_s", "cpu_s", "peak_rss_mb",
             "assembly_ms_per_step", "solve_ms_per_step", "output_ms_per_step", "newton_per_step",
-            "krylov_per_step", "wall_900_steps_s", "max_probe_rel_diff", "worst_probe"]
+            "krylov_per_step", "residual_assemblies", "jacobian_assemblies", "wall_900_steps_s",
+            "max_probe_rel_diff", "worst_probe"]
     with open(results / "heart_speed.md", "w") as f:
         f.write(f"# Porous heart speed ({datetime.date.today()}, {platform.node()}, {os.cpu_count()} cores, "
                 f"load average at start of each run in the table)\n\n")
-        f.write("Made by tools/bench/heart_speed.sh. Probe difference: max over time of |fast - reference| / "
-                "max |reference|, worst probe column; reference = Newton proper, rtol 1e-8 (the round-off floor), MUMPS. "
-                "wall_900_steps_s scales the run linearly to 900 steps: a run shorter than 900 steps from t = 0 is "
-                "mostly the resting phase (activation starts near t = 0.13 s, Newton then needs iterations), so "
-                "that figure underestimates it. cell_stage is 0: the activation here is one ODE per region.\n\n")
+        f.write("Made by tools/bench/heart_speed.sh. Probe difference: max over time of |run - reference| / "
+                "max |reference|, worst probe column. Reference: quick mesh, Newton proper at rtol 1e-8 (the "
+                "round-off floor), MUMPS; full mesh, the scene's solver at rtol 1e-8 on 2 ranks. The dt/2 row "
+                "(fast settings, half the time step) shows how far the time discretisation moves the probes. "
+                "Per-step times are rank 0's. wall_900_steps_s scales the run linearly to t = 0.9 s. "
+                "cell_stage is 0: the activation here is one ODE per region.\n\n")
         f.write("| " + " | ".join(cols) + " |\n|" + "---|" * len(cols) + "\n")
         for r in rows:
             f.write("| " + " | ".join(str(r[c]) for c in cols) + " |\n")
