@@ -12,7 +12,7 @@ mesh:
   parameters: {h: 4.0}
   order: 1
 materials:
-  - region: myocardium
+  - region: [myocardium, septum]   # one material; the septum is its own region (meshes/biventricle.geo)
     density: 1.0e-6                         # rho_s
     tissue:
       - {type: mooney_rivlin_isochoric, c1: 4000.0, c2: 0.0}
@@ -52,11 +52,12 @@ boundary_conditions:
   - {surface: base, type: impervious}
 time: {t_end: 0.9, dt: 0.001, theta: 1.0, cell_integrator: forward_euler}
 solver:
-  newton: {rtol: 1.0e-8, atol: 1.0e-8, max_iterations: 20, jacobian_reuse: 0.1}  # as the porous heart
+  newton: {rtol: 1.0e-6, atol: 1.0e-8, max_iterations: 20, jacobian_reuse: 0.1}  # as the porous heart
   linear: {type: direct}
 output:
   directory: out/heart_electromechanics
   every: 10
+  compression: lz4   # as the porous heart
   fields: [displacement, pressure, porosity, darcy_flux, fibers, potential, activation_time, active_tension]
 probes:
   - {name: lv_volume, type: cavity_volume, surface: lv_endo}

@@ -9,7 +9,7 @@ mesh:
   parameters: {h: 4.0}
   order: 1
 materials:
-  - region: myocardium
+  - region: [myocardium, septum]   # one material; the septum is its own region (meshes/biventricle.geo)
     density: 1.0e-6                         # rho_s
     activation: {type: seed_active_stress, sigma0: 400.0, u_max: 5.0, u_min: -30.0}
     tissue:
@@ -26,11 +26,12 @@ boundary_conditions:
   - {surface: epi, type: spring, stiffness: 1.0}
 time: {t_end: 0.9, dt: 0.001, theta: 1.0}
 solver:
-  newton: {rtol: 1.0e-8, atol: 1.0e-8, max_iterations: 20, jacobian_reuse: 0.1}  # as the porous heart
+  newton: {rtol: 1.0e-6, atol: 1.0e-8, max_iterations: 20, jacobian_reuse: 0.1}  # as the porous heart
   linear: {type: direct}
 output:
   directory: out/heart_no_perfusion
   every: 10
+  compression: lz4   # as the porous heart
   fields: [displacement, fibers, J, cauchy_stress]
 probes:
   - {name: lv_volume, type: cavity_volume, surface: lv_endo}

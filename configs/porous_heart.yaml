@@ -8,7 +8,7 @@ mesh:
   parameters: {h: 4.0}
   order: 1
 materials:
-  - region: myocardium
+  - region: [myocardium, septum]   # one material; the septum is its own region (meshes/biventricle.geo)
     density: 1.0e-6                         # rho_s
     activation: {type: seed_active_stress, sigma0: 400.0, u_max: 5.0, u_min: -30.0}
     tissue:
@@ -37,15 +37,20 @@ boundary_conditions:
 time: {t_end: 0.9, dt: 0.001, theta: 1.0}
 solver:
   # jacobian_reuse: the Jacobian and its MUMPS LU are kept over iterations and steps while each
-  # Newton step still reduces the residual tenfold (modified Newton; the residual is exact, the
-  # tolerances the same): 2.7x less CPU than Newton proper, probes within 6e-9 (heart_speed.md).
+  # Newton step still reduces the residual tenfold (modified Newton; the residual is exact):
+  # 4 Jacobians in 900 steps, 3.4x less CPU than Newton proper at equal tolerance.
+  # rtol 1e-6: probes within 6.5e-7 (relative, p_min; volumes 6e-11) of Newton proper at rtol 1e-8
+  # (the round-off floor), while halving the step to 0.5 ms moves them by 3e-3: the solver error
+  # is 4000x below the time-discretisation error, for 22 % fewer iterations than rtol 1e-8
+  # (tools/bench/results/heart_speed.md).
   # atol 1e-8: at small steps (0.1 ms) the residual stalls near 1e-9, the round-off of the
   # assembled forces, so 1e-10 could not be met (tools/bench/stress.py).
-  newton: {rtol: 1.0e-8, atol: 1.0e-8, max_iterations: 20, jacobian_reuse: 0.1}
+  newton: {rtol: 1.0e-6, atol: 1.0e-8, max_iterations: 20, jacobian_reuse: 0.1}
   linear: {type: direct}
 output:
   directory: out/porous_heart
   every: 10
+  compression: lz4   # 20x faster to write than zlib, files 1.15x larger (ParaView reads both)
   fields: [displacement, pressure, porosity, darcy_flux, fluid_content, fibers, J]
 probes:
   - {name: lv_volume, type: cavity_volume, surface: lv_endo}

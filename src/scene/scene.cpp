@@ -348,14 +348,13 @@ Scene build_scene(const Config& config, const Registries& registries) {
                              "' needs a materials block (without one the scene is electrophysiology only)");
   std::set<int> covered;
   for (const auto& m : sc.mechanics ? root.child("materials").items() : std::vector<ConfigNode>{}) {
+    // `region: NAME`, or `region: [NAME, ...]` for one material over several regions (each keeps
+    // its own activation state).
+    const ConfigNode region = m.child("region");
+    const std::vector<std::string> regions = region.is_sequence() ? region.as_strings()
+                                                                  : std::vector<std::string>{region.as_string()};
+    if (regions.empty()) region.fail("expected a region name or a list of region names");
     Material mat;
-    mat.region = m.string("region");
-    try {
-      mat.tag = region_tag(mesh, mat.region);
-    } catch (const InputError& e) {
-      m.child("region").fail(e.what());
-    }
-    if (!covered.insert(mat.tag).second) m.child("region").fail("region '" + mat.region + "' has two materials");
     mat.density = m.number("density", 0.0, Range::non_negative());
     if (auto f = m.optional_child("fibers")) mat.frame = read_frame(*f);
     if (auto a = m.optional_child("activation")) {
@@ -367,7 +366,16 @@ Scene build_scene(const Config& config, const Registries& registries) {
       mat.part_names.push_back(part.string("type"));
     }
     if (mat.parts.empty()) m.child("tissue").fail("expected at least one tissue model");
-    sc.materials.push_back(std::move(mat));
+    for (const auto& name : regions) {
+      mat.region = name;
+      try {
+        mat.tag = region_tag(mesh, name);
+      } catch (const InputError& e) {
+        region.fail(e.what());
+      }
+      if (!covered.insert(mat.tag).second) region.fail("region '" + name + "' has two materials");
+      sc.materials.push_back(mat);
+    }
   }
   for (const auto& [name, tag] : mesh.region_names)
     if (sc.mechanics && !covered.count(tag) && std::count(mesh.cells.tags.begin(), mesh.cells.tags.end(), tag))

@@ -288,6 +288,14 @@ def make_cases(base, geo, order2_mesh):
              at=("materials", r"^  - region:")))
     add(Case("two_materials_one_region", edited(B, ("materials", B["materials"] * 2)),
              err=["region 'tissue' has two materials"], at=("materials[1].region", r"region: tissue", 2)))
+    add(Case("region_list_empty", edited(B, ("materials.0.region", [])),
+             err=["expected a region name or a list of region names"], at=("materials[0].region", r"region: \[\]")))
+    add(Case("region_list_unknown", edited(B, ("materials.0.region", ["tissue", "heart"])),
+             err=["no region named 'heart'", "its regions are: tissue"], at=("materials[0].region", r"region: \[tissue, heart\]")))
+    add(Case("region_list_twice", edited(B, ("materials.0.region", ["tissue", "tissue"])),
+             err=["region 'tissue' has two materials"], at=("materials[0].region", r"region: \[tissue, tissue\]")))
+    add(Case("region_list_not_names", edited(B, ("materials.0.region", {"name": "tissue"})),
+             err=["expected a text value, got a map"], at=("materials[0].region", r"name: tissue")))
     add(Case("negative_density", edited(B, ("materials.0.density", -1.0)), err=["out of range: expected >= 0"],
              at=("materials[0].density", r"density:")))
     add(Case("fibers_zero", edited(B, ("materials.0.fibers", {"f": [0, 0, 0]})),

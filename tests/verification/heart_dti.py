@@ -3,7 +3,7 @@
 
   heart_dti.py EXE OUTDIR ROOT
 
-Meshes the idealised biventricle (meshes/biventricle.geo, h = 5 mm, Tet4: 3383 cells, through a
+Meshes the idealised biventricle (meshes/biventricle.geo, h = 5 mm, Tet4: 3700 cells, through a
 check of configs/porous_heart.yaml), writes its LDRB fibers (+60 / -60 deg), turns them into a
 DTI volume with tools/make_heart_dti.py (1 mm voxels on a grid rotated by (10, 20, 5) deg and
 shifted by (0.3, -0.2, 0.1) mm, 5 % symmetric tensor noise, eigenvalues 1.7/0.5/0.3e-3 mm^2/s,

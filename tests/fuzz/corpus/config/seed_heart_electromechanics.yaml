@@ -12,7 +12,7 @@ mesh:
   parameters: {h: 4.0}
   order: 1
 materials:
-  - region: myocardium
+  - region: [myocardium, septum]
     density: 1.0e-6                         # rho_s
     tissue:
       - {type: mooney_rivlin_isochoric, c1: 4000.0, c2: 0.0}
