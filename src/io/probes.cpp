@@ -1,5 +1,6 @@
 #include "io/probes.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <iomanip>
 #include <map>
@@ -70,8 +71,16 @@ Probes::Probes(const Mesh& mesh, const SolidProblem& problem, std::vector<ProbeS
   located_.resize(specs_.size());
   surface_nodes_.resize(specs_.size());
   ring_nodes_.resize(specs_.size());
+  region_nodes_.resize(specs_.size());
   for (std::size_t i = 0; i < specs_.size(); ++i) {
     const ProbeSpec& s = specs_[i];
+    if (s.region) {  // the nodes of the region's cells
+      for (std::size_t c = 0; c < mesh.cells.tags.size(); ++c)
+        if (mesh.cells.tags[c] == *s.region)
+          for (auto n : mesh.cells.cell(c)) region_nodes_[i].push_back(n);
+      std::sort(region_nodes_[i].begin(), region_nodes_[i].end());
+      region_nodes_[i].erase(std::unique(region_nodes_[i].begin(), region_nodes_[i].end()), region_nodes_[i].end());
+    }
     if (s.kind == ProbeKind::FluidMass || s.kind == ProbeKind::ActiveTension || s.kind == ProbeKind::PressureMax ||
         s.kind == ProbeKind::PressureMin || s.kind == ProbeKind::ActivationTime || s.kind == ProbeKind::Potential)
       continue;  // computed by all ranks together (`collective`)
@@ -197,8 +206,13 @@ std::vector<double> Probes::evaluate(const std::vector<double>& U, const std::ve
       case ProbeKind::PressureMax: case ProbeKind::PressureMin: {
         const bool want_max = specs_[i].kind == ProbeKind::PressureMax;
         double v = want_max ? -1e300 : 1e300;
-        for (auto dof : d.p_dof)
+        auto take = [&](PetscInt dof) {
           if (dof >= 0) v = want_max ? std::max(v, U[dof]) : std::min(v, U[dof]);
+        };
+        if (specs_[i].region)
+          for (auto n : region_nodes_[i]) take(d.p_dof[n]);
+        else
+          for (auto dof : d.p_dof) take(dof);
         out.push_back(v);
         break;
       }

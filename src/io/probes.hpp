@@ -40,6 +40,7 @@ class Probes {
   std::vector<Located> located_;                            // per point probe
   std::vector<std::vector<std::int64_t>> surface_nodes_;    // per reaction probe
   std::vector<std::vector<std::int64_t>> ring_nodes_;       // per cavity probe: the open rim
+  std::vector<std::vector<std::int64_t>> region_nodes_;     // per pressure extremum over a region
   Vec3 point_value(std::size_t probe, const std::vector<double>& U, bool position) const;
   double pressure_value(std::size_t probe, const std::vector<double>& U) const;
   double cavity_volume(std::size_t probe, const std::vector<double>& U) const;

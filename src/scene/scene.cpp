@@ -584,8 +584,15 @@ Scene build_scene(const Config& config, const Registries& registries) {
           p.child("type").fail("this scene has no pressure field (no perfusion block, formulation is not 'mixed')");
       } else if (type == "fluid_mass") {
         spec.kind = ProbeKind::FluidMass;
-      } else if (type == "pressure_max" || type == "pressure_min") {  // over all pressure nodes
+      } else if (type == "pressure_max" || type == "pressure_min") {  // over the pressure nodes (of a region)
         spec.kind = type == "pressure_max" ? ProbeKind::PressureMax : ProbeKind::PressureMin;
+        if (auto r = p.optional_child("region")) {
+          try {
+            spec.region = region_tag(mesh, r->as_string());
+          } catch (const InputError& e) {
+            r->fail(e.what());
+          }
+        }
       } else if (type == "active_tension") {  // the tension of a region's activation model
         spec.kind = ProbeKind::ActiveTension;
         const std::string region = p.string("region");

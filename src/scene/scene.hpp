@@ -51,6 +51,7 @@ struct ProbeSpec {
   Vec3 point = Vec3::Zero();
   std::string surface;
   int tag = 0;
+  std::optional<int> region;  // pressure_max / pressure_min over this region's cells (else all)
 };
 
 // An analytic solution the run is compared with (summary.json "errors"): its name and the

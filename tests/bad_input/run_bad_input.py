@@ -470,6 +470,9 @@ def make_cases(base, geo, order2_mesh):
                ("probes", B["probes"] + [{"name": "m", "type": "fluid_mass"},
                                          {"name": "q", "type": "fluid_outflow", "surface": "x1"}]))
     add(Case("control_perfusion_run", P, rc=0, results=True))
+    add(Case("pressure_max_unknown_region",
+             edited(P, ("probes", B["probes"] + [{"name": "pm", "type": "pressure_max", "region": "septum"}])),
+             err=["no region named 'septum'", "its regions are: tissue"], at=("probes[1].region", r"region: septum")))
     add(Case("porosity_unknown_law", edited(P, ("perfusion.porosity.type", "neo_hook")),
              err=["unknown porosity model 'neo_hook'", "did you mean 'neo_hooke'", "incompressible"],
              at=("perfusion.porosity.type", r"type: neo_hook\s*$")))

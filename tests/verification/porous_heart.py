@@ -11,7 +11,8 @@ Runs configs/porous_heart.yaml (coarse overrides below) and checks that
   - the fluid pressure does not simply follow the activation: its peak comes at a different time
     than sigma_a's, and after relaxation the wall sucks fluid back (pressure below zero somewhere);
   - the pressure peaks in the septum, whose boundaries are both impervious endocardia: the septum
-    point's peak exceeds the free-wall point's (next to the drained epicardium);
+    point's peak exceeds the free-wall point's (next to the drained epicardium), and at the peak
+    the heart's highest pressure lies in the septum region (pressure_max over each region);
   - fluid mass is exchanged through the epicardium only (the stored fluid changes) and nothing
     non-finite appears;
   - the activation model is swapped by one --set (a prescribed twitch instead of the seed's ODE):
@@ -66,6 +67,12 @@ def main():
     ps = max(r["p_septum"] for r in rows)
     pf = max(r["p_free_wall"] for r in rows)
     checks.append((f"the septum point's pressure peak {ps:.3f} kPa exceeds the free wall's {pf:.3f} kPa", ps > pf))
+    # Over the regions (the septum is its own region of the mesh): the highest pressure of the
+    # whole heart, at its peak time, is in the septum (the rest of the tissue's maximum for scale).
+    sept, rest = peak_p["p_max_septum"], peak_p["p_max_rest"]
+    checks.append((f"at the pressure peak the septum region's maximum {sept:.3f} kPa is the heart's "
+                   f"({peak_p['p_max']:.3f} kPa); the rest of the tissue reaches {rest:.3f} kPa",
+                   sept == peak_p["p_max"]))
     m0, m_min = rows[0]["fluid_mass"], min(r["fluid_mass"] for r in rows)
     checks.append((f"fluid leaves through the epicardium during contraction ({m0:.4e} -> {m_min:.4e} kg)",
                    m_min < m0 * (1 - 1e-4)))
