@@ -17,8 +17,12 @@ materials:
       - {type: viscous, eta: 0.035}
       - {type: volumetric_penalty, eps: 1.0e4, gamma: 1.0}
       - {type: active_fiber_stress}         # S = sigma_a f0 (x) f0, sigma_a from the activation
-# Fibers: rule-based here (one line to switch to a DTI image: fibers: {dti: ..._tensor.nii.gz, ...}).
-fibers: {rule: ldrb, endo: [lv_endo, rv_endo], epi: epi, base: base, alpha_endo: 60, alpha_epi: -60}
+# Fibers "reconstructed from DTI": a synthetic diffusion tensor volume of this heart (1 mm voxels,
+# 5 % noise, from the LDRB helix +60..-60 deg on the h = 1.6 mesh; one volume for every mesh size),
+# made by tools/make_heart_fibers.sh (tools/run.sh and ctest run it) into meshes/generated/.
+# The rule-based fibers instead: the commented line below (one line to switch).
+fibers: {dti: ../meshes/generated/heart_dti_tensor.nii.gz, fa: ../meshes/generated/heart_dti_FA.nii.gz, fa_min: 0.1}
+# fibers: {rule: ldrb, endo: [lv_endo, rv_endo], epi: epi, base: base, alpha_endo: 60, alpha_epi: -60}
 solid:
   dynamics: inertia
 boundary_conditions:

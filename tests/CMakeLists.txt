@@ -87,6 +87,13 @@ add_test(NAME poro_hex8_4c COMMAND ${CHECK_RUN} expect $<TARGET_FILE:poroheart> 
          ${VOUT}/poro_hex8_4c --expect node1.x=-5.01403993951714320e-04:1e-8 --expect p_node5=0.4999990:1e-5)
 set_tests_properties(poro_hex8_4c PROPERTIES LABELS "coarse" TIMEOUT 300)
 
+# The porous heart's default fibers: the synthetic DTI volume meshes/generated/heart_dti_*.nii.gz
+# (tools/make_heart_fibers.sh; about 10 s on a clean clone, nothing when up to date). A fixture:
+# every test running configs/porous_heart.yaml or its variants requires it (FIXTURES_REQUIRED
+# heart_dti_volume below), so ctest makes it first in any order, -R selection and -j.
+add_test(NAME heart_dti_volume COMMAND bash ${CMAKE_SOURCE_DIR}/tools/make_heart_fibers.sh --exe $<TARGET_FILE:poroheart>)
+set_tests_properties(heart_dti_volume PROPERTIES LABELS "coarse" TIMEOUT 300 FIXTURES_SETUP heart_dti_volume)
+
 # Fibers: `poroheart fibers` from LDRB and from a synthetic DTI volume (NIfTI tensor image) on the
 # Land ventricle, and a scene loading the written field.
 add_test(NAME fibers_cli COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verification/fibers_cli.py
@@ -180,3 +187,8 @@ set_tests_properties(niederer niederer_cells_stimulus PROPERTIES LABELS "verific
 add_test(NAME heart_variants COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verification/heart_variants.py
          $<TARGET_FILE:poroheart> ${VOUT}/heart_variants ${CMAKE_SOURCE_DIR})
 set_tests_properties(heart_variants PROPERTIES LABELS "coarse" TIMEOUT 1800)
+
+# The tests that run the heart configs (porous_heart.yaml, heart_no_perfusion.yaml,
+# heart_electromechanics.yaml) load its DTI fibers: they need the volume first.
+set_tests_properties(porous_heart_coarse heart_dti heart_variants activation_signal_mpi stress_corner restart
+  PROPERTIES FIXTURES_REQUIRED heart_dti_volume)

@@ -13,7 +13,10 @@ X_tensor.nii.gz fa=X_FA.nii.gz fa_min=0.1`, and checks
   - the mean angle acos|f_ldrb . f_dti| over the nodes is < 1.6 deg, the largest < 8 deg;
   - the same image misregistered by one voxel (1 mm along x, through `transform`) exceeds the
     mean bound: the check can fail for a geometric error of the import;
-  - the porous heart scene validates with `--set 'fibers={dti: ..., fa: ..., fa_min: 0.1}'`.
+  - the porous heart scene validates with `--set 'fibers={dti: ..., fa: ..., fa_min: 0.1}'`;
+  - the scene as configured loads its default volume meshes/generated/heart_dti_*.nii.gz (made by
+    tools/make_heart_fibers.sh, the ctest fixture heart_dti_volume), and that volume covers this
+    mesh too (0 filled), although it was made from the h = 1.6 mesh.
 
 The bound. Two independent errors add in quadrature:
   noise: the off-diagonal noise has std sigma = 0.05 MD / sqrt(2) (MD = 0.833e-3); first-order
@@ -76,7 +79,7 @@ def main():
         return run_poroheart(exe, *args)
 
     # The mesh: the scene meshes the .geo at h = 5 (cached in meshes/generated), copied here.
-    run("check", scene, "--set", "mesh.parameters.h=5")
+    default_log = run("check", scene, "--set", "mesh.parameters.h=5")
     shutil.copy(os.path.join(root, "meshes", "generated", "biventricle_h5_o1.msh"), mesh)
 
     ldrb = os.path.join(out, "ldrb.vtu")
@@ -113,6 +116,15 @@ def main():
               f"fibers={{dti: {tensor}, fa: {fa}, fa_min: 0.1}}")
     checks.append(("the porous heart scene validates with fibers: {dti: heart_dti_tensor.nii.gz, fa: ..., "
                    "fa_min: 0.1}", "valid" in log and "DTI tensor image" in log))
+
+    # The scene's default fibers: the volume of tools/make_heart_fibers.sh.
+    default = os.path.join(root, "meshes", "generated", "heart_dti")
+    checks.append(("the scene as configured loads meshes/generated/heart_dti_tensor.nii.gz (tools/make_heart_fibers.sh)",
+                   "heart_dti_tensor.nii.gz" in default_log and "DTI tensor image" in default_log))
+    log = run("fibers", mesh, "--from", default + "_tensor.nii.gz", f"fa={default}_FA.nii.gz", "fa_min=0.1", "-o",
+              os.path.join(out, "default_dti.vtu"))
+    checks.append(("the default volume covers the h = 5 mesh: every node finds valid voxels (0 filled)",
+                   " 0 filled" in log))
     return report(checks)
 
 

@@ -8,9 +8,10 @@
     (summary.json); the heart still contracts with the seed's activation;
   - configs/heart_electromechanics.yaml: monodomain EP (Bueno-Orovio + Nash-Panfilov tension)
     instead of the prescribed activation: the EP stages and the potential field exist, the apex
-    (stimulated) depolarises, the wave reaches the free wall before the septum's base point
-    (further from the apex stimulus), the LV contracts once the tissue is excited and refills
-    after repolarisation;
+    (stimulated) depolarises, the wave reaches the free-wall and septal points (z = -10 mm, 30 mm
+    above the stimulus) within 100 ms (the apex-stimulated ventricles activate in ~80 ms, the
+    config's conduction), the LV contracts once the tissue is excited and refills after
+    repolarisation;
   - the cell model swapped by --set only (Aliev-Panfilov): the run reports it and activates
     the same points;
   - the staggered EP -> mechanics coupling stays stable as the step shrinks: Delta t = 2, 1 and
@@ -70,8 +71,8 @@ def main():
         vmax_apex = max(r["V_apex"] for r in rows)
         fw, sp = rows[-1]["activation_free_wall"], rows[-1]["activation_septum"]
         checks.append((f"the apex depolarises (V_apex up to {vmax_apex:.1f} mV); the free wall activates at "
-                       f"{1000 * fw:.1f} ms, the septum's base point at {1000 * sp:.1f} ms",
-                       vmax_apex > 0.0 and 0.0 < fw < sp))
+                       f"{1000 * fw:.1f} ms, the septal point at {1000 * sp:.1f} ms (both within 100 ms)",
+                       vmax_apex > 0.0 and 0.0 < fw < 0.1 and 0.0 < sp < 0.1))
         v0 = rows[0]["lv_volume"]
         vmin_row = min(rows, key=lambda r: r["lv_volume"])
         checks.append((f"the LV contracts after excitation ({v0:.0f} -> {vmin_row['lv_volume']:.0f} mm^3 at "

@@ -14,6 +14,13 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 DEFAULT_EXE = os.path.join(ROOT, "build", "poroheart")
 
 
+def make_heart_fibers(exe=DEFAULT_EXE):
+    """The synthetic DTI volume that configs/porous_heart.yaml and its variants load as fibers
+    (meshes/generated/heart_dti_*.nii.gz, tools/make_heart_fibers.sh): made if missing or out of
+    date (about 10 s), otherwise nothing. Call it before running a heart config."""
+    subprocess.run(["bash", os.path.join(ROOT, "tools", "make_heart_fibers.sh"), "--exe", exe], check=True)
+
+
 def config_path(name):
     """configs/benchmarks/NAME.yaml, or a path as given."""
     if os.path.exists(name):

@@ -30,10 +30,10 @@ REFERENCE = {"quick": ["solver.newton.rtol=1.0e-8", "solver.linear.type=direct",
 REFERENCE_RANKS = {"quick": 1, "full": 2}
 
 
-def run(binary, out, h, steps, ranks, extra):
+def run(binary, config, out, h, steps, ranks, extra):
     sets = [f"mesh.parameters.h={h}", f"time.t_end={steps * 0.001:.6g}", f"output.directory={out}"] + extra
     cmd = ([] if ranks == 1 else ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(ranks)])
-    cmd += [binary, "run", str(CONFIG), "-o", str(out), "--quiet", "--overwrite"]
+    cmd += [binary, "run", str(config), "-o", str(out), "--quiet", "--overwrite"]
     for s in sets:
         cmd += ["--set", s]
     load = os.getloadavg()[0]
@@ -64,6 +64,7 @@ def difference(fast, ref):
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--binary", default=str(ROOT / "build" / "poroheart"))
+    ap.add_argument("--config", default=str(CONFIG), help="the scene (default: configs/porous_heart.yaml)")
     ap.add_argument("--out", default="/tmp/heart_speed")
     ap.add_argument("--quick-steps", type=int, default=900)
     ap.add_argument("--full-steps", type=int, default=900)
@@ -72,6 +73,8 @@ def main():
     ap.add_argument("--no-reference", action="store_true", help="full mesh: fast runs only (no probe difference)")
     ap.add_argument("--no-np2", action="store_true")
     a = ap.parse_args()
+    # The heart configs' fibers: the synthetic DTI volume (made if missing or out of date, ~10 s).
+    subprocess.run(["bash", str(ROOT / "tools" / "make_heart_fibers.sh"), "--exe", a.binary], check=True)
 
     cases = ([] if a.full_only else [("quick", 4.0, a.quick_steps)]) + ([] if a.quick_only else [("full", 1.6, a.full_steps)])
     results = ROOT / "tools" / "bench" / "results"
@@ -84,16 +87,16 @@ def main():
         if not (mesh == "full" and a.no_reference):
             ranks = REFERENCE_RANKS[mesh]
             ref_dir = Path(a.out) / f"{mesh}_reference_np{ranks}"
-            ref_summary, ref_load = run(a.binary, ref_dir, h, steps, ranks, REFERENCE[mesh])
+            ref_summary, ref_load = run(a.binary, a.config, ref_dir, h, steps, ranks, REFERENCE[mesh])
             ref = probes(ref_dir)
             runs = [("reference", ranks, ref_dir, ref_summary, ref_load)]
         for ranks in ([1] if a.no_np2 else [1, 2]):
             out = Path(a.out) / f"{mesh}_fast_np{ranks}"
-            s, load = run(a.binary, out, h, steps, ranks, [])
+            s, load = run(a.binary, a.config, out, h, steps, ranks, [])
             runs.append(("fast", ranks, out, s, load))
         if mesh == "quick":
             out = Path(a.out) / "quick_dt_half_np1"
-            s, load = run(a.binary, out, h, steps, 1, ["time.dt=0.0005"])
+            s, load = run(a.binary, a.config, out, h, steps, 1, ["time.dt=0.0005"])
             runs.append(("dt/2", 1, out, s, load))
         for setting, ranks, out, s, load in runs:
             n = max(s["steps"], 1)

@@ -59,6 +59,7 @@ def main():
     ap.add_argument("--exe", default=common.DEFAULT_EXE)
     ap.add_argument("--solvers", default="direct,hypre,fieldsplit", help="'' for none (gamg: displacement-only systems, refused here)")
     a = ap.parse_args()
+    common.make_heart_fibers(a.exe)  # the heart config's DTI fiber volume
     os.makedirs(a.out, exist_ok=True)
     rundir = os.path.join(a.runs, "porous_heart")
     os.makedirs(a.runs, exist_ok=True)

@@ -38,6 +38,9 @@ step() {  # step NAME COMMAND...: runs it, records its time and exit status, goe
 }
 stamp "run_all ${quick:-full} exe=$exe out=$out"
 t_all=$SECONDS
+# The heart configs' fibers (stress, profile): the synthetic DTI volume, made once (stress.py and
+# profile_heart.py make it too when run alone).
+step heart_fibers bash "$root/tools/make_heart_fibers.sh" --exe "$exe"
 step single_cell $py "$root/tools/bench/single_cell.py" $quick --out "$out" --runs "$runs/single_cell" --exe "$exe"
 step poro        $py "$root/tools/bench/poro.py" $quick --out "$out" --runs "$runs/poro" --exe "$exe"
 step land        $py "$root/tools/bench/land.py" $quick --out "$out" --exe "$exe" --problems land_p1,land_p2,land_p3 --runs "$runs/land"

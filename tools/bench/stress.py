@@ -62,7 +62,8 @@ def write_heart_with_outflow(runs):
     """configs/porous_heart.yaml plus a fluid_outflow probe on the epicardium (for the mass balance;
     the scene itself leaves it out: the probe costs one residual assembly per step), in RUNS."""
     text = open(os.path.join(common.ROOT, "configs", "porous_heart.yaml")).read()
-    text = text.replace("geo: ../meshes/", f"geo: {os.path.join(common.ROOT, 'meshes')}/")
+    # The copy lives in RUNS: its relative files (the .geo, the DTI fiber volume) made absolute.
+    text = text.replace("../meshes/", f"{os.path.join(common.ROOT, 'meshes')}/")
     text = text.rstrip("\n") + "\n  - {name: fluid_outflow, type: fluid_outflow, surface: epi}\n"
     assert text.rstrip("\n").split("\n")[-1].startswith("  - {name:"), "the probes must be the config's last block"
     os.makedirs(runs, exist_ok=True)
@@ -212,6 +213,8 @@ def main():
     ap.add_argument("--only", default="", help="heart or ellipsoid")
     a = ap.parse_args()
     mode = "ctest" if a.ctest else "quick" if a.quick else "full"
+    if a.only != "ellipsoid":
+        common.make_heart_fibers(a.exe)  # the heart config's DTI fiber volume
     rows = []
     for geom, c in matrix(mode):
         if a.only and geom != a.only:
