@@ -55,7 +55,7 @@ output:
   directory: out/porous_heart
   every: 10
   compression: lz4   # 20x faster to write than zlib, files 1.15x larger (ParaView reads both)
-  fields: [displacement, pressure, porosity, darcy_flux, fluid_content, fibers, J]
+  fields: [displacement, pressure, porosity, darcy_flux, fluid_content, active_tension, fibers, J]
 probes:
   - {name: lv_volume, type: cavity_volume, surface: lv_endo}
   - {name: rv_volume, type: cavity_volume, surface: rv_endo}

@@ -57,6 +57,8 @@ void FieldOutput::write_mechanics(double t, Vec U, io::VtuPiece& piece) {
     if (fields.count("fluid_content")) piece.cell_data.push_back({"fluid_content J*phi", 1, content});
     if (fields.count("darcy_flux")) piece.cell_data.push_back({"darcy_flux [mm/s]", 3, flux});
   }
+  if (fields.count("active_tension") && !ep_)  // the materials' activation (per cell)
+    piece.cell_data.push_back({"active_tension [kPa]", 1, problem_->local_active_tensions()});
   if (fields.count("fibers")) {  // per cell: the mean frame over its quadrature points
     io::DataArray f{"fiber", 3, {}}, s{"sheet", 3, {}}, n{"normal", 3, {}};
     for (std::size_t i = 0; i < d.my_cells.size(); ++i) {

@@ -191,6 +191,24 @@ std::vector<SolidProblem::QuadraturePoint> SolidProblem::region_points(int tag) 
   return points;
 }
 
+std::vector<double> SolidProblem::local_active_tensions() const {
+  SolidCellInput in = cell_input(0.0);
+  std::vector<double> Ta;
+  Ta.reserve(dofs_.my_cells.size());
+  for (auto cell : dofs_.my_cells) {
+    gather_cell(cell, [](PetscInt) { return 0.0; }, in);
+    if (in.point_Ta.empty()) {
+      Ta.push_back(in.Ta);
+    } else {
+      const auto& w = u_space_->rule->weights;
+      double sum = 0.0, weight = 0.0;
+      for (std::size_t q = 0; q < w.size(); ++q) sum += w[q] * in.point_Ta[q], weight += w[q];
+      Ta.push_back(sum / weight);
+    }
+  }
+  return Ta;
+}
+
 FiberFrame SolidProblem::cell_frame(std::size_t i) const {
   const std::size_t cell = dofs_.my_cells[i];
   if (point_frames_.empty()) return material_of_cell(cell).frame;

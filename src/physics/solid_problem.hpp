@@ -99,6 +99,9 @@ class SolidProblem {
   void local_node_fields(Vec U, const std::vector<std::int64_t>& nodes, std::vector<double>& u,
                          std::vector<double>& p);
 
+  // The active tension (kPa) of my cells (dofs().my_cells order) as the assembly sees it: the
+  // region's, electrophysiology's per cell, or the mean over the cell's quadrature points.
+  std::vector<double> local_active_tensions() const;
   // The fiber frame of my cell i (dofs().my_cells order) at its first quadrature point... its mean
   // over the points (for output), orthonormalised.
   FiberFrame cell_frame(std::size_t i) const;

@@ -520,8 +520,13 @@ Scene build_scene(const Config& config, const Registries& registries) {
       "displacement", "pressure",  "J",          "cauchy_stress",   "fibers",        "region",
       "porosity",     "fluid_content", "darcy_flux", "potential", "activation_time", "active_tension"};
   const std::set<std::string> mechanics_fields = {"displacement", "J", "cauchy_stress", "fibers"};
-  const std::set<std::string> ep_fields = {"potential", "activation_time", "active_tension"};
+  const std::set<std::string> ep_fields = {"potential", "activation_time"};
   const std::set<std::string> perfusion_fields = {"porosity", "fluid_content", "darcy_flux"};
+  // The active tension: the electrophysiology's tension model (per node) or, without one, the
+  // materials' activation models (per cell).
+  const bool has_tension = sc.electrophysiology ? sc.electrophysiology->tension_model != nullptr
+                                                : std::any_of(sc.materials.begin(), sc.materials.end(),
+                                                              [](const Material& m) { return m.activation != nullptr; });
   if (out && out->has("fields")) {
     for (const auto& f : out->child("fields").items()) {
       const std::string name = f.as_choice(all_fields);
@@ -530,8 +535,9 @@ Scene build_scene(const Config& config, const Registries& registries) {
         f.fail("this scene has no pressure field (no perfusion block, formulation is not 'mixed')");
       if (mechanics_fields.count(name) && !sc.mechanics) f.fail("'" + name + "' needs mechanics (a materials block)");
       if (ep_fields.count(name) && !sc.electrophysiology) f.fail("'" + name + "' needs an electrophysiology block");
-      if (name == "active_tension" && !sc.electrophysiology->tension_model)
-        f.fail("'active_tension' needs a tension_model in the electrophysiology block");
+      if (name == "active_tension" && !has_tension)
+        f.fail(sc.electrophysiology ? "'active_tension' needs a tension_model in the electrophysiology block"
+                                    : "'active_tension' needs a material with an activation model");
       sc.output.fields.insert(name);
     }
   } else {
@@ -543,8 +549,7 @@ Scene build_scene(const Config& config, const Registries& registries) {
       for (const auto& f : mechanics_fields) sc.output.fields.erase(f);
     if (!sc.electrophysiology)
       for (const auto& f : ep_fields) sc.output.fields.erase(f);
-    else if (!sc.electrophysiology->tension_model)
-      sc.output.fields.erase("active_tension");
+    if (!has_tension) sc.output.fields.erase("active_tension");
   }
 
   // Probes.

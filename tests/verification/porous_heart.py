@@ -30,6 +30,31 @@ from checks import report
 COARSE = ["mesh.parameters.h=5", "time.dt=0.002", "output.every=50"]
 
 
+def vtu_fields(run, rows):
+    import xml.etree.ElementTree as ET
+    import vtk
+    from vtk.util.numpy_support import vtk_to_numpy
+    def sigma_at(t):
+        return min(rows, key=lambda r: abs(r["time"] - t))["sigma_a"]
+    # The output step with the largest active tension.
+    last = max(ET.parse(os.path.join(run, "porous_heart.pvd")).getroot().iter("DataSet"),
+               key=lambda d: sigma_at(float(d.get("timestep"))))
+    t = float(last.get("timestep"))
+    reader = vtk.vtkXMLUnstructuredGridReader()
+    reader.SetFileName(os.path.join(run, last.get("file")))
+    reader.Update()
+    g = reader.GetOutput()
+    have = {g.GetPointData().GetArrayName(i) for i in range(g.GetPointData().GetNumberOfArrays())}
+    have |= {g.GetCellData().GetArrayName(i) for i in range(g.GetCellData().GetNumberOfArrays())}
+    want = {"displacement [mm]", "pressure [kPa]", "porosity", "darcy_flux [mm/s]", "fiber", "active_tension [kPa]"}
+    if not want <= have:
+        return False, f" -- missing {sorted(want - have)}"
+    Ta = vtk_to_numpy(g.GetCellData().GetArray("active_tension [kPa]"))
+    sigma = sigma_at(t)
+    ok = sigma > 0 and all(abs(v - sigma) <= 1e-6 * sigma for v in Ta)
+    return ok, f" (t = {t:.3f} s: {Ta.min():.4f} .. {Ta.max():.4f} kPa, sigma_a {sigma:.4f})"
+
+
 def main():
     exe, out, root = sys.argv[1:4]
     extra = [a.split("=", 1)[1] if a.startswith("--set=") else a for a in sys.argv[4:] if a != "--set"]
@@ -76,6 +101,11 @@ def main():
     m0, m_min = rows[0]["fluid_mass"], min(r["fluid_mass"] for r in rows)
     checks.append((f"fluid leaves through the epicardium during contraction ({m0:.4e} -> {m_min:.4e} kg)",
                    m_min < m0 * (1 - 1e-4)))
+    # The VTU series holds what the reference problem asks for; the active tension field is the
+    # activation's (the same ODE in both regions: sigma_a everywhere), checked at its peak output.
+    fields_ok, detail = vtu_fields(run, rows)
+    checks.append(("the VTU series has displacement, pressure, porosity, Darcy flux, fibers and the active "
+                   "tension (= sigma_a in every cell)" + detail, fields_ok))
     finite = all(math.isfinite(v) for r in rows for v in r.values())
     checks.append((f"{len(rows) - 1} steps, all probe values finite, status {s['status']}",
                    finite and s["status"] == "success" and t[-1] == 0.9))
