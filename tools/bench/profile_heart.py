@@ -75,8 +75,10 @@ def main():
     steps = max(1, s["steps"])
     wall = s["wall_time_s"]
     timings = dict(s.get("timings", {}))
-    own = sum(v for v in timings.values())
-    rows = [(k, v) for k, v in timings.items()] + [("other (set-up, mesh, fibers, probes)", wall - own)]
+    parts = ("residual_assembly", "jacobian_assembly")  # the two parts of "assembly", not added again
+    own = sum(v for k, v in timings.items() if k not in parts)
+    rows = ([(k if k not in parts else f"  of which {k}", v) for k, v in timings.items()]
+            + [("other (set-up, mesh, fibers, probes)", wall - own)])
     events, petsc_total = parse_log_view(log)
     prof = {"config": "configs/porous_heart.yaml", "sets": sets, "steps": s["steps"], "dofs": s["dofs"],
             "newton_iterations": s["newton_iterations"], "linear_iterations": s["linear_iterations"],
