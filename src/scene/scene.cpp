@@ -192,39 +192,44 @@ std::shared_ptr<const FiberField> build_fiber_field(const ConfigNode& node, cons
   if (sources != 1)
     node.fail("expected exactly one fiber source: rule (ellipsoid | ldrb), file (a .vtu with fiber/sheet "
               "arrays), lon (an openCARP .lon file) or dti (a NIfTI tensor or eigenvector image)");
-  try {
-    if (node.has("file")) {
-      const auto file = node.existing_file("file");
-      *field = fibers_from_vtu(mesh, file, node.string("fiber_array", "fiber"), node.string("sheet_array", "sheet"));
-      return field;
+  // The import's own errors (inside the file) are reported at this config node; the config's
+  // (a missing file, a bad option) name their key already.
+  auto import = [&](auto&& read) {
+    try {
+      *field = read();
+    } catch (const InputError& e) {
+      node.fail(e.what());
     }
-    if (node.has("lon")) {
-      *field = fibers_from_lon(mesh, node.existing_file("lon"));
-      return field;
+    return field;
+  };
+  if (node.has("file")) {
+    const auto file = node.existing_file("file");
+    const std::string fiber = node.string("fiber_array", "fiber"), sheet = node.string("sheet_array", "sheet");
+    return import([&] { return fibers_from_vtu(mesh, file, fiber, sheet); });
+  }
+  if (node.has("lon")) {
+    const auto file = node.existing_file("lon");
+    return import([&] { return fibers_from_lon(mesh, file); });
+  }
+  if (node.has("dti")) {
+    DtiOptions o;
+    o.image = node.existing_file("dti");
+    o.kind = node.choice("kind", std::string("tensor"), {"tensor", "vector"}) == "tensor" ? DtiOptions::Tensor
+                                                                                        : DtiOptions::Vector;
+    if (node.has("fa")) o.fa = node.existing_file("fa");
+    o.fa_min = node.number("fa_min", 0.0, Range::closed(0.0, 1.0));
+    o.interpolation = node.choice("interpolation", std::string("log_euclidean"), {"log_euclidean", "nearest"}) ==
+                              "nearest"
+                          ? DtiOptions::Nearest
+                          : DtiOptions::LogEuclidean;
+    o.components = node.choice("components", std::string("world"), {"world", "voxel"}) == "voxel"
+                       ? DtiOptions::VoxelAxes
+                       : DtiOptions::WorldAxes;
+    if (node.has("transform")) {  // image world (mm) -> mesh (mm), 4x4 row-major
+      const auto t = node.child("transform").as_numbers(16);
+      for (int i = 0; i < 16; ++i) o.transform(i / 4, i % 4) = t[static_cast<std::size_t>(i)];
     }
-    if (node.has("dti")) {
-      DtiOptions o;
-      o.image = node.existing_file("dti");
-      o.kind = node.choice("kind", std::string("tensor"), {"tensor", "vector"}) == "tensor" ? DtiOptions::Tensor
-                                                                                          : DtiOptions::Vector;
-      if (node.has("fa")) o.fa = node.existing_file("fa");
-      o.fa_min = node.number("fa_min", 0.0, Range::closed(0.0, 1.0));
-      o.interpolation = node.choice("interpolation", std::string("log_euclidean"), {"log_euclidean", "nearest"}) ==
-                                "nearest"
-                            ? DtiOptions::Nearest
-                            : DtiOptions::LogEuclidean;
-      o.components = node.choice("components", std::string("world"), {"world", "voxel"}) == "voxel"
-                         ? DtiOptions::VoxelAxes
-                         : DtiOptions::WorldAxes;
-      if (node.has("transform")) {  // image world (mm) -> mesh (mm), 4x4 row-major
-        const auto t = node.child("transform").as_numbers(16);
-        for (int i = 0; i < 16; ++i) o.transform(i / 4, i % 4) = t[static_cast<std::size_t>(i)];
-      }
-      *field = fibers_from_dti(mesh, o);
-      return field;
-    }
-  } catch (const InputError& e) {
-    node.fail(e.what());
+    return import([&] { return fibers_from_dti(mesh, o); });
   }
   const std::string rule = node.child("rule").as_choice({"ellipsoid", "ldrb"});
   if (rule == "ellipsoid") {
