@@ -15,6 +15,7 @@
 #include "builtin_registries.hpp"
 #include "core/config.hpp"
 #include "core/errors.hpp"
+#include "input_error.hpp"
 #include "temp_dir_test.hpp"
 #include "time/cell_integrators.hpp"
 
@@ -53,17 +54,6 @@ std::vector<double> sigma_trajectory(const ActivationModel& m, double dt, double
     out.push_back(m.tension((k + 1) * dt, y));
   }
   return out;
-}
-
-template <class F>
-std::string input_error(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "expected InputError";
-  return {};
 }
 
 class ActivationSignalTest : public poroheart::testing::TempDirTest {

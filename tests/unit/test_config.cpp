@@ -17,6 +17,7 @@
 #include "core/registries.hpp"
 #include "core/registry.hpp"
 #include "core/suggest.hpp"
+#include "input_error.hpp"
 
 using namespace poroheart;
 namespace fs = std::filesystem;
@@ -45,21 +46,6 @@ class ConfigTest : public ::testing::Test {
   }
   fs::path dir_;
 };
-
-// Runs f, expects an InputError and returns its message.
-template <class F>
-std::string input_error(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "expected InputError, got another exception: " << e.what();
-    return {};
-  }
-  ADD_FAILURE() << "expected InputError, nothing thrown";
-  return {};
-}
 
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "input_error.hpp"
 #include "temp_dir_test.hpp"
 
 #include <vtkCellArray.h>
@@ -122,22 +123,10 @@ double axial_angle_deg(const Vec3& a, const Vec3& b) {
   return std::acos(std::min(1.0, std::abs(a.normalized().dot(b.normalized())))) * 180.0 / kPi;
 }
 
-template <class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  } catch (const std::exception& e) {
-    return std::string("WRONG EXCEPTION TYPE: ") + e.what();
-  }
-  return "NO EXCEPTION";
-}
-
 // Expects f() to throw an InputError whose message names `file` and contains each needle.
 template <class F>
 void expect_input_error(F&& f, const fs::path& file, std::initializer_list<std::string> needles) {
-  const std::string msg = error_of(f);
+  const std::string msg = input_error(f);
   EXPECT_NE(msg.find(file.string()), std::string::npos) << "message does not name the file: " << msg;
   for (const auto& n : needles) EXPECT_NE(msg.find(n), std::string::npos) << "missing '" << n << "' in: " << msg;
 }
