@@ -82,7 +82,8 @@ Probes::Probes(const Mesh& mesh, const SolidProblem& problem, std::vector<ProbeS
       region_nodes_[i].erase(std::unique(region_nodes_[i].begin(), region_nodes_[i].end()), region_nodes_[i].end());
     }
     if (s.kind == ProbeKind::FluidMass || s.kind == ProbeKind::ActiveTension || s.kind == ProbeKind::PressureMax ||
-        s.kind == ProbeKind::PressureMin || s.kind == ProbeKind::ActivationTime || s.kind == ProbeKind::Potential)
+        s.kind == ProbeKind::PressureMin || s.kind == ProbeKind::ActivationTime || s.kind == ProbeKind::Potential ||
+        s.kind == ProbeKind::StrainEnergy || s.kind == ProbeKind::KineticEnergy)
       continue;  // computed by all ranks together (`collective`)
     if (s.kind == ProbeKind::ReactionForce || s.kind == ProbeKind::FluidOutflow) {
       surface_nodes_[i] = surface_nodes(mesh, s.tag);
@@ -202,7 +203,9 @@ std::vector<double> Probes::evaluate(const std::vector<double>& U, const std::ve
       }
       case ProbeKind::CavityVolume: out.push_back(cavity_volume(i, U)); break;
       case ProbeKind::FluidMass: case ProbeKind::ActiveTension: case ProbeKind::ActivationTime:
-      case ProbeKind::Potential: out.push_back(collective[i]); break;
+      case ProbeKind::Potential: case ProbeKind::StrainEnergy: case ProbeKind::KineticEnergy:
+        out.push_back(collective[i]);
+        break;
       case ProbeKind::PressureMax: case ProbeKind::PressureMin: {
         const bool want_max = specs_[i].kind == ProbeKind::PressureMax;
         double v = want_max ? -1e300 : 1e300;

@@ -35,7 +35,8 @@ struct Material {
 
   // Sum of the summands' responses; `skip_volumetric` for the mixed formulation. Each summand
   // sees its own slice of the point's history (pt.state_n / pt.state may be empty: no history).
-  // dS_dE only when pt.tangent.
+  // dS_dE only when pt.tangent. psi is the stored energy of the passive summands: an active
+  // part's stress comes from a tension, and the energy it does work with is not stored.
   void evaluate(const TissuePoint& pt, bool skip_volumetric, TissueResponse& out) const {
     out.S.setZero();
     if (pt.tangent) out.dS_dE.setZero();
@@ -54,7 +55,7 @@ struct Material {
       m->evaluate(own, part);
       out.S += part.S;
       if (pt.tangent) out.dS_dE += part.dS_dE;
-      out.psi += part.psi;
+      if (!m->active()) out.psi += part.psi;
     }
   }
 };

@@ -199,7 +199,7 @@ void mass_cell(const SolidCellInput& in, double density, ElementMatrix& M) {
   }
 }
 
-void solid_cell_stress(const SolidCellInput& in, Mat3& sigma, double& J_avg) {
+void solid_cell_stress(const SolidCellInput& in, Mat3& sigma, double& J_avg, double* energy) {
   const Tabulation& tab = *in.u_space;
   const bool has_p = in.p_space != nullptr;
   GradientMatrix grad;
@@ -207,9 +207,11 @@ void solid_cell_stress(const SolidCellInput& in, Mat3& sigma, double& J_avg) {
   pt.t = in.t;
   pt.dt = in.dt;
   pt.tangent = false;
+  pt.energy = energy != nullptr;
   TissueResponse resp;
   sigma.setZero();
   J_avg = 0.0;
+  if (energy) *energy = 0.0;
   double volume = 0.0;
   for (std::size_t q = 0; q < tab.rule->weights.size(); ++q) {
     double detJ0 = 0.0;
@@ -226,6 +228,7 @@ void solid_cell_stress(const SolidCellInput& in, Mat3& sigma, double& J_avg) {
     if (has_p) S -= in.p.dot(in.p_space->N[q]) * J * (F.transpose() * F).inverse();
     sigma += w * (F * S * F.transpose()) / J;
     J_avg += w * J;
+    if (energy) *energy += w * resp.psi;
     volume += w;
   }
   sigma /= volume;

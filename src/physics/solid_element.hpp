@@ -75,8 +75,10 @@ void solid_cell(const SolidCellInput& in, bool want_tangent, SolidCellOutput& ou
 // Consistent mass matrix rho int N_a N_b dV I (displacement dofs only).
 void mass_cell(const SolidCellInput& in, double density, ElementMatrix& M);
 
-// Cauchy stress sigma = J^-1 F S_total F^T and J, averaged over the cell's quadrature points.
-void solid_cell_stress(const SolidCellInput& in, Mat3& sigma, double& J);
+// Cauchy stress sigma = J^-1 F S_total F^T and J, averaged over the cell's quadrature points, and
+// when `energy` is given, the cell's stored energy int psi dV (reference volume, kPa mm^3 = uJ;
+// the passive parts, as the formulation uses them: the mixed one has no volumetric part).
+void solid_cell_stress(const SolidCellInput& in, Mat3& sigma, double& J, double* energy = nullptr);
 
 // Facet kernels, on nodes x (current positions) / X (reference). Dofs: ncomp per facet node.
 struct FacetInput {

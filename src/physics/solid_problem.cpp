@@ -585,6 +585,37 @@ void SolidProblem::local_perfusion_fields(Vec U, std::vector<double>& phi, std::
   release_local_u(loc, lu);
 }
 
+double SolidProblem::strain_energy(Vec U, double t) {
+  Vec loc;
+  const double* lu = read_local_u(U, loc);
+  SolidCellInput in = cell_input(t);
+  const std::size_t stride = cell_state_size();
+  double local = 0.0, global = 0.0;
+  for (std::size_t i = 0; i < dofs_.my_cells.size(); ++i) {
+    gather_cell(dofs_.my_cells[i], [&](PetscInt g) { return lu[dofs_.local(g)]; }, in);
+    in.state_n = std::span<const double>(state_n_).subspan(i * stride, stride);
+    in.state = std::span<double>(state_).subspan(i * stride, stride);
+    Mat3 sigma;
+    double J = 1.0, energy = 0.0;
+    solid_cell_stress(in, sigma, J, &energy);
+    local += energy;
+  }
+  release_local_u(loc, lu);
+  MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD);
+  return global;
+}
+
+double SolidProblem::kinetic_energy(Vec V) {
+  if (!mass_) throw std::logic_error("kinetic_energy needs inertia (the mass matrix)");
+  Vec MV;
+  check(VecDuplicate(V, &MV));
+  check(MatMult(mass_, V, MV));
+  PetscScalar vMv = 0.0;
+  check(VecDot(V, MV, &vMv));
+  VecDestroy(&MV);
+  return 0.5 * vMv;
+}
+
 double SolidProblem::fluid_volume(Vec U) {
   Vec loc;
   const double* lu = read_local_u(U, loc);

@@ -109,6 +109,10 @@ class SolidProblem {
   // relative Darcy flux w (3 per cell, current configuration, mm/s).
   void local_perfusion_fields(Vec U, std::vector<double>& phi, std::vector<double>& content,
                               std::vector<double>& flux);
+  // Collective: the stored energy int psi dV (kPa mm^3 = uJ) of the whole body at U, time t.
+  double strain_energy(Vec U, double t);
+  // Collective: the kinetic energy V^T M V / 2 (kg mm^2/s^2 = uJ) at velocity V (inertia only).
+  double kinetic_energy(Vec V);
   // Collective: the fluid volume int J phi dV (mm^3) in the whole domain.
   double fluid_volume(Vec U);
   // Collective: the prescribed inflow (mm^3/s) through surface `tag` over the last step

@@ -567,7 +567,8 @@ Scene build_scene(const Config& config, const Registries& registries) {
       const std::string type = p.child("type").as_choice({"position", "displacement", "pressure", "reaction_force",
                                                           "cavity_volume", "fluid_mass", "fluid_outflow",
                                                           "active_tension", "pressure_max", "pressure_min",
-                                                          "activation_time", "potential"});
+                                                          "activation_time", "potential", "strain_energy",
+                                                          "kinetic_energy"});
       const bool ep_probe = type == "activation_time" || type == "potential";
       if (ep_probe && !sc.electrophysiology) p.child("type").fail("'" + type + "' needs an electrophysiology block");
       if (!ep_probe && !sc.mechanics) p.child("type").fail("'" + type + "' needs mechanics (a materials block)");
@@ -575,6 +576,8 @@ Scene build_scene(const Config& config, const Registries& registries) {
         p.child("type").fail("'" + type + "' needs a pressure field (a perfusion block or the mixed formulation)");
       if ((type == "fluid_mass" || type == "fluid_outflow") && !sc.solid.perfusion)
         p.child("type").fail("'" + type + "' needs a perfusion block");
+      if (type == "kinetic_energy" && !sc.solid.inertia)
+        p.child("type").fail("'kinetic_energy' needs solid.dynamics: inertia");
       if (type == "position" || type == "displacement" || type == "pressure" || ep_probe) {
         spec.kind = type == "position" ? ProbeKind::Position
                     : type == "displacement" ? ProbeKind::Displacement
@@ -594,6 +597,8 @@ Scene build_scene(const Config& config, const Registries& registries) {
           p.child("type").fail("this scene has no pressure field (no perfusion block, formulation is not 'mixed')");
       } else if (type == "fluid_mass") {
         spec.kind = ProbeKind::FluidMass;
+      } else if (type == "strain_energy" || type == "kinetic_energy") {  // of the whole body (uJ)
+        spec.kind = type == "strain_energy" ? ProbeKind::StrainEnergy : ProbeKind::KineticEnergy;
       } else if (type == "pressure_max" || type == "pressure_min") {  // over the pressure nodes (of a region)
         spec.kind = type == "pressure_max" ? ProbeKind::PressureMax : ProbeKind::PressureMin;
         if (auto r = p.optional_child("region")) {

@@ -42,7 +42,7 @@ struct OutputOptions {
 
 enum class ProbeKind {
   Position, Displacement, Pressure, ReactionForce, CavityVolume, FluidMass, FluidOutflow, ActiveTension,
-  PressureMax, PressureMin, ActivationTime, Potential
+  PressureMax, PressureMin, ActivationTime, Potential, StrainEnergy, KineticEnergy
 };
 
 struct ProbeSpec {

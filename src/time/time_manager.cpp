@@ -195,6 +195,8 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
       for (std::size_t i = 0; i < scene.probes.size(); ++i) {
         if (scene.probes[i].kind == ProbeKind::FluidMass)
           collective[i] = scene.solid.perfusion->density * problem.fluid_volume(U);
+        if (scene.probes[i].kind == ProbeKind::StrainEnergy) collective[i] = problem.strain_energy(U, t);
+        if (scene.probes[i].kind == ProbeKind::KineticEnergy) collective[i] = problem.kinetic_energy(V);
         if (scene.probes[i].kind == ProbeKind::FluidOutflow)
           collective[i] = problem.prescribed_inflow(scene.probes[i].tag, t);
         if (scene.probes[i].kind == ProbeKind::ActiveTension)

@@ -500,6 +500,8 @@ def make_cases(base, geo, order2_mesh):
              err=["'porosity' needs a perfusion block"]))
     add(Case("fluid_probe_without_perfusion", edited(B, ("probes", [{"name": "m", "type": "fluid_mass"}])),
              err=["'fluid_mass' needs a perfusion block"]))
+    add(Case("kinetic_energy_quasi_static", edited(B, ("probes", [{"name": "k", "type": "kinetic_energy"}])),
+             err=["'kinetic_energy' needs solid.dynamics: inertia"]))
     add(Case("theta_zero", edited(P, ("time.theta", 0.0)), err=["theta", "(0, 1]"]))
     add(Case("dt_initial_above_dt", edited(P, ("time.dt_initial", 2.0)), err=["dt_initial must not exceed dt"]))
     add(Case("verification_unknown_solution", edited(P, ("verification", {"solution": "cryer"})),

@@ -2,7 +2,8 @@
 """Dynamics: a stiff unit cube (mass m = rho V) on a normal spring (x0, stiffness k per area)
 under a suddenly applied traction T on x1, free to slide on y0 and z0. It moves as a rigid
 mass on a spring: x(t) = (T/k)(1 - cos(w t)), w = sqrt(k/m). The trapezoidal rule (theta = 0.5)
-is second-order and does not damp; backward Euler (theta = 1) damps the oscillation.
+is second-order and does not damp; backward Euler (theta = 1) damps the oscillation. The
+kinetic_energy probe v^T M v / 2 must follow m v(t)^2 / 2, v = (T/k) w sin(w t).
 
   oscillator.py EXE OUTDIR ROOT
 """
@@ -35,6 +36,7 @@ solver: {{newton: {{rtol: 1.0e-10, atol: 1.0e-14}}}}
 output: {{vtu: false}}
 probes:
   - {{name: tip, type: displacement, point: [1, 0.5, 0.5]}}
+  - {{name: kinetic, type: kinetic_energy}}
 """)
     with open(os.path.join(rundir, "probes.csv")) as f:
         rows = list(csv.DictReader(f))
@@ -42,21 +44,27 @@ probes:
     amp = 2 * T / K
     err = max(abs(float(r["tip.x"]) - T / K * (1 - math.cos(W * float(r["time"])))) for r in rows) / amp
     peak = max(float(r["tip.x"]) for r in rows) / amp
-    return err, peak
+    # Kinetic energy of the unit-volume mass, relative to its largest value m (T w / k)^2 / 2.
+    k_max = 0.5 * RHO * (T * W / K) ** 2
+    k_err = max(abs(float(r["kinetic"]) - k_max * math.sin(W * float(r["time"])) ** 2) for r in rows) / k_max
+    return err, peak, k_err
 
 
 def main():
     exe, out, root = sys.argv[1:4]
     os.makedirs(out, exist_ok=True)
-    e100, p100 = run(exe, out, root, 0.5, 100)
-    e200, p200 = run(exe, out, root, 0.5, 200)
-    e_be, p_be = run(exe, out, root, 1.0, 100)
+    e100, p100, k100 = run(exe, out, root, 0.5, 100)
+    e200, p200, k200 = run(exe, out, root, 0.5, 200)
+    e_be, p_be, k_be = run(exe, out, root, 1.0, 100)
     order = math.log2(e100 / e200)
     checks = [
         (f"theta 0.5, 200 steps/period: max error {e200:.2e} of the amplitude (< 1e-3)", e200 < 1e-3),
         (f"theta 0.5: convergence order {order:.2f} (second order, 1.7 .. 2.3)", 1.7 < order < 2.3),
         (f"theta 0.5: peak {p200:.4f} of the amplitude (no damping, > 0.999)", p200 > 0.999),
         (f"theta 1.0: peak {p_be:.4f} of the amplitude (backward Euler damps: < 0.97 at 100 steps/period)", p_be < 0.97),
+        (f"theta 0.5, 200 steps/period: kinetic energy within {k200:.2e} of m v^2/2 (< 1e-3 of its peak)", k200 < 1e-3),
+        (f"theta 0.5: kinetic energy error {k100:.2e} at 100 steps/period, {k200:.2e} at 200 (second order: "
+         f"ratio {k100 / k200:.2f} in 3.2 .. 5)", 3.2 < k100 / k200 < 5.0),
     ]
     return report(checks)
 

@@ -4,10 +4,12 @@
 A unit cube (or unit square in plane strain) with symmetry supports on x0, y0 (and z0) and
 a dead traction T on x1 deforms homogeneously, F = diag(l1, l2, l3); every element type
 represents that exactly, so the computed displacement of the far corner must match the
-analytic stretches to solver precision.
+analytic stretches to solver precision, and the stored energy (strain_energy probe) must be
+psi(F) times the unit volume:
   compressible Neo-Hooke: S = mu (I - C^-1) + lambda ln J C^-1, S22 = S33 = 0 (3D) or
                           S22 = 0, l3 = 1 (plane strain); P11 = l1 S11 = T
   incompressible (mixed, isochoric Neo-Hooke): l2 = l3 = l1^(-1/2), P11 = mu (l1 - l1^-2)
+  psi = mu/2 (I1 - 3) - mu ln J + lambda/2 (ln J)^2, resp. mu/2 (I1 - 3) with J = 1 (I1 = tr C).
 
   uniaxial.py EXE OUTDIR ROOT
 """
@@ -64,6 +66,14 @@ CASES = [  # name, geo, parameters, order, dim, formulation
 ]
 
 
+def energy(l, formulation):
+    I1 = sum(x * x for x in l)
+    if formulation == "mixed":
+        return 0.5 * MU * (I1 - 3.0)
+    lnJ = math.log(l[0] * l[1] * l[2])
+    return 0.5 * MU * (I1 - 3.0) - MU * lnJ + 0.5 * LAM * lnJ * lnJ
+
+
 def config(root, geo, params, order, dim, formulation):
     tissue = ("{type: neo_hooke_isochoric, mu: %g}" % MU) if formulation == "mixed" else \
              ("{type: neo_hooke, mu: %g, lambda: %g}" % (MU, LAM))
@@ -86,6 +96,7 @@ solver: {{newton: {{rtol: 1.0e-12, atol: 1.0e-13}}}}
 output: {{vtu: false}}
 probes:
   - {{name: corner, type: displacement, point: {corner}}}
+  - {{name: psi, type: strain_energy}}
 """
 
 
@@ -113,10 +124,13 @@ def main():
         expected = [l[k] - 1.0 for k in range(dim)]
         got = s["probes"]["corner"]
         err = max(abs(a - b) for a, b in zip(got, expected))
-        ok = err < 1e-8
+        psi, psi_exact = s["probes"]["psi"], energy(l, formulation)
+        psi_err = abs(psi - psi_exact) / psi_exact
+        ok = err < 1e-8 and psi_err < 1e-8
         failed += not ok
         print(f"{'ok  ' if ok else 'FAIL'} {name:12s} u = {[round(v, 10) for v in got]} "
-              f"analytic {[round(v, 10) for v in expected]} (error {err:.1e})")
+              f"analytic {[round(v, 10) for v in expected]} (error {err:.1e}); "
+              f"stored energy {psi:.10g} analytic {psi_exact:.10g} (relative error {psi_err:.1e})")
     print(f"{len(CASES) - failed} passed, {failed} failed")
     return 1 if failed else 0
 

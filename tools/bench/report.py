@@ -190,8 +190,11 @@ def section_stress(res, out):
             "dt = 0.1 ms: [0, 0.15] s, or [0, 0.02] s in runs before that change, which see no activation: 0 Newton iterations); "
             "ellipsoid: Land P2 at h = 4 mm (distorted: h = 2 mm, so that the wall has interior vertices) with inertia, 10 kPa ramped over 20 ms (load x k scales the pressure; "
             "eps rows: Tet4 displacement + penalty, otherwise Taylor-Hood). 'osc': sign changes of the increments of the "
-            "watched probe (LV volume / endocardial apex z) — spurious oscillation. Fluid mass: relative change over the "
-            "run (exchange through the drained epicardium; no energy probe exists, so the energy balance is not recorded).",
+            "watched probe (LV volume / endocardial apex z) — spurious oscillation. Fluid mass (heart): relative change over the "
+            "run (exchange through the drained epicardium) and the balance |m - m0 + rho_f V_out| / m0 (a FAIL above 1e-6). "
+            "Energy (ellipsoid): (Psi + K - W) / W at the end, Psi the stored energy, K the kinetic energy, W the pressure's "
+            "work on the p-V path (trapezoidal rule): negative where the integrator dissipates, a FAIL above +1e-2 "
+            "(energy created). The heart has no closed energy balance: its active stress and Darcy flow do work no probe measures.",
             "", f"**{n} runs: {fin} finished, {stop} stopped with the exit-3 message, {fail} FAIL (crash, other exit, "
             f"NaN); {nan} with a NaN/inf.**", ""]
     out += table(rows, [("geometry", "geometry"), ("h (mm)", lambda r: r.get("mesh_h_mm", "")), ("dt (ms)", "dt_ms"), ("theta", "theta"), ("eps (kPa)", "eps_kPa"),
@@ -201,6 +204,8 @@ def section_stress(res, out):
                         ("osc", lambda r: r.get("oscillations", "")),
                         ("end value", lambda r: fmt(r.get("watch_end", ""), ".6g")),
                         ("fluid mass change", lambda r: fmt(r.get("fluid_mass_change_rel", ""))),
+                        ("mass balance", lambda r: fmt(r.get("fluid_mass_balance_rel", ""), ".2g")),
+                        ("energy balance", lambda r: fmt(r.get("energy_balance_rel", ""), "+.2g")),
                         ("message", lambda r: r["message"][:90])])
     out.append("")
     # Named combinations: failures, exit 3, step cuts, oscillation beyond the theta = 1 twin.

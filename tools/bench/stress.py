@@ -5,13 +5,19 @@
   pressure, 10 kPa), and a distorted mesh (interior nodes moved by up to 20 % of h, mesh.perturb=0.2).
 
 Every run must either finish (exit 0) or stop with the solver's clear exit-3 message; a crash,
-another exit code, an exit 3 without a message, a NaN/inf in probes.csv or summary.json, or a
-fluid-mass balance broken by more than 1e-6 of the fluid mass is a FAIL. Recorded per run:
+another exit code, an exit 3 without a message, a NaN/inf in probes.csv or summary.json, a
+fluid-mass balance broken by more than 1e-6 of the fluid mass, or energy created (more than 1 % of
+the work done on the ellipsoid) is a FAIL. Recorded per run:
 outcome, t reached, steps, step cuts, Newton iterations, wall time, the fluid-mass change (heart;
 the epicardium is drained, so this is the exchange with the outside, not a conservation error),
 the fluid-mass balance (heart: the largest |m(t) - m(0) + rho_f V_out(t)| / m(0) over the run,
 V_out the volume that left through the epicardium, from the fluid_outflow probe: zero up to
-Newton's tolerance when the discrete mass balance holds), the end value of the watched probe
+Newton's tolerance when the discrete mass balance holds), the energy balance (ellipsoid: the
+stored energy Psi (strain_energy probe) plus the kinetic energy K (kinetic_energy probe) against
+the work of the endocardial pressure W = sum (p_n + p_n+1)/2 (V_n+1 - V_n), V the cavity volume
+(the base ring is fixed, so the pressure does all the external work): (Psi + K - W) / W at the end,
+negative where the time integration dissipates energy, positive where it creates energy; the heart
+is left out: its active stress and Darcy flow do work that no probe measures), the end value of the watched probe
 (LV volume / endocardial apex z) and the number of sign changes of its increments (a measure of spurious oscillation). The runs are
 short (t_end below) to keep the matrix affordable:
   - heart: configs/porous_heart.yaml at h = 5 mm, t in [0, 0.3] s (the seed activation u(t) turns
@@ -48,6 +54,11 @@ FLUID_DENSITY = 1.0e-6  # kg/mm^3, configs/porous_heart.yaml
 # Every accepted step satisfies the discrete fluid balance to Newton's tolerance (rtol 1e-8 of a
 # residual that the storage term dominates), so the accumulated imbalance stays far below this.
 MASS_BALANCE_TOL = 1.0e-6
+# No part of the ellipsoid is a source of energy and one-step-theta with theta >= 0.5 does not
+# create energy: Psi + K above the pressure's work by more than the trapezoidal rule's error on
+# the p-V path (of order 1e-3 here; its sign makes W an overestimate for the stiffening Guccione
+# law) means the integration is unstable.
+ENERGY_GAIN_TOL = 1.0e-2
 BASE = {"dt": 5, "theta": 1.0, "eps": 1e4, "load": 1, "perturb": 0.0}
 
 P2_TISSUE = "[{type: guccione_isochoric, C: 10.0, bf: 1.0, bt: 1.0, bfs: 1.0}, {type: volumetric_penalty, eps: %g, gamma: 1}]"
@@ -55,19 +66,21 @@ P2_TISSUE = "[{type: guccione_isochoric, C: 10.0, bf: 1.0, bt: 1.0, bfs: 1.0}, {
 
 FIELDS = ["geometry", "mesh_h_mm", "dt_ms", "theta", "eps_kPa", "load_factor", "perturb", "outcome", "rc", "status", "t_end",
           "t_reached", "steps", "step_cuts", "newton_iterations", "wall_time_s", "nan", "watch", "watch_end",
-          "oscillations", "fluid_mass_change_rel", "fluid_mass_min", "fluid_mass_balance_rel", "message", "load_average"]
+          "oscillations", "fluid_mass_change_rel", "fluid_mass_min", "fluid_mass_balance_rel", "energy_balance_rel",
+          "message", "load_average"]
 
 
-def write_heart_with_outflow(runs):
-    """configs/porous_heart.yaml plus a fluid_outflow probe on the epicardium (for the mass balance;
-    the scene itself leaves it out: the probe costs one residual assembly per step), in RUNS."""
-    text = open(os.path.join(common.ROOT, "configs", "porous_heart.yaml")).read()
+def config_with_probes(name, probes, runs):
+    """A copy (in RUNS) of the config NAME (porous_heart or land_p2) with the probe lines PROBES
+    added: the scene itself leaves them out (fluid_outflow costs one residual assembly per step)."""
+    src = os.path.join(common.ROOT, "configs", "porous_heart.yaml") if name == "porous_heart" else common.config_path(name)
+    text = open(src).read()
     # The copy lives in RUNS: its relative files (the .geo, the DTI fiber volume) made absolute.
-    text = text.replace("../meshes/", f"{os.path.join(common.ROOT, 'meshes')}/")
-    text = text.rstrip("\n") + "\n  - {name: fluid_outflow, type: fluid_outflow, surface: epi}\n"
-    assert text.rstrip("\n").split("\n")[-1].startswith("  - {name:"), "the probes must be the config's last block"
+    text = text.replace("../../meshes/", "../meshes/").replace("../meshes/", f"{os.path.join(common.ROOT, 'meshes')}/")
+    text = text.rstrip("\n") + "\n" + "".join(f"  - {p}\n" for p in probes)
+    assert text.rstrip("\n").split("\n")[-1 - len(probes)].startswith("  - {name:"), "the probes must be the config's last block"
     os.makedirs(runs, exist_ok=True)
-    path = os.path.join(runs, "porous_heart_outflow.yaml")
+    path = os.path.join(runs, f"{name}_probes.yaml")
     with open(path, "w") as f:
         f.write(text)
     return path
@@ -78,13 +91,14 @@ def sets_for(geom, c, runs):
     dt = c["dt"] * 1e-3
     if geom == "heart":
         t_end = 0.15 if c["dt"] < 1 else 0.3
-        s = [write_heart_with_outflow(runs),
+        s = [config_with_probes("porous_heart", ["{name: fluid_outflow, type: fluid_outflow, surface: epi}"], runs),
              ["mesh.parameters.h=5", f"time.t_end={t_end}", f"time.dt={dt!r}", f"time.theta={c['theta']}",
               f"materials.0.activation.sigma0={400.0 * c['load']}", "output.vtu=false"]]
         if c["eps"] is not None:
             s[1].append(f"materials.0.tissue.2.eps={c['eps']:g}")
     else:
-        s = [common.config_path("land_p2"),
+        s = [config_with_probes("land_p2", ["{name: strain_energy, type: strain_energy}",
+                                            "{name: kinetic_energy, type: kinetic_energy}"], runs),
              [f"mesh.parameters.h={2 if c['perturb'] else 4}", "time.t_end=0.02", f"time.dt={dt!r}", f"time.theta={c['theta']}",
               "solid.dynamics=inertia", "materials.0.density=1e-6", f"boundary_conditions.1.value={10.0 * c['load']}",
               "output.vtu=false"]]
@@ -136,6 +150,18 @@ def label(geom, c):
     return f"{geom}_dt{c['dt']:g}_th{c['theta']:g}_{e}_x{c['load']}" + ("_perturbed" if c["perturb"] else "")
 
 
+def energy_balance(header, data, p_end, t_end):
+    """(Psi + K - W) / W at the last step of an ellipsoid run (its pressure ramps linearly from 0 to
+    p_end kPa over [0, t_end]); W (uJ = kPa mm^3) by the trapezoidal rule on the p-V path."""
+    t, v = header.index("time"), header.index("cavity")
+    work = 0.0
+    for prev, r in zip(data, data[1:]):
+        work += 0.5 * p_end * (prev[t] + r[t]) / t_end * (r[v] - prev[v])
+    last = data[-1]
+    stored = last[header.index("strain_energy")] + last[header.index("kinetic_energy")]
+    return (stored - work) / work if work > 0 else float("nan")
+
+
 def run_one(exe, geom, c, runs, timeout):
     config, sets = sets_for(geom, c, runs)
     name = label(geom, c)
@@ -175,11 +201,15 @@ def run_one(exe, geom, c, runs, timeout):
                 out += r[q] * (r[t] - prev[t])  # mm^3 left during the step
                 worst = max(worst, abs(r[i] - m[0] + FLUID_DENSITY * out))
             row["fluid_mass_balance_rel"] = worst / m[0]
-    balance_broken = row.get("fluid_mass_balance_rel", 0.0) > MASS_BALANCE_TOL
-    if balance_broken:
+    if data and "strain_energy" in header and "kinetic_energy" in header:
+        row["energy_balance_rel"] = energy_balance(header, data, 10.0 * c["load"], t_end)
+    if row.get("fluid_mass_balance_rel", 0.0) > MASS_BALANCE_TOL:
         row["outcome"] = "FAIL"
         row["message"] = (f"fluid mass balance broken: |m - m0 + rho_f V_out| / m0 = "
                           f"{row['fluid_mass_balance_rel']:.3g} > {MASS_BALANCE_TOL:g}")
+    elif row.get("energy_balance_rel", 0.0) > ENERGY_GAIN_TOL:
+        row["outcome"] = "FAIL"
+        row["message"] = (f"energy created: (Psi + K - W) / W = {row['energy_balance_rel']:.3g} > {ENERGY_GAIN_TOL:g}")
     elif res["rc"] == 0 and not nan and s.get("status") == "success":
         row["outcome"] = "finished"
     elif res["rc"] == 3 and not nan and (row["message"] or res["stderr"].strip()):
@@ -199,6 +229,11 @@ def run_one(exe, geom, c, runs, timeout):
         row["message"] = (why + ": " + (row["message"] or common.first_line(res["stderr"])))[:300]
     row["load_average"] = common.load_average()
     return row
+
+
+def energy_text(row):
+    e = row.get("energy_balance_rel")
+    return f" energy {e:+.2e}" if isinstance(e, float) else ""
 
 
 def main():
@@ -223,7 +258,7 @@ def main():
         rows.append(r)
         print(f"  {label(geom, c):45s} {r['outcome']:17s} t {r['t_reached']}/{r['t_end']} steps {r['steps']} "
               f"cuts {r['step_cuts']} newton {r['newton_iterations']} wall {r['wall_time_s']} s "
-              f"osc {r.get('oscillations', '')} {r['message'][:120]}", flush=True)
+              f"osc {r.get('oscillations', '')}{energy_text(r)} {r['message'][:120]}", flush=True)
         if mode != "ctest":  # after every run, so that a stopped suite keeps what it has
             common.write_csv(os.path.join(a.out, "stress.csv"), rows, FIELDS)
     if mode != "ctest":
