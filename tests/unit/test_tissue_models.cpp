@@ -16,6 +16,7 @@
 #include "core/parameters.hpp"
 #include "core/registries.hpp"
 #include "models/tissue_model.hpp"
+#include "physics/material.hpp"
 
 #include "builtin_registries.hpp"
 
@@ -626,6 +627,26 @@ TEST(TissueModels, ActiveFiberStress) {
   TissueResponse r;
   builtin().tissue.create_default("active_fiber_stress")->evaluate(rest, r);
   EXPECT_EQ(r.S.norm(), 0.0);
+}
+
+// A material sums its parts' stresses, but its stored energy is the passive parts' only: the
+// active stress comes from a tension, not from an energy the tissue stores.
+TEST(TissueModels, MaterialStoresThePassiveEnergyOnly) {
+  std::mt19937 rng(33);
+  Material mat;
+  mat.parts = {make_with("neo_hooke", {{"mu", 3.0}, {"lambda", 5.0}}), make_with("active_fiber_stress", {{"T", 60.0}})};
+  for (int s = 0; s < 3; ++s) {
+    TissuePoint pt;
+    pt.F = random_F(rng);
+    pt.frame = random_frame(rng);
+    TissueResponse sum, passive, active;
+    mat.evaluate(pt, false, sum);
+    mat.parts[0]->evaluate(pt, passive);
+    mat.parts[1]->evaluate(pt, active);
+    ASSERT_NE(active.psi, 0.0);
+    EXPECT_EQ(sum.psi, passive.psi);
+    EXPECT_LT((sum.S - passive.S - active.S).norm(), 1e-12 * sum.S.norm());
+  }
 }
 
 TEST(TissueModels, SaintVenantKirchhoffIsLinearInE) {

@@ -234,10 +234,23 @@ def section_stress(res, out):
         out += ["Named combinations:", ""] + notes + [""]
 
 
-def section_profile(res, out):
+def section_profile(res, out, decisions):
     path = os.path.join(res, "profile_heart.md")
     if os.path.exists(path):
         out += ["## Profile of the porous heart (where the time of a step goes)", "", open(path).read().strip(), ""]
+    jpath = os.path.join(res, "profile_heart.json")
+    ladder = [r for r in json.load(open(jpath)).get("linear_solvers", []) if r["status"] == "ok"] \
+        if os.path.exists(jpath) else []
+    if ladder:  # every solver reaches Newton's tolerance: the same accuracy, so the fastest wins
+        best = min(ladder, key=lambda r: r["wall_time_s"])
+        direct = next((r for r in ladder if r["solver"] == "direct"), None)
+        per = ", ".join(f"{r['solver']} {r['wall_time_s']:.3g} s ({r['peak_rss_mb']:.0f} MB)" for r in ladder)
+        verdict = ("the default (direct) is the fastest — keep it" if best["solver"] == "direct" else
+                   f"{best['solver']} is {direct['wall_time_s'] / best['wall_time_s']:.2g}x faster than the default "
+                   "(direct) — a candidate for the default" if direct else f"{best['solver']} is the fastest")
+        decisions.append(f"porous heart (configs/porous_heart.yaml: solver.linear.type direct), coarse-heart profile, "
+                         f"same Newton tolerance: {per}: {verdict}. On the full mesh the direct solve's memory grows "
+                         "faster (tools/bench/results/profile_heart.md): fieldsplit is the choice once the LU no longer fits.")
 
 
 def main():
@@ -263,7 +276,7 @@ def main():
     section_land(res, body, decisions)
     section_niederer(res, body, decisions)
     section_stress(res, body)
-    section_profile(res, body)
+    section_profile(res, body, decisions)
     out += ["## Defaults: what the data says", ""] + [f"- {d}" for d in decisions] + [""] + body
     path = a.output or os.path.join(res, "REPORT.md")
     with open(path, "w") as f:

@@ -46,7 +46,14 @@ step poro        $py "$root/tools/bench/poro.py" $quick --out "$out" --runs "$ru
 step land        $py "$root/tools/bench/land.py" $quick --out "$out" --exe "$exe" --problems land_p1,land_p2,land_p3 --runs "$runs/land"
 step niederer    $py "$root/tools/bench/niederer.py" $quick --out "$out" --runs "$runs/niederer" --exe "$exe"
 step stress      $py "$root/tools/bench/stress.py" $quick --out "$out" --runs "$runs/stress" --exe "$exe"
-tend=0.3  # the activation rises from about 0.1 s: the profile has to cover it
-step profile     $py "$root/tools/bench/profile_heart.py" --t-end $tend --out "$out" --runs "$runs/profile" --exe "$exe"
+# The profile covers the rise of the activation (from about 0.1 s). Full: the scene's own mesh
+# (h 1.6, 88 382 Tet4) with the direct and fieldsplit solves (about 7 min); quick: the coarse heart
+# (h 5) with direct, hypre and fieldsplit.
+if [ -n "$quick" ]; then
+  profile_args=(--t-end 0.3)
+else
+  profile_args=(--h 1.6 --dt 0.001 --t-end 0.16 --solvers direct,fieldsplit)
+fi
+step profile     $py "$root/tools/bench/profile_heart.py" "${profile_args[@]}" --out "$out" --runs "$runs/profile" --exe "$exe"
 stamp "all cases $((SECONDS - t_all)) s"
 $py "$root/tools/bench/report.py" --results "$out" ${quick:+--quick}
