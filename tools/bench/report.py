@@ -187,7 +187,7 @@ def section_stress(res, out):
     nan = sum(r["nan"] == "True" for r in rows)
     out += ["## Numerical stability stress tests", "",
             "Heart: configs/porous_heart.yaml at h = 5 mm over t in [0, 0.3] s (the activation turns on at 0.128 s; "
-            "dt = 0.1 ms: [0, 0.15] s, or [0, 0.02] s in runs before that change, which see no activation: 0 Newton iterations); "
+            "dt = 0.1 ms: [0, 0.15] s); "
             "ellipsoid: Land P2 at h = 4 mm (distorted: h = 2 mm, so that the wall has interior vertices) with inertia, 10 kPa ramped over 20 ms (load x k scales the pressure; "
             "eps rows: Tet4 displacement + penalty, otherwise Taylor-Hood). 'osc': sign changes of the increments of the "
             "watched probe (LV volume / endocardial apex z) — spurious oscillation. Fluid mass (heart): relative change over the "
@@ -220,11 +220,30 @@ def section_stress(res, out):
             twin = [t for t in rows if t["geometry"] == r["geometry"] and t["dt_ms"] == r["dt_ms"] and t["theta"] == "1.0"
                     and t["eps_kPa"] == r["eps_kPa"] and t["load_factor"] == r["load_factor"] and t["perturb"] == r["perturb"]]
             if twin and num(r.get("oscillations"), 0) > num(twin[0].get("oscillations"), 0) + 1:
-                notes.append(f"- {r['geometry']} dt {r['dt_ms']} ms, theta {r['theta']}: finishes but oscillates "
+                damping = ("theta = 0.5 (trapezoidal) has no numerical damping, so the wall's vibration excited by the "
+                           "load ramp persists" if r["theta"] == "0.5" else
+                           "theta = 0.66 damps less than theta = 1, so the wall's vibration excited by the load ramp "
+                           "lasts longer")
+                notes.append(f"- {r['geometry']} dt {r['dt_ms']} ms, theta {r['theta']}, eps {r['eps_kPa']}"
+                             f"{', distorted' if r['perturb'] not in ('0', '0.0') else ''}: finishes but oscillates "
                              f"({r['oscillations']} sign changes against {twin[0]['oscillations']} at theta = 1): "
-                             "theta = 0.5 (trapezoidal) has no numerical damping, so the wall's vibration excited by the "
-                             "load ramp persists (theta > 0.5 damps it, and lags: compare the end values with the "
-                             "dt = 0.1 ms row); a mild effect here, the heart's viscosity and Darcy drag damp it there.")
+                             f"{damping}; a mild effect here, the heart's viscosity and Darcy drag damp it there.")
+    base = [r for r in rows if r["geometry"] == "ellipsoid" and r["eps_kPa"] == "Taylor-Hood" and r["load_factor"] == "1"
+            and r["perturb"] in ("0", "0.0") and r.get("energy_balance_rel", "") != ""]
+    energy = [r for r in rows if math.isfinite(num(r.get("energy_balance_rel", "")))]
+    top = max(energy, key=lambda r: num(r["energy_balance_rel"])) if energy else None
+    label = lambda r: (f"dt {r['dt_ms']} ms, theta {r['theta']}, eps {r['eps_kPa']}, load x{r['load_factor']}"  # noqa: E731
+                       f"{', distorted' if r['perturb'] not in ('0', '0.0') else ''}"
+                       f"{'' if r['outcome'] == 'finished' else ', ' + r['outcome'] + ' (up to where it stopped)'}")
+    if base and top:
+        per = "; ".join(f"theta {th}: " + ", ".join(f"{fmt(r['energy_balance_rel'], '+.2g')} (dt {r['dt_ms']} ms)"
+                                                    for r in base if r["theta"] == th)
+                        for th in dict.fromkeys(r["theta"] for r in base))
+        notes.append("- energy balance (Psi + K - W) / W of the ellipsoid (Taylor-Hood, 10 kPa) by theta and dt: " + per +
+                     ". theta = 0.5 conserves energy up to its time-discretisation error, which vanishes as dt falls; "
+                     "theta > 0.5 dissipates a few % of the work (numerical damping of the wall's vibration). "
+                     f"Largest value over all {len(energy)} ellipsoid runs: {fmt(top['energy_balance_rel'], '+.2g')} "
+                     f"({label(top)}). (dt 5 and 20 ms give the same numbers: their first steps are cut to the same size.)")
     cuts = [r for r in rows if num(r["step_cuts"], 0) > 0 and r["outcome"] == "finished"]
     if cuts:
         notes.append("- step cuts (Newton failed at the full step, recovered by halving): " + "; ".join(
@@ -239,18 +258,26 @@ def section_profile(res, out, decisions):
     if os.path.exists(path):
         out += ["## Profile of the porous heart (where the time of a step goes)", "", open(path).read().strip(), ""]
     jpath = os.path.join(res, "profile_heart.json")
-    ladder = [r for r in json.load(open(jpath)).get("linear_solvers", []) if r["status"] == "ok"] \
-        if os.path.exists(jpath) else []
+    prof = json.load(open(jpath)) if os.path.exists(jpath) else {}
+    ladder = [r for r in prof.get("linear_solvers", []) if r["status"] == "ok"]
     if ladder:  # every solver reaches Newton's tolerance: the same accuracy, so the fastest wins
+        h = next((x.split("=")[1] for x in prof.get("sets", []) if x.startswith("mesh.parameters.h=")), "5")
         best = min(ladder, key=lambda r: r["wall_time_s"])
+        lean = min(ladder, key=lambda r: r["peak_rss_mb"])
         direct = next((r for r in ladder if r["solver"] == "direct"), None)
         per = ", ".join(f"{r['solver']} {r['wall_time_s']:.3g} s ({r['peak_rss_mb']:.0f} MB)" for r in ladder)
-        verdict = ("the default (direct) is the fastest — keep it" if best["solver"] == "direct" else
-                   f"{best['solver']} is {direct['wall_time_s'] / best['wall_time_s']:.2g}x faster than the default "
-                   "(direct) — a candidate for the default" if direct else f"{best['solver']} is the fastest")
-        decisions.append(f"porous heart (configs/porous_heart.yaml: solver.linear.type direct), coarse-heart profile, "
-                         f"same Newton tolerance: {per}: {verdict}. On the full mesh the direct solve's memory grows "
-                         "faster (tools/bench/results/profile_heart.md): fieldsplit is the choice once the LU no longer fits.")
+        if best["solver"] == "direct":
+            verdict = "the default (direct) is the fastest — keep it"
+        elif direct:
+            verdict = (f"{best['solver']} is {direct['wall_time_s'] / best['wall_time_s']:.2g}x faster than the default "
+                       "(direct) — a candidate for the default")
+        else:
+            verdict = f"{best['solver']} is the fastest"
+        if lean is not best:
+            verdict += (f"; {lean['solver']} needs {best['peak_rss_mb'] / lean['peak_rss_mb']:.2g}x less memory: the "
+                        "choice once the fastest no longer fits")
+        decisions.append(f"porous heart (configs/porous_heart.yaml: solver.linear.type direct), profile at h = {h} mm, "
+                         f"{prof.get('steps', '?')} steps, the same Newton tolerance: {per}: {verdict}.")
 
 
 def main():
@@ -264,8 +291,8 @@ def main():
     out = [f"# Work-precision and stability report{' (quick)' if a.quick else ''}", "",
            f"Generated {m['date']} on {m.get('Model name', '?')}, {m.get('CPU(s)', '?')} CPUs "
            f"({m['uname']}); load average at report time {m['load_average']}. "
-           "Times are wall times of one poroheart process (OMP_NUM_THREADS=1) on a machine shared with other jobs: "
-           "read them as relative, with the load average beside them.", ""]
+           "Times are wall times of one poroheart process (OMP_NUM_THREADS=1); the suite log's `uptime` (and the "
+           "load column where a case has one) says how busy the machine was: read them as relative.", ""]
     logp = os.path.join(res, "run_all.log")
     if os.path.exists(logp):
         out += ["Suite log (time, step, `uptime`):", "", "```"] + [l.rstrip() for l in open(logp)] + ["```", ""]
