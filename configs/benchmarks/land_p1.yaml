@@ -14,6 +14,9 @@ materials:
       - {type: guccione_isochoric, C: 2.0, bf: 8.0, bt: 2.0, bfs: 4.0}
 solid:
   formulation: mixed
+  # The 4-point rule: on this straight-sided mesh it gives the 14-point rule's tip to 1e-4 mm at
+  # 1.5-2.4x less time (tools/bench/results/REPORT.md); the curved P2/P3 meshes need the 14 points.
+  quadrature_degree: 2
 boundary_conditions:
   - {surface: x0, type: dirichlet}
   - {surface: z0, type: pressure, value: 0.004, scale: linear}

@@ -49,8 +49,8 @@ PARAM = {"land_p1": "N", "land_p2": "h", "land_p3": "h"}
 def run_case(exe, problem, method, level, out):
     config = os.path.join(ROOT, "configs", "benchmarks", problem + ".yaml")
     sets = [f"mesh.parameters.{PARAM[problem]}={level}", "output.vtu=false"]
-    if method == "mixed_q2":
-        sets += ["solid.quadrature_degree=2"]
+    if method in ("mixed", "mixed_q2"):  # explicit: land_p1.yaml uses degree 2, the others the Tet10 default 4
+        sets += [f"solid.quadrature_degree={2 if method == 'mixed_q2' else 4}"]
     if problem == "land_p3":
         sets += [f"mesh.parameters.h_apex={level / 4 if method == 'mixed' else 0}"]
     if method == "penalty":

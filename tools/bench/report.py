@@ -117,9 +117,10 @@ def section_land(res, out, decisions):
                           ("result (mm)", lambda r: fmt(r["result"], ".5g")),
                           ("error vs reference (mm)", lambda r: fmt(r["error_ref"]))])
         out.append("")
-        l, v = fastest_lines(pr, "method", "error_ref", targets, "mm", lambda r: f"{param} = {r['level']}", "mixed", names)
+        default = "mixed_q2" if problem == "land_p1" else "mixed"  # the configs' solid.quadrature_degree
+        l, v = fastest_lines(pr, "method", "error_ref", targets, "mm", lambda r: f"{param} = {r['level']}", default, names)
         out += l + [""]
-        decisions += [f"{problem} (default Taylor-Hood, degree 4): {x}" for x in v]
+        decisions += [f"{problem} (configs/benchmarks/{problem}.yaml: {names[default]}): {x}" for x in v]
 
 
 def section_niederer(res, out, decisions):
