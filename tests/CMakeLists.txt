@@ -157,7 +157,7 @@ set_tests_properties(restart PROPERTIES LABELS "coarse;mpi" TIMEOUT 1200 PROCESS
 # structured Tet4). dx = 0.5 mm here, where the 1.5 mm stimulus cube is made of whole cells: P8
 # must meet the published 55.8-56.0 ms within 1 ms, P1 (in the stimulus) 1.24 ms; np = 2 agrees to
 # 1e-8 (with CG at rtol 1e-12: the block-Jacobi preconditioner differs with the partition, and the
-# upstroke amplifies the solver's tolerance in the potential field). Under "verification", the default dx = 0.2 mm, dt = 0.01 ms: P8 within 1 ms of the published
+# upstroke amplifies the solver's tolerance in the potential field). Under "verification", the default dx = 0.2 mm at dt = 0.01 ms (the reproduction's dt): P8 within 1 ms of the published
 # same-resolution reproduction (FEniCS beat's table, P1 tetrahedra, dx 0.2, dt 0.01: 38.42 ms); and,
 # with the stimulus on the cells inside the cube as that reproduction has it (the cube [0, 1.4]^3
 # at this dx), all nine points within 0.5 ms of its table (README).
@@ -168,9 +168,9 @@ add_test(NAME niederer_mpi COMMAND ${CHECK_RUN} parallel $<TARGET_FILE:poroheart
          ${VOUT}/niederer_mpi --set mesh.parameters.h=0.5 --set time.t_end=0.04 --set electrophysiology.linear_rtol=1e-12
          --np 2 --rtol 1e-8)
 add_test(NAME niederer COMMAND ${CHECK_RUN} expect $<TARGET_FILE:poroheart> ${BENCH}/niederer.yaml
-         ${VOUT}/niederer --expect activation_P8=0.03842:0.001)
+         ${VOUT}/niederer --set electrophysiology.dt=1e-5 --expect activation_P8=0.03842:0.001)
 add_test(NAME niederer_cells_stimulus COMMAND ${CHECK_RUN} expect $<TARGET_FILE:poroheart> ${BENCH}/niederer.yaml
-         ${VOUT}/niederer_cells_stimulus --set "electrophysiology.stimuli.0.box={min: [0, 0, 0], max: [1.4, 1.4, 1.4]}"
+         ${VOUT}/niederer_cells_stimulus --set electrophysiology.dt=1e-5 --set "electrophysiology.stimuli.0.box={min: [0, 0, 0], max: [1.4, 1.4, 1.4]}"
          --set output.fields=[] --expect activation_P1=0.00124:0.0005 --expect activation_P2=0.02909:0.0005
          --expect activation_P3=0.03125:0.0005 --expect activation_P4=0.03866:0.0005
          --expect activation_P5=0.00934:0.0005 --expect activation_P6=0.0294:0.0005

@@ -9,6 +9,9 @@
 # The mesh: a structured grid of cubes of edge h, each split into six tetrahedra (P1, as the
 # reproductions'); tetrahedra=0 gives trilinear hexahedra, whose front across the fibers is much
 # slower at the same h (README: P8 63.6 ms at h = 0.5).
+# electrophysiology.dt 0.05 ms: the work-precision suite's fastest run within 1 ms of both the
+# published 38.2 ms and its finest run (dt 0.005 ms): P8 38.51 ms, 12x cheaper than dt 0.005 ms
+# (tools/bench/results/REPORT.md); the tests that compare with dt = 0.01 ms tables set 1e-5.
 name: niederer
 mesh:
   geo: ../../meshes/slab.geo
@@ -20,7 +23,7 @@ electrophysiology:
     extracellular: {fiber: 0.62, sheet: 0.24, normal: 0.24}
   surface_to_volume: 140
   capacitance: 1.0
-  dt: 1.0e-5
+  dt: 5.0e-5
   theta: 0.5
   mass: consistent
   threshold: 0.0

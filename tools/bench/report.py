@@ -142,9 +142,41 @@ def section_niederer(res, out, decisions):
         l, _ = fastest_lines(rows, "method", key, [1.0, 0.05 * 38.2], what, lv, None)
         out += l
     out.append("")
-    decisions.append("niederer (config: Tet4, h 0.2 mm, electrophysiology.dt 0.01 ms): see the table — the dx "
-                     "error dominates (Hex8 converges from far above at the same dx); the dt ladder at a fixed dx "
-                     "shows the time-step error left.")
+    decisions += niederer_verdicts(rows, lv)
+
+
+def niederer_config():
+    """(element, h in mm, electrophysiology.dt in ms) of configs/benchmarks/niederer.yaml."""
+    cfg = open(common.config_path("niederer")).read()
+    h = float(re.search(r"\bh: *([0-9.eE+-]+)", cfg).group(1))
+    element = "Tet4" if re.search(r"tetrahedra: *1", cfg) else "Hex8"
+    dt = float(re.search(r"^electrophysiology:\n(?:[ #].*\n)*?  dt: *([0-9.eE+-]+)", cfg, re.M).group(1))
+    return element, h, dt * 1e3
+
+
+def niederer_verdicts(rows, level_of):
+    """The config's run against the fastest run that meets each target (the ladder's settled rule)."""
+    element, h, dt_ms = niederer_config()
+    mine = next((r for r in rows if r["element"] == element and math.isclose(num(r["dx_mm"]), h)
+                 and math.isclose(num(r["dt_ms"]), dt_ms)), None)
+    head = f"niederer (configs/benchmarks/niederer.yaml: {element} dx {h:g} mm, dt {dt_ms:g} ms)"
+    if mine is None:
+        return [f"{head}: the ladder has no run with the config's dx and dt."]
+    out = []
+    for key, what in (("error_published_ms", "ms from the published 38.2"), ("error_finest_ms", "ms from the finest run")):
+        for target in (1.0, 0.05 * 38.2):
+            _, (m, r) = common.fastest_to_target(rows, "method", key, target)
+            if r is None:
+                out.append(f"{head}: target {target:g} {what}: reached by no run.")
+            elif r is mine:
+                out.append(f"{head}: target {target:g} {what}: the config's run is the fastest — keep it.")
+            elif num(mine[key]) <= target:
+                ratio = num(mine["wall_time_s"]) / num(r["wall_time_s"])
+                out.append(f"{head}: target {target:g} {what}: {level_of(r)} is {ratio:.2g}x faster than the config's run"
+                           + (" — a candidate for the default." if ratio > 1.3 else " — within noise, keep the default."))
+            else:
+                out.append(f"{head}: target {target:g} {what}: the config's run misses it; {level_of(r)} meets it.")
+    return out
 
 
 def reason(r):
