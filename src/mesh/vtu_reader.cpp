@@ -182,7 +182,12 @@ std::string printable(std::string_view v) {
   return out;
 }
 
-// Decodes base64 text (blanks skipped) until `n` bytes are out or the text ends.
+// Decodes base64 text until `n` bytes are out or the data ends, as VTK's base64 stream does
+// (vtkBase64Utilities::DecodeTriplet): four characters give three bytes, '=' counts as zero bits
+// wherever it stands, a quartet with '=' third or fourth gives one or two bytes and ends the data,
+// and any other character that is not base64 ends it. (A corrupt offset pointing at "==eJ..."
+// decodes to a header of billions of blocks there; stopping at the '=' would miss it.) Blanks are
+// skipped, which only ever decodes more than VTK.
 std::string base64_prefix(std::string_view text, std::size_t n) {
   auto value = [](char c) -> int {
     if (c >= 'A' && c <= 'Z') return c - 'A';
@@ -190,25 +195,26 @@ std::string base64_prefix(std::string_view text, std::size_t n) {
     if (c >= '0' && c <= '9') return c - '0' + 52;
     if (c == '+') return 62;
     if (c == '/') return 63;
+    if (c == '=') return 0;
     return -1;
   };
   std::string out;
-  unsigned bits = 0;
-  int count = 0;
+  char quartet[4];
+  int k = 0;
   for (char c : text) {
     if (out.size() >= n) break;
-    const int v = value(c);
-    if (v < 0) {
-      if (c == '=' || c == '<') break;
-      continue;  // blanks
-    }
-    bits = (bits << 6) | static_cast<unsigned>(v);
-    count += 6;
-    if (count >= 8) {
-      count -= 8;
-      out += static_cast<char>((bits >> count) & 0xff);
-    }
+    if (c == ' ' || c == '\t' || c == '\r' || c == '\n') continue;
+    if (value(c) < 0) break;
+    quartet[k++] = c;
+    if (k < 4) continue;
+    k = 0;
+    const unsigned bits = static_cast<unsigned>(value(quartet[0]) << 18 | value(quartet[1]) << 12 |
+                                                value(quartet[2]) << 6 | value(quartet[3]));
+    const int bytes = quartet[2] == '=' ? 1 : quartet[3] == '=' ? 2 : 3;
+    for (int b = 0; b < bytes; ++b) out += static_cast<char>((bits >> (16 - 8 * b)) & 0xff);
+    if (bytes < 3) break;
   }
+  if (out.size() > n) out.resize(n);
   return out;
 }
 

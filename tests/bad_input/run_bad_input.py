@@ -367,6 +367,14 @@ def make_cases(base, geo, order2_mesh):
              files={"cut.vtu": '<VTKFile type="UnstructuredGrid" version="1.0">\n  <UnstructuredGrid>\n'
                                '    <Piece NumberOfPoints="4" NumberOfCells="1">\n      <Points>\n'},
              err=["cut.vtu", "VTU"], at=("mesh.file", r"file: cut.vtu")))
+    # A corrupt offset into base64 appended data pointing at "==eJ...": VTK decodes a header of
+    # 3.3e9 blocks there and allocates 13 GB (found by fuzz_vtu; its regression input).
+    padded = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "fuzz", "corpus", "vtu",
+                          "regress_base64_offset_at_padding.vtu")
+    add(Case("vtu_base64_offset_at_padding", edited(B, ("mesh", {"file": "padded.vtu"})),
+             files={"padded.vtu": open(padded, "rb").read()},
+             err=["padded.vtu:10", "3330868992 blocks", "more blocks than the file can hold"],
+             at=("mesh.file", r"file: padded.vtu")))
     add(Case("surface_not_in_mesh", edited(B, ("boundary_conditions.0.surface", "nope")),
              err=["the mesh has no surface named 'nope'", "its surfaces are: x0, x1, y0, y1, z0, z1"],
              at=("boundary_conditions[0].surface", r"surface: nope")))

@@ -20,20 +20,18 @@ get_filename_component(PH_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
-find_library(GMSH_LIBRARY NAMES gmsh REQUIRED)
-find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
 
 # Sanitizers: ASan + UBSan (every UB finding aborts, so libFuzzer reports it as a crash).
 set(PH_SAN -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 add_compile_options(-O1 -g ${PH_SAN})
 add_link_options(${PH_SAN})
 
-# The reader sources, instrumented for coverage (fuzzer-no-link) and the sanitizers.
+# The reader sources, instrumented for coverage (fuzzer-no-link) and the sanitizers; Eigen's
+# index assertions stay on (the main build turns them off with EIGEN_NO_DEBUG).
 function(ph_reader_lib name)
   add_library(${name} STATIC ${ARGN})
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer-no-link)
   target_include_directories(${name} PUBLIC ${PH_ROOT}/src ${PH_ROOT} ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_definitions(${name} PUBLIC EIGEN_NO_DEBUG)
 endfunction()
 
 ph_reader_lib(ph_fuzz_config ${PH_ROOT}/src/core/config.cpp ${PH_ROOT}/src/core/suggest.cpp)
@@ -42,9 +40,9 @@ target_link_libraries(ph_fuzz_config PUBLIC yaml-cpp)
 ph_reader_lib(ph_fuzz_mesh ${PH_ROOT}/src/mesh/cell_type.cpp ${PH_ROOT}/src/mesh/cell_geometry.cpp)
 target_link_libraries(ph_fuzz_mesh PUBLIC Eigen3::Eigen)
 
+# The .msh reader parses the file itself (no Gmsh library).
 ph_reader_lib(ph_fuzz_gmsh ${PH_ROOT}/src/mesh/gmsh_reader.cpp)
-target_include_directories(ph_fuzz_gmsh PUBLIC ${GMSH_INCLUDE_DIR})
-target_link_libraries(ph_fuzz_gmsh PUBLIC ph_fuzz_mesh ${GMSH_LIBRARY})
+target_link_libraries(ph_fuzz_gmsh PUBLIC ph_fuzz_mesh)
 
 # The VTU reader and the vector fiber import (.lon and VTU arrays) share one library: the
 # .lon reader lives in the same file as fibers_from_vtu, which needs the VTU reader.

@@ -19,11 +19,11 @@
 
 #include "core/errors.hpp"
 
-// Leaks inside the libraries the readers call (Gmsh's MSH 2 reader and VTK's XML reader leak a
-// few objects on some malformed files) are not the readers' to fix: LeakSanitizer ignores
-// allocations made from libgmsh and libvtk*. Leaks from poroheart's code are still reported.
-// (Defined here, not inline: every fuzz target has exactly one source file including this.)
-extern "C" const char* __lsan_default_suppressions() { return "leak:libgmsh.so\nleak:libvtk\n"; }
+// Leaks inside VTK (its XML reader leaks a few objects on some malformed files) are not the
+// readers' to fix: LeakSanitizer ignores allocations made from libvtk*. Leaks from poroheart's
+// code are still reported. (Defined here, not inline: every fuzz target has exactly one source
+// file including this.)
+extern "C" const char* __lsan_default_suppressions() { return "leak:libvtk\n"; }
 // A request for more memory than there is returns null / throws std::bad_alloc, as without ASan
 // (a corrupt count in a file must give an InputError, not an abort). Memory a reader really
 // uses is bounded by libFuzzer's -rss_limit_mb (tools/fuzz.sh).
