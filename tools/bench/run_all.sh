@@ -2,7 +2,8 @@
 # The work-precision and stability suite: every case script of tools/bench/, then the report.
 #   tools/bench/run_all.sh [--quick] [--out DIR] [--exe PATH]
 # Full: writes into tools/bench/results/ (the committed figures, CSVs and REPORT.md; about 2 h 20 min
-#       of one core's time: 2026-12-21, as two concurrent streams, 1 h 16 min).
+#       of one core's time; the committed run of 2026-12-21 ran these steps by hand as two streams
+#       at once, one per core, in 1 h 16 min).
 # --quick: the coarse ends of the ladders and a corner of the stress matrix, into out/bench_quick/
 #          (about 25-35 min on 2 shared cores), so that the committed full results stay as they are.
 # Runs one poroheart process at a time. Does not build: uses build/poroheart (or --exe).
