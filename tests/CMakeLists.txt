@@ -153,6 +153,19 @@ add_test(NAME restart COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verif
 set_tests_properties(restart PROPERTIES LABELS "coarse;mpi" TIMEOUT 1200 PROCESSORS 2
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMP_NUM_THREADS=1")
 
+# Long runs on shared machines (issue 25): SIGTERM / SIGINT / SIGUSR1 and the wall-time limit stop a
+# run cleanly (checkpoint, summary "interrupted", exit 4) and --restart continues it bit for bit;
+# a second signal stops at once; two ranks stop together when one is signalled; a full disk
+# (a small tmpfs, skipped where none can be mounted) leaves valid files and exit 2.
+foreach(part signals mpi disk)
+  add_test(NAME interrupt_${part} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verification/interrupt.py
+           $<TARGET_FILE:poroheart> ${VOUT}/interrupt_${part} ${CMAKE_SOURCE_DIR} ${part})
+endforeach()
+set_tests_properties(interrupt_signals interrupt_disk PROPERTIES LABELS "coarse" TIMEOUT 900)
+set_tests_properties(interrupt_disk PROPERTIES SKIP_RETURN_CODE 77)
+set_tests_properties(interrupt_mpi PROPERTIES LABELS "mpi" TIMEOUT 900 PROCESSORS 2
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMP_NUM_THREADS=1")
+
 # Niederer et al. 2011 monodomain benchmark (ten Tusscher 2006 epi, 20 x 7 x 3 mm slab of
 # structured Tet4). dx = 0.5 mm here, where the 1.5 mm stimulus cube is made of whole cells: P8
 # must meet the published 55.8-56.0 ms within 1 ms, P1 (in the stimulus) 1.24 ms; np = 2 agrees to
@@ -191,4 +204,4 @@ set_tests_properties(heart_variants PROPERTIES LABELS "coarse" TIMEOUT 1800)
 # The tests that run the heart configs (porous_heart.yaml, heart_no_perfusion.yaml,
 # heart_electromechanics.yaml) load its DTI fibers: they need the volume first.
 set_tests_properties(porous_heart_coarse heart_dti heart_variants activation_signal_mpi stress_corner restart
-  PROPERTIES FIXTURES_REQUIRED heart_dti_volume)
+  interrupt_signals interrupt_mpi interrupt_disk PROPERTIES FIXTURES_REQUIRED heart_dti_volume)

@@ -8,8 +8,10 @@
 #include <iostream>
 #include <sstream>
 
+#include "core/duration.hpp"
 #include "core/errors.hpp"
 #include "core/registries.hpp"
+#include "core/stop_signal.hpp"
 #include "core/suggest.hpp"
 #include "fem/dof_layout.hpp"
 #include "fibers/write_fibers.hpp"
@@ -28,6 +30,7 @@ struct SceneArgs {
   bool quiet = false;
   bool overwrite = false;    // replace a previous run in the output directory
   std::string restart_dir;   // continue from the newest checkpoint there
+  std::optional<double> max_wall_time_s;  // stop cleanly before passing it (overrides the config)
 };
 
 SceneArgs parse_scene_args(const std::vector<std::string>& args, bool allow_run_flags) {
@@ -50,9 +53,14 @@ SceneArgs parse_scene_args(const std::vector<std::string>& args, bool allow_run_
       a.overwrite = true;
     } else if (allow_run_flags && s == "--restart") {
       a.restart_dir = value(s);
+    } else if (allow_run_flags && s == "--max-wall-time") {
+      const std::string text = value(s);
+      a.max_wall_time_s = parse_duration(text);
+      if (!a.max_wall_time_s) throw InputError("--max-wall-time: expected " + std::string(kDurationForms) + ", not '" + text + "'");
     } else if (!s.empty() && s[0] == '-') {
       const std::vector<std::string> known =
-          allow_run_flags ? std::vector<std::string>{"--set", "-o", "--output", "--quiet", "--overwrite", "--restart"}
+          allow_run_flags ? std::vector<std::string>{"--set", "-o", "--output", "--quiet", "--overwrite", "--restart",
+                                                     "--max-wall-time"}
                           : std::vector<std::string>{"--set"};
       throw InputError("unknown option '" + s + "'" + did_you_mean(s, known) + " for '" + args[0] +
                        "'; options: " + join(known));
@@ -108,12 +116,29 @@ void prepare_output_directory(const SceneArgs& a, const Scene& scene) {
   MPI_Barrier(MPI_COMM_WORLD);
 }
 
+// Exit code of a run stopped early by a signal or the wall-time limit (it can be continued).
+constexpr int kExitInterrupted = 4;
+
 int run(const std::vector<std::string>& args, const Registries& reg) {
+  install_stop_handlers();
+  RunOptions options;  // the wall-time limit counts from the process's start
   const SceneArgs a = parse_scene_args(args, true);
   const Scene scene = load_scene(a, reg);
   if (a.overwrite && !a.restart_dir.empty()) throw InputError("--overwrite and --restart exclude each other");
   prepare_output_directory(a, scene);
-  const RunSummary s = run_scene(scene, {a.quiet, a.restart_dir});
+  options.quiet = a.quiet;
+  options.restart = a.restart_dir;
+  options.max_wall_time_s = a.max_wall_time_s ? a.max_wall_time_s : scene.max_wall_time_s;
+  const RunSummary s = run_scene(scene, options);
+  if (s.status == "interrupted") {
+    if (rank0())
+      std::fprintf(stderr,
+                   "poroheart: stopped at t = %.6g (step %d): %s; checkpoint %s; continue with: poroheart run %s "
+                   "--restart %s\n",
+                   s.t_final, s.steps, s.message.c_str(), s.checkpoint.string().c_str(), a.config.c_str(),
+                   scene.output.directory.string().c_str());
+    return kExitInterrupted;
+  }
   if (!a.quiet && rank0()) {
     std::printf("%s: %d steps, %d Newton iterations, %.2f s; results in %s\n", scene.name.c_str(), s.steps,
                 s.newton_iterations, s.wall_time_s, scene.output.directory.string().c_str());

@@ -1,5 +1,6 @@
 // The `poroheart` command line: run a scene, check it, list the models.
-// Exit codes: 0 success, 1 internal error, 2 bad input, 3 the solve failed.
+// Exit codes: 0 success, 1 internal error, 2 bad input, 3 the solve failed, 4 stopped early by a
+// signal or the wall-time limit (continue with --restart).
 #include <petscsys.h>
 
 #include <cstdio>
@@ -16,6 +17,7 @@ const char* kUsage = R"(poroheart — finite-element simulator of the contractin
 
 usage:
   poroheart run CONFIG [-o DIR] [--set KEY.PATH=VALUE ...] [--quiet] [--overwrite | --restart DIR]
+                [--max-wall-time DURATION]
   poroheart check CONFIG [--set KEY.PATH=VALUE ...]
   poroheart models [--describe NAME]
   poroheart fibers MESH --from SOURCE [KEY=VALUE ...] -o OUT.vtu
@@ -26,7 +28,10 @@ usage:
   run      solves the scene in CONFIG (YAML) and writes DIR/<name>.pvd + VTU files,
            DIR/probes.csv and DIR/summary.json (DIR: -o, else output.directory); a previous
            run in DIR is replaced only with --overwrite; --restart DIR continues the run from
-           the newest DIR/checkpoint_<step>.h5 (config: checkpoint: {every: N} steps)
+           the newest DIR/checkpoint_<step>.h5 (config: checkpoint: {every: N} steps);
+           SIGTERM, SIGINT or SIGUSR1 (or --max-wall-time 2h, config checkpoint.max_wall_time,
+           reached) stops the run after its current step with a checkpoint and exit code 4;
+           a second signal stops it at once
   check    validates CONFIG and its files without solving; prints what would be built
   models   lists the registered models of every family, or describes one
   fibers   computes a fiber field on MESH once and writes it with the mesh (ParaView glyphs);
@@ -37,7 +42,8 @@ usage:
            --integrator rush_larsen (default), forward_euler, backward_euler or cvode
            (--rtol, --atol); --substeps N steps per --dt; stimulus in uA/uF, times in s
 
-exit codes: 0 success, 1 internal error, 2 bad input, 3 the solve failed
+exit codes: 0 success, 1 internal error, 2 bad input, 3 the solve failed,
+            4 stopped early (signal or wall-time limit; continue with --restart DIR)
 units: mm, kPa, s, kg/mm^3
 )";
 

@@ -63,12 +63,16 @@ void CheckpointFile::write(const std::string& name, double value) {
 }
 
 double CheckpointFile::read_scalar(const std::string& name) {
-  PetscBool has = PETSC_FALSE;
-  check(PetscViewerHDF5HasAttribute(viewer_, "/", name.c_str(), &has), file_);
-  if (!has) throw InputError(file_.string() + ": the checkpoint has no '" + name + "' (not written by this version?)");
+  if (!has(name)) throw InputError(file_.string() + ": the checkpoint has no '" + name + "' (not written by this version?)");
   double value = 0.0;
   check(PetscViewerHDF5ReadAttribute(viewer_, "/", name.c_str(), PETSC_DOUBLE, nullptr, &value), file_);
   return value;
+}
+
+bool CheckpointFile::has(const std::string& scalar_name) {
+  PetscBool has = PETSC_FALSE;
+  check(PetscViewerHDF5HasAttribute(viewer_, "/", scalar_name.c_str(), &has), file_);
+  return has;
 }
 
 void CheckpointFile::read(const std::string& name, Vec v) {
@@ -115,20 +119,38 @@ std::filesystem::path checkpoint_path(const std::filesystem::path& directory, in
   return directory / name;
 }
 
-std::filesystem::path latest_checkpoint(const std::filesystem::path& directory) {
-  std::filesystem::path best;
-  int best_step = -1;
+namespace {
+
+// The checkpoints of `directory` by step, oldest first.
+std::vector<std::pair<int, std::filesystem::path>> checkpoints(const std::filesystem::path& directory) {
+  std::vector<std::pair<int, std::filesystem::path>> found;
   std::error_code ec;
   const std::regex pattern(R"(checkpoint_(\d+)\.h5)");
   for (const auto& e : std::filesystem::directory_iterator(directory, ec)) {
     std::smatch m;
     const std::string name = e.path().filename().string();
-    if (std::regex_match(name, m, pattern) && std::stoi(m[1]) > best_step) {
-      best_step = std::stoi(m[1]);
-      best = e.path();
-    }
+    if (std::regex_match(name, m, pattern)) found.emplace_back(std::stoi(m[1]), e.path());
   }
-  return best;
+  std::sort(found.begin(), found.end());
+  return found;
+}
+
+}  // namespace
+
+std::filesystem::path latest_checkpoint(const std::filesystem::path& directory) {
+  const auto found = checkpoints(directory);
+  return found.empty() ? std::filesystem::path() : found.back().second;
+}
+
+void prune_checkpoints(const std::filesystem::path& directory, int keep) {
+  int rank = 0;
+  MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
+  if (rank != 0) return;
+  const auto found = checkpoints(directory);
+  for (std::size_t i = 0; i + static_cast<std::size_t>(keep) < found.size(); ++i) {
+    std::error_code ignore;
+    std::filesystem::remove(found[i].second, ignore);
+  }
 }
 
 }  // namespace poroheart

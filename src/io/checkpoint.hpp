@@ -31,6 +31,7 @@ class CheckpointFile {
   void read(const std::string& name, Vec v);
   void read(const std::string& name, std::vector<double>& local);  // sized as when written
   double read_scalar(const std::string& name);
+  bool has(const std::string& scalar_name);  // whether the file holds this scalar
   // Write mode: closes the file and renames it into place (collective).
   void commit();
 
@@ -44,5 +45,8 @@ class CheckpointFile {
 std::filesystem::path latest_checkpoint(const std::filesystem::path& directory);
 // checkpoint_<step>.h5 in `directory`.
 std::filesystem::path checkpoint_path(const std::filesystem::path& directory, int step);
+// Removes all but the newest `keep` checkpoints of `directory` (rank 0 removes; call it on every
+// rank after a checkpoint's commit).
+void prune_checkpoints(const std::filesystem::path& directory, int keep);
 
 }  // namespace poroheart

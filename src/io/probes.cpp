@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <iomanip>
+#include <sstream>
 #include <map>
 
 #include "core/errors.hpp"
@@ -234,14 +235,16 @@ std::vector<double> Probes::evaluate(const std::vector<double>& U, const std::ve
   return out;
 }
 
-ProbeCsv::ProbeCsv(const std::filesystem::path& file, const std::vector<std::string>& columns) : out_(file) {
+ProbeCsv::ProbeCsv(const std::filesystem::path& file, const std::vector<std::string>& columns)
+    : file_(file), out_(file) {
   if (!out_) throw InputError(file.string() + ": cannot write the probe file");
   out_ << "time";
   for (const auto& c : columns) out_ << "," << c;
   out_ << "\n" << std::setprecision(17);
 }
 
-ProbeCsv::ProbeCsv(const std::filesystem::path& file, const std::vector<std::string>& columns, double resume_at) {
+ProbeCsv::ProbeCsv(const std::filesystem::path& file, const std::vector<std::string>& columns, double resume_at)
+    : file_(file) {
   std::vector<std::string> kept;
   {
     std::ifstream in(file);
@@ -265,10 +268,13 @@ ProbeCsv::ProbeCsv(const std::filesystem::path& file, const std::vector<std::str
 }
 
 void ProbeCsv::add(double t, const std::vector<double>& values) {
-  out_ << t;
-  for (double v : values) out_ << "," << v;
-  out_ << "\n";
+  std::ostringstream row;
+  row << std::setprecision(17) << t;
+  for (double v : values) row << "," << v;
+  row << "\n";
+  out_ << row.str();
   out_.flush();
+  if (!out_) throw InputError(file_.string() + ": cannot write the probe file (disk full?)");
 }
 
 }  // namespace poroheart

@@ -13,6 +13,7 @@ void write_summary(const std::filesystem::path& file, const Scene& scene, const 
   j["name"] = scene.name;
   j["status"] = s.status;
   if (!s.message.empty()) j["message"] = s.message;
+  if (!s.checkpoint.empty()) j["checkpoint"] = s.checkpoint.filename().string();
   j["config"] = scene.config_file.string();
   j["mesh"] = {{"file", scene.mesh_file},
                {"cell_type", std::string(cell_name(scene.mesh.cells.type))},

@@ -7,6 +7,7 @@
 #include <random>
 #include <sstream>
 
+#include "core/duration.hpp"
 #include "core/errors.hpp"
 #include "core/suggest.hpp"
 #include "io/probes.hpp"
@@ -287,6 +288,17 @@ std::array<bool, 3> read_components(const ConfigNode& bc, int dim) {
 Vec3 read_vector(const ConfigNode& node, int dim) {
   const auto v = node.as_numbers(static_cast<std::size_t>(dim));
   return Vec3(v[0], v[1], dim == 3 ? v[2] : 0.0);
+}
+
+}  // namespace
+
+namespace {
+
+// A wall-clock duration key (core/duration.hpp), in seconds.
+double duration_seconds(const ConfigNode& node) {
+  const auto seconds = parse_duration(node.as_string());
+  if (!seconds) node.fail("expected " + std::string(kDurationForms) + ", not '" + node.as_string() + "'");
+  return *seconds;
 }
 
 }  // namespace
@@ -629,7 +641,11 @@ Scene build_scene(const Config& config, const Registries& registries) {
       sc.probes.push_back(spec);
     }
   }
-  if (auto c = root.optional_child("checkpoint")) sc.checkpoint_every = c->child("every").as_int(Range::closed(1, 1e9));
+  if (auto c = root.optional_child("checkpoint")) {
+    if (c->has("every")) sc.checkpoint_every = c->child("every").as_int(Range::closed(1, 1e9));
+    if (c->has("max_wall_time")) sc.max_wall_time_s = duration_seconds(c->child("max_wall_time"));
+    if (c->has("stop_grace")) sc.newton.stop_grace = duration_seconds(c->child("stop_grace"));
+  }
   config.reject_unknown_keys();
   return sc;
 }

@@ -78,6 +78,8 @@ struct Scene {
   std::optional<VerificationSpec> verification;
   std::optional<ElectrophysiologyOptions> electrophysiology;  // monodomain EP, if the config has it
   int checkpoint_every = 0;  // write a checkpoint every N accepted steps (0: never)
+  // Stop with a checkpoint before the next step would pass this wall time (s; run --max-wall-time).
+  std::optional<double> max_wall_time_s;
 };
 
 // A uniform frame {f: [x, y, z], s: [x, y, z]} (s optional, made orthogonal to f).

@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "core/errors.hpp"
+#include "core/stop_signal.hpp"
 
 namespace poroheart {
 namespace {
@@ -55,11 +56,13 @@ NewtonSolver::NewtonSolver(SolidProblem& problem, const Mesh& mesh, NewtonOption
   check(SNESSetJacobian(snes_, jacobian_, jacobian_, form_jacobian, this));
   check(SNESSetTolerances(snes_, newton.atol, newton.rtol, newton.stol, newton.max_iterations, 100000));
   check(SNESMonitorSet(snes_, monitor, this, nullptr));
+  check(SNESSetConvergenceTest(snes_, converged, this, nullptr));
   SNESLineSearch ls;
   check(SNESGetLineSearch(snes_, &ls));
   check(SNESLineSearchSetType(ls, newton.line_search.c_str()));
   if (!linear.petsc_options.empty()) check(PetscOptionsInsertString(nullptr, linear.petsc_options.c_str()));
   reuse_ratio_ = newton.jacobian_reuse;
+  stop_grace_ = newton.stop_grace;
   configure_linear_solver(mesh, linear);
   check(SNESSetFromOptions(snes_));
 }
@@ -157,6 +160,19 @@ PetscErrorCode NewtonSolver::monitor(SNES, PetscInt, PetscReal norm, void* ctx) 
   return 0;
 }
 
+// PETSc's test, and a solve still running stop_grace after a stop signal is abandoned (collective:
+// every rank takes the same decision).
+PetscErrorCode NewtonSolver::converged(SNES snes, PetscInt it, PetscReal xnorm, PetscReal snorm, PetscReal fnorm,
+                                       SNESConvergedReason* reason, void* ctx) {
+  auto* self = static_cast<NewtonSolver*>(ctx);
+  PetscCall(SNESConvergedDefault(snes, it, xnorm, snorm, fnorm, reason, nullptr));
+  if (*reason == SNES_CONVERGED_ITERATING && stop_overdue_anywhere(PetscObjectComm(reinterpret_cast<PetscObject>(snes)), self->stop_grace_)) {
+    self->abandoned_ = true;
+    *reason = SNES_DIVERGED_FUNCTION_COUNT;
+  }
+  return 0;
+}
+
 bool NewtonSolver::keep_jacobian() const {
   return reuse_ratio_ > 0.0 && jacobian_valid_ && jacobian_shift_ == problem_.inertia_shift();
 }
@@ -167,7 +183,7 @@ NewtonResult NewtonSolver::solve(Vec U, double t) {
   // the caller cuts it.
   check(VecCopy(U, start_));
   NewtonResult res = solve_once(U, t);
-  if (res.converged) return res;
+  if (res.converged || res.abandoned) return res;
   check(VecCopy(start_, U));
   NewtonResult fresh = solve_once(U, t);
   fresh.iterations += res.iterations;
@@ -178,6 +194,7 @@ NewtonResult NewtonSolver::solve(Vec U, double t) {
 NewtonResult NewtonSolver::solve_once(Vec U, double t) {
   t_ = t;
   history_.clear();
+  abandoned_ = false;
   NewtonResult res;
   const auto t0 = std::chrono::steady_clock::now();
   const double assembly_before = problem_.timings().residual_s + problem_.timings().jacobian_s;
@@ -195,6 +212,8 @@ NewtonResult NewtonSolver::solve_once(Vec U, double t) {
   res.residual_history = history_;
   res.converged = ierr == 0 && reason > 0;
   res.reason = ierr ? "PETSc error " + std::to_string(ierr) : SNESConvergedReasons[reason];
+  res.abandoned = abandoned_;
+  if (res.abandoned) res.reason = "abandoned after a stop signal";
   if (res.converged) {
     // The last iterate must be admissible too (SNES may stop on a small step); SNES has usually
     // evaluated the residual there already.
@@ -208,6 +227,57 @@ NewtonResult NewtonSolver::solve_once(Vec U, double t) {
   }
   if (!res.converged) jacobian_valid_ = false;  // the retry (a shorter step) starts afresh
   return res;
+}
+
+// The local rows of the matrix as compressed rows with global columns (the matrix keeps its
+// preallocated pattern; the values go back in place).
+void NewtonSolver::write_kept_jacobian(CheckpointFile& f) const {
+  f.write("jacobian_kept", keep_jacobian() ? 1.0 : 0.0);
+  if (!keep_jacobian()) return;
+  f.write("jacobian_shift", jacobian_shift_);
+  PetscInt begin, end;
+  check(MatGetOwnershipRange(jacobian_, &begin, &end));
+  std::vector<double> lengths, columns, values;
+  for (PetscInt row = begin; row < end; ++row) {
+    PetscInt n;
+    const PetscInt* cols;
+    const PetscScalar* vals;
+    check(MatGetRow(jacobian_, row, &n, &cols, &vals));
+    lengths.push_back(static_cast<double>(n));
+    columns.insert(columns.end(), cols, cols + n);
+    values.insert(values.end(), vals, vals + n);
+    check(MatRestoreRow(jacobian_, row, &n, &cols, &vals));
+  }
+  f.write("jacobian_row_lengths", lengths);
+  f.write("jacobian_columns", columns);
+  f.write("jacobian_values", values);
+}
+
+void NewtonSolver::read_kept_jacobian(CheckpointFile& f) {
+  jacobian_valid_ = false;
+  if (!f.has("jacobian_kept") || f.read_scalar("jacobian_kept") == 0.0) return;
+  PetscInt begin, end;
+  check(MatGetOwnershipRange(jacobian_, &begin, &end));
+  std::vector<double> lengths(static_cast<std::size_t>(end - begin));
+  f.read("jacobian_row_lengths", lengths);
+  std::size_t nnz = 0;
+  for (double n : lengths) nnz += static_cast<std::size_t>(n);
+  std::vector<double> columns(nnz), values(nnz);
+  f.read("jacobian_columns", columns);
+  f.read("jacobian_values", values);
+  check(MatZeroEntries(jacobian_));
+  std::vector<PetscInt> cols;
+  std::size_t at = 0;
+  for (PetscInt row = begin; row < end; ++row) {
+    const auto n = static_cast<std::size_t>(lengths[static_cast<std::size_t>(row - begin)]);
+    cols.assign(columns.begin() + static_cast<std::ptrdiff_t>(at), columns.begin() + static_cast<std::ptrdiff_t>(at + n));
+    check(MatSetValues(jacobian_, 1, &row, static_cast<PetscInt>(n), cols.data(), values.data() + at, INSERT_VALUES));
+    at += n;
+  }
+  check(MatAssemblyBegin(jacobian_, MAT_FINAL_ASSEMBLY));
+  check(MatAssemblyEnd(jacobian_, MAT_FINAL_ASSEMBLY));
+  jacobian_shift_ = f.read_scalar("jacobian_shift");
+  jacobian_valid_ = true;
 }
 
 }  // namespace poroheart

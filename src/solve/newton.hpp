@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "io/checkpoint.hpp"
 #include "physics/solid_problem.hpp"
 
 namespace poroheart {
@@ -22,6 +23,9 @@ struct NewtonOptions {
   // same tolerances. 0: a fresh Jacobian every iteration (Newton proper). Config key
   // solver.newton.jacobian_reuse.
   double jacobian_reuse = 0.0;
+  // How long a Newton solve may still run after a stop signal before it is abandoned (s; config
+  // checkpoint.stop_grace): the run then stops at the last committed step.
+  double stop_grace = 2.0;
 };
 
 struct LinearSolverOptions {
@@ -36,6 +40,9 @@ struct NewtonResult {
   int linear_iterations = 0;
   std::vector<double> residual_history;
   std::string reason;
+  // Abandoned because a stop signal (core/stop_signal.hpp) is older than the grace time: the
+  // step was not finished and is to be undone, not cut.
+  bool abandoned = false;
 };
 
 class NewtonSolver {
@@ -51,6 +58,11 @@ class NewtonSolver {
   // The next iteration assembles a fresh Jacobian (after a checkpoint: a restarted run, which
   // starts without a kept Jacobian, then takes exactly the same iterations).
   void forget_jacobian() { jacobian_valid_ = false; }
+  // The kept Jacobian (modified Newton) in a checkpoint, so that a run restarted from it takes the
+  // same iterations as the uninterrupted run (used where a run stops early: a stop checkpoint).
+  // Nothing is written when no Jacobian is kept; a checkpoint without one is read as such.
+  void write_kept_jacobian(CheckpointFile& f) const;
+  void read_kept_jacobian(CheckpointFile& f);
 
  private:
   SolidProblem& problem_;
@@ -75,6 +87,10 @@ class NewtonSolver {
   static PetscErrorCode form_residual(SNES, Vec x, Vec f, void* ctx);
   static PetscErrorCode form_jacobian(SNES, Vec x, Mat J, Mat P, void* ctx);
   static PetscErrorCode monitor(SNES, PetscInt it, PetscReal norm, void* ctx);
+  static PetscErrorCode converged(SNES, PetscInt it, PetscReal xnorm, PetscReal snorm, PetscReal fnorm,
+                                  SNESConvergedReason* reason, void* ctx);
+  double stop_grace_ = 2.0;
+  bool abandoned_ = false;
   void configure_linear_solver(const Mesh& mesh, const LinearSolverOptions& linear);
 };
 

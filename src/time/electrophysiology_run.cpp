@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/collectively.hpp"
 #include "core/errors.hpp"
 #include "io/checkpoint.hpp"
 #include "io/field_output.hpp"
@@ -14,6 +15,7 @@
 #include "io/summary.hpp"
 #include "mesh/topology.hpp"
 #include "time/run_stats.hpp"
+#include "time/stop_control.hpp"
 #include "time/time_manager.hpp"
 
 namespace poroheart {
@@ -60,15 +62,14 @@ RunSummary run_electrophysiology(const Scene& scene, const RunOptions& options) 
   double t = 0.0;
   int step = 0;
   auto write_checkpoint = [&] {
-    CheckpointFile f(checkpoint_path(scene.output.directory, step), CheckpointFile::Mode::Write);
+    const auto path = checkpoint_path(scene.output.directory, step);
+    CheckpointFile f(path, CheckpointFile::Mode::Write);
     f.write("t", t);
     f.write("step", static_cast<double>(step));
     ep.write_checkpoint(f);
     f.commit();
-    if (rank == 0 && step > 2 * scene.checkpoint_every) {  // keep this one and the one before
-      std::error_code ignore;
-      std::filesystem::remove(checkpoint_path(scene.output.directory, step - 2 * scene.checkpoint_every), ignore);
-    }
+    prune_checkpoints(scene.output.directory, 2);  // this one and the one before
+    return path;
   };
   auto record = [&](bool write_fields) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -76,7 +77,9 @@ RunSummary run_electrophysiology(const Scene& scene, const RunOptions& options) 
     for (std::size_t i = 0; i < scene.probes.size(); ++i)
       s.probe_values.push_back(scene.probes[i].kind == ProbeKind::ActivationTime ? ep.point_activation_time(tracked[i])
                                                                                 : ep.point_potential(tracked[i]));
-    if (csv) csv->add(t, s.probe_values);
+    collectively([&] {  // a full disk on rank 0 stops every rank
+      if (csv) csv->add(t, s.probe_values);
+    });
     if (fields && write_fields) fields->write(step, t, nullptr);
     s.output_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
@@ -105,7 +108,11 @@ RunSummary run_electrophysiology(const Scene& scene, const RunOptions& options) 
   const bool tty = !options.quiet && rank == 0 && isatty(STDOUT_FILENO);
   const double dt = scene.time.dt, t_end = scene.time.t_end;
   const int planned = static_cast<int>(std::ceil(t_end / dt - 1e-9));
+  StopControl stop(PETSC_COMM_WORLD, options.max_wall_time_s, options.started);
+  std::string stop_reason;
+  auto step_start = std::chrono::steady_clock::now();
   while (t < t_end - 1e-12 * t_end) {
+    if (stop_reason = stop.reason(); !stop_reason.empty()) break;
     const double h = std::min(dt, t_end - t);
     try {
       ep.advance(t, h);
@@ -118,7 +125,14 @@ RunSummary run_electrophysiology(const Scene& scene, const RunOptions& options) 
     ++step;
     record(step % scene.output.every == 0 || step == planned);
     ep.commit();
-    if (scene.checkpoint_every > 0 && step % scene.checkpoint_every == 0) write_checkpoint();
+    if (scene.checkpoint_every > 0 && step % scene.checkpoint_every == 0) {
+      const double t0 = elapsed();
+      write_checkpoint();
+      stop.checkpoint_written(elapsed() - t0);
+    }
+    const auto now = std::chrono::steady_clock::now();
+    stop.step_taken(std::chrono::duration<double>(now - step_start).count());
+    step_start = now;
     if (!options.quiet && rank == 0 && (tty || step % 100 == 0 || step == planned)) {
       const double e = elapsed();
       std::printf("%sstep %d/%d  t = %.6g  elapsed %s  ETA %s%s", tty ? "\r" : "", step, planned, t,
@@ -127,6 +141,11 @@ RunSummary run_electrophysiology(const Scene& scene, const RunOptions& options) 
     }
   }
   if (tty) std::printf("\n");
+  if (!stop_reason.empty()) {
+    s.checkpoint = write_checkpoint();
+    finish("interrupted", stop_reason);
+    return s;
+  }
   finish("success", "");
   return s;
 }

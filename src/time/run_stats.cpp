@@ -3,8 +3,12 @@
 #include <mpi.h>
 #include <petscsys.h>
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <cstdio>
+#include <ctime>
+#include <fstream>
+#include <sstream>
 
 namespace poroheart {
 
@@ -27,10 +31,38 @@ double peak_rss_mb() {
 
 std::string format_duration(double s) {
   char buf[32];
-  if (s < 60) std::snprintf(buf, sizeof buf, "%.0fs", s);
+  if (s < 10) std::snprintf(buf, sizeof buf, "%.1fs", s);
+  else if (s < 60) std::snprintf(buf, sizeof buf, "%.0fs", s);
   else if (s < 3600) std::snprintf(buf, sizeof buf, "%dm%02ds", int(s) / 60, int(s) % 60);
   else std::snprintf(buf, sizeof buf, "%dh%02dm", int(s) / 3600, (int(s) % 3600) / 60);
   return buf;
+}
+
+namespace {
+const std::chrono::steady_clock::time_point initialised_at = std::chrono::steady_clock::now();  // before main
+}
+
+// The kernel's start time of this process (/proc/self/stat field 22, clock ticks since boot), so
+// that loading the shared libraries counts too; the static initialisation's time without /proc.
+std::chrono::steady_clock::time_point process_start() {
+  static const std::chrono::steady_clock::time_point start = [] {
+    const auto now = std::chrono::steady_clock::now();
+    std::ifstream stat("/proc/self/stat");
+    std::string text;
+    std::getline(stat, text);
+    const auto name_end = text.rfind(')');  // the command name may hold spaces
+    if (name_end == std::string::npos) return initialised_at;
+    std::istringstream fields(text.substr(name_end + 1));
+    std::string field;
+    for (int i = 3; i <= 22; ++i) fields >> field;
+    timespec boot{};
+    if (!fields || clock_gettime(CLOCK_BOOTTIME, &boot) != 0) return initialised_at;
+    const double age = static_cast<double>(boot.tv_sec) + 1e-9 * static_cast<double>(boot.tv_nsec) -
+                       std::stod(field) / static_cast<double>(sysconf(_SC_CLK_TCK));
+    if (!(age >= 0.0)) return initialised_at;
+    return now - std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(age));
+  }();
+  return start;
 }
 
 }  // namespace poroheart

@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "core/collectively.hpp"
 #include "core/errors.hpp"
 #include "fem/dof_layout.hpp"
 #include "io/checkpoint.hpp"
@@ -21,6 +22,7 @@
 #include "mesh/topology.hpp"
 #include "solve/newton.hpp"
 #include "time/region_activation.hpp"
+#include "time/stop_control.hpp"
 #include "verification/analytic.hpp"
 
 namespace poroheart {
@@ -211,10 +213,11 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
         problem.residual(U, t, R_raw, true);
         raw = gather(R_raw, rank);
       }
-      if (rank == 0) {
+      collectively([&] {  // a full disk on rank 0 stops every rank
+        if (rank != 0) return;
         s.probe_values = probes->evaluate(full, raw, collective, step > 0 ? dt_last : 0.0);
         csv->add(t, s.probe_values);
-      }
+      });
     }
     if (fields && write_fields) fields->write(step, t, U);  // every rank writes its cells
     s.output_s += seconds(t0);
@@ -228,8 +231,11 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
   // Checkpoint (after a commit): everything the next step reads, so that a restart continues
   // exactly as the uninterrupted run would.
   auto activation_key = [](std::size_t region) { return "activation_" + std::to_string(region) + "_"; };
-  auto write_checkpoint = [&] {
-    CheckpointFile f(checkpoint_path(scene.output.directory, step), CheckpointFile::Mode::Write);
+  // A stop checkpoint also keeps modified Newton's Jacobian, so that the continued run takes the
+  // iterations the uninterrupted one takes; after a periodic one, both assemble a fresh Jacobian.
+  auto write_checkpoint = [&](bool at_stop) {
+    const auto path = checkpoint_path(scene.output.directory, step);
+    CheckpointFile f(path, CheckpointFile::Mode::Write);
     f.write("t", t);
     f.write("step", static_cast<double>(step));
     f.write("dt", dt);
@@ -248,13 +254,11 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
     f.write("newton_iterations", static_cast<double>(s.newton_iterations));
     f.write("linear_iterations", static_cast<double>(s.linear_iterations));
     f.write("step_cuts", static_cast<double>(s.step_cuts));
+    if (at_stop) newton.write_kept_jacobian(f);
     f.commit();
-    newton.forget_jacobian();
-    // Keep this checkpoint and the one before it.
-    if (rank == 0 && step > 2 * scene.checkpoint_every) {
-      std::error_code ignore;
-      std::filesystem::remove(checkpoint_path(scene.output.directory, step - 2 * scene.checkpoint_every), ignore);
-    }
+    if (!at_stop) newton.forget_jacobian();
+    prune_checkpoints(scene.output.directory, 2);  // this one and the one before it
+    return path;
   };
   if (restart) {
     CheckpointFile& f = *restart;
@@ -278,6 +282,7 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
     s.newton_iterations = static_cast<int>(f.read_scalar("newton_iterations"));
     s.linear_iterations = static_cast<int>(f.read_scalar("linear_iterations"));
     s.step_cuts = static_cast<int>(f.read_scalar("step_cuts"));
+    newton.read_kept_jacobian(f);
     restart.reset();
   } else {
     record(0, 0.0, true);
@@ -312,7 +317,11 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
     VecDestroy(&U_older);
   };
 
+  StopControl stop(PETSC_COMM_WORLD, options.max_wall_time_s, options.started);
+  std::string stop_reason, abandoned;
+  auto step_start = Clock::now();
   while (t < to.t_end - 1e-12 * to.t_end) {
+    if (stop_reason = stop.reason(); !stop_reason.empty()) break;
     const double dt_try = std::min(dt, to.t_end - t);
     check(VecCopy(U, U_prev));
     // Cell stage: the activation ODEs over [t, t + dt] from the committed state, then the tension.
@@ -339,6 +348,13 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
       problem.set_inertia(shift, A_hist);
     }
     const NewtonResult res = newton.solve(U, t + dt_try);
+    if (res.abandoned) {  // undone: the run stops at the last committed step
+      check(VecCopy(U_prev, U));
+      if (ep) ep->restore();
+      abandoned = "; the step from t = " + number_text(t) + " was abandoned after " + std::to_string(res.iterations) +
+                  " Newton iterations";
+      continue;
+    }
     s.newton_iterations += res.iterations;
     s.linear_iterations += res.linear_iterations;
     if (!res.converged || !all_finite(U)) {
@@ -385,7 +401,13 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
     problem.commit_history();
     for (auto& a : activations) a.commit();
     if (ep) ep->commit();
-    if (scene.checkpoint_every > 0 && step % scene.checkpoint_every == 0) write_checkpoint();
+    if (scene.checkpoint_every > 0 && step % scene.checkpoint_every == 0) {
+      const auto t0 = Clock::now();
+      write_checkpoint(false);
+      stop.checkpoint_written(seconds(t0));
+    }
+    stop.step_taken(seconds(step_start));
+    step_start = Clock::now();
     if (!options.quiet && rank == 0) {
       const double elapsed = seconds(t_start);
       const double eta = elapsed / t * (to.t_end - t);
@@ -397,6 +419,11 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
     }
   }
   if (tty) std::printf("\n");
+  if (!stop_reason.empty()) {
+    s.checkpoint = write_checkpoint(true);
+    finish("interrupted", stop_reason + abandoned);
+    return s;
+  }
   finish("success", "");
   return s;
 }

@@ -2,11 +2,14 @@
 // Advances a scene in time: for each step, Newton on the solid at t_{n+1} (quasi-static,
 // loads and prescribed displacements scaled by their time functions); a failed step is cut
 // and retried; accepted steps record probes and, every N steps, the VTU/PVD output.
+#include <chrono>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "scene/scene.hpp"
+#include "time/run_stats.hpp"
 
 namespace poroheart {
 
@@ -15,11 +18,16 @@ struct RunOptions {
   // Continue from the newest checkpoint in this directory (empty: start at t = 0). probes.csv and
   // the .pvd index in the output directory are cut back to the checkpoint's time and continued.
   std::filesystem::path restart;
+  // Stop cleanly (checkpoint, summary status "interrupted") before the next step would pass this
+  // wall time, counted from `started` (time/stop_control.hpp); a stop signal does the same.
+  std::optional<double> max_wall_time_s;
+  std::chrono::steady_clock::time_point started = process_start();
 };
 
 struct RunSummary {
-  std::string status = "running";  // success | solve_failed
-  std::string message;
+  std::string status = "running";  // success | solve_failed | interrupted
+  std::string message;             // why it failed or stopped
+  std::filesystem::path checkpoint;  // interrupted: the checkpoint to continue from
   int steps = 0, step_cuts = 0, newton_iterations = 0, linear_iterations = 0;
   double wall_time_s = 0.0, assembly_s = 0.0, solve_s = 0.0, output_s = 0.0;
   double residual_assembly_s = 0.0, jacobian_assembly_s = 0.0;  // the two parts of assembly_s
@@ -39,7 +47,8 @@ struct RunSummary {
 };
 
 // Runs the scene; throws SolveError (after writing summary.json with status "solve_failed")
-// when a step cannot be completed even after cutting it down to dt_min.
+// when a step cannot be completed even after cutting it down to dt_min. A run stopped by a
+// signal or the wall-time limit returns with status "interrupted" after writing a checkpoint.
 RunSummary run_scene(const Scene& scene, const RunOptions& options);
 
 // A scene without mechanics: monodomain electrophysiology alone (called by run_scene).

@@ -715,6 +715,18 @@ def make_cases(base, geo, order2_mesh):
 
     # -- Checkpoints, restart and the output directory.
     add(Case("checkpoint_every_zero", edited(B, ("checkpoint", {"every": 0})), err=["checkpoint.every"]))
+    add(Case("checkpoint_max_wall_time_words", edited(B, ("checkpoint", {"max_wall_time": "two hours"})),
+             err=["checkpoint.max_wall_time", "a duration such as", "'two hours'"]))
+    add(Case("checkpoint_max_wall_time_negative", edited(B, ("checkpoint", {"max_wall_time": -3600})),
+             err=["checkpoint.max_wall_time", "'-3600'"]))
+    add(Case("checkpoint_stop_grace_clock", edited(B, ("checkpoint", {"stop_grace": "1:75"})),
+             err=["checkpoint.stop_grace", "'1:75'"]))
+    add(Case("checkpoint_unknown_key", edited(B, ("checkpoint", {"max_walltime": "2h"})),
+             err=["max_walltime", "max_wall_time"]))
+    add(Case("max_wall_time_flag_bad", B, cmd=["run", "{cfg}", "-o", "{out}", "--quiet", "--max-wall-time", "2hrs"],
+             err=["--max-wall-time: expected a duration such as", "'2hrs'"]))
+    add(Case("max_wall_time_flag_without_value", B, cmd=["run", "{cfg}", "--max-wall-time"],
+             err=["option --max-wall-time needs a value"]))
     add(Case("restart_without_checkpoint", B, cmd=["run", "{cfg}", "-o", "{out}", "--quiet", "--restart", "{dir}"],
              err=["no checkpoint_<step>.h5 to restart from"]))
     add(Case("restart_and_overwrite", B, cmd=["run", "{cfg}", "-o", "{out}", "--quiet", "--restart", "{dir}",

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <vector>
 
 #include "core/errors.hpp"
@@ -59,4 +60,17 @@ TEST_F(Checkpoint, RoundTripIsExact) {
 TEST_F(Checkpoint, MissingFileIsInputError) {
   EXPECT_THROW(CheckpointFile(dir_ / "checkpoint_000001.h5", CheckpointFile::Mode::Read), InputError);
   EXPECT_TRUE(latest_checkpoint(dir_).empty());
+}
+
+// Pruning keeps the newest checkpoints by step number (also those of a stop between the periodic
+// ones), and leaves other files alone.
+TEST_F(Checkpoint, PruneKeepsTheNewest) {
+  for (int step : {25, 50, 63, 75, 100}) std::ofstream(checkpoint_path(dir_, step)) << "x";
+  std::ofstream(dir_ / "probes.csv") << "time\n";
+  prune_checkpoints(dir_, 2);
+  EXPECT_FALSE(std::filesystem::exists(checkpoint_path(dir_, 63)));
+  EXPECT_TRUE(std::filesystem::exists(checkpoint_path(dir_, 75)));
+  EXPECT_TRUE(std::filesystem::exists(checkpoint_path(dir_, 100)));
+  EXPECT_TRUE(std::filesystem::exists(dir_ / "probes.csv"));
+  EXPECT_EQ(latest_checkpoint(dir_), checkpoint_path(dir_, 100));
 }
