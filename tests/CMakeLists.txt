@@ -156,12 +156,13 @@ set_tests_properties(restart PROPERTIES LABELS "coarse;mpi" TIMEOUT 1200 PROCESS
 # Long runs on shared machines (issue 25): SIGTERM / SIGINT / SIGUSR1 and the wall-time limit stop a
 # run cleanly (checkpoint, summary "interrupted", exit 4) and --restart continues it bit for bit;
 # a second signal stops at once; two ranks stop together when one is signalled; a full disk
-# (a small tmpfs, skipped where none can be mounted) leaves valid files and exit 2.
-foreach(part signals mpi disk)
+# (a small tmpfs, skipped where none can be mounted) leaves valid files and exit 2; the SLURM
+# chain script of docs/long-runs.md, with stand-ins for srun and sbatch, ends as one run does.
+foreach(part signals mpi disk slurm)
   add_test(NAME interrupt_${part} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verification/interrupt.py
            $<TARGET_FILE:poroheart> ${VOUT}/interrupt_${part} ${CMAKE_SOURCE_DIR} ${part})
 endforeach()
-set_tests_properties(interrupt_signals interrupt_disk PROPERTIES LABELS "coarse" TIMEOUT 900)
+set_tests_properties(interrupt_signals interrupt_disk interrupt_slurm PROPERTIES LABELS "coarse" TIMEOUT 900)
 set_tests_properties(interrupt_disk PROPERTIES SKIP_RETURN_CODE 77)
 set_tests_properties(interrupt_mpi PROPERTIES LABELS "mpi" TIMEOUT 900 PROCESSORS 2
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMP_NUM_THREADS=1")
@@ -204,4 +205,4 @@ set_tests_properties(heart_variants PROPERTIES LABELS "coarse" TIMEOUT 1800)
 # The tests that run the heart configs (porous_heart.yaml, heart_no_perfusion.yaml,
 # heart_electromechanics.yaml) load its DTI fibers: they need the volume first.
 set_tests_properties(porous_heart_coarse heart_dti heart_variants activation_signal_mpi stress_corner restart
-  interrupt_signals interrupt_mpi interrupt_disk PROPERTIES FIXTURES_REQUIRED heart_dti_volume)
+  interrupt_signals interrupt_mpi interrupt_disk interrupt_slurm PROPERTIES FIXTURES_REQUIRED heart_dti_volume)

@@ -3,7 +3,7 @@
 files, a checkpoint and summary.json with status "interrupted" (exit 4), and `run --restart DIR`
 continues it to the end as if it had never stopped.
 
-  interrupt.py EXE OUTDIR ROOT signals|mpi|disk
+  interrupt.py EXE OUTDIR ROOT signals|mpi|disk|slurm
 
 signals  one rank, the coarse porous heart (inertia, viscous history, the seed's activation ODE,
          Darcy flow, modified Newton): SIGTERM and SIGINT at random steps (three seeds); the
@@ -16,6 +16,8 @@ mpi      two ranks: SIGTERM to one rank only (the other must not hang) and SIGUS
          1e-9 (two 2-rank runs differ in their last bits, tests/verification/restart.py).
 disk     a full disk (a 1.5 MB tmpfs; skipped, exit 77, where none can be mounted): exit 2 naming
          the file, and the files written before are valid.
+slurm    tools/slurm/chain.sbatch (the docs' batch script) with stand-ins for srun and sbatch: a
+         chain of jobs, each stopped by --max-wall-time, ends where the uninterrupted run ends.
 """
 import csv
 import json
@@ -108,14 +110,15 @@ def rank_pids(mpirun_pid, exe):
     return sorted(found)
 
 
-def stopped_run_checks(name, proc, run, code, t_end, word):
-    """Exit 4, summary interrupted with its reason and checkpoint, valid files."""
+def stopped_run_checks(name, proc, run, code, t_end, word, expect_code=4):
+    """Exit 4 (no check of the code when expect_code is None), summary interrupted with its reason
+    and checkpoint, valid files."""
     s = summary(run)
-    checkpoint = s.get("checkpoint", "")
-    return [
-        (f"{name}: exit {code} (4: stopped early)", code == 4),
-        (f"{name}: summary.json says '{s.get('status')}' at t = {s.get('t_final')} < {t_end}: {s.get('message', '')}",
-         s.get("status") == "interrupted" and 0 <= s.get("t_final", t_end) < t_end and word in s.get("message", "")),
+    checkpoint, message = s.get("checkpoint", ""), s.get("message", "")
+    checks = [] if expect_code is None else [(f"{name}: exit {code} (4: stopped early)", code == expect_code)]
+    return checks + [
+        (f"{name}: summary.json says '{s.get('status')}' at t = {s.get('t_final')} < {t_end}: {message}",
+         s.get("status") == "interrupted" and 0 <= s.get("t_final", t_end) < t_end and word in message),
         (f"{name}: its checkpoint {checkpoint} exists", bool(checkpoint) and os.path.exists(os.path.join(run, checkpoint))),
         (f"{name}: the VTU files, the .pvd and every probes.csv row are valid",
          not valid_outputs(run) and csv_rows_complete(run)),
@@ -264,11 +267,16 @@ def mpi(exe, out, root):
     ref, _ = reference(exe, out, "heart_np2", heart, sets, np=2)
     steps = len(rows(ref)) - 1
     checks = []
-    for name, target, sig in (("one_rank_SIGTERM", "rank", signal.SIGTERM), ("mpirun_SIGUSR1", "mpirun", signal.SIGUSR1)):
+    # SIGTERM to mpirun: it sends SIGTERM to the ranks and SIGKILL after odls_base_sigkill_timeout
+    # (1 s by default), raised here; mpirun's own exit code is then not the ranks' (reported).
+    cases = (("one_rank_SIGTERM", "rank", signal.SIGTERM, {}), ("mpirun_SIGUSR1", "mpirun", signal.SIGUSR1, {}),
+             ("mpirun_SIGTERM", "mpirun", signal.SIGTERM, {"OMPI_MCA_odls_base_sigkill_timeout": "30"}))
+    for name, target, sig, more_env in cases:
         run = os.path.join(out, "heart_np2_" + name)
         shutil.rmtree(run, ignore_errors=True)
         proc = subprocess.Popen(command(exe, heart, run, sets, 2), stdout=subprocess.DEVNULL,
-                                stderr=subprocess.PIPE, text=True, env=MPI_ENV, start_new_session=True)
+                                stderr=subprocess.PIPE, text=True, env=dict(MPI_ENV, **more_env),
+                                start_new_session=True)
         wait_for_rows(proc, run, random.Random(len(name)).randint(LOADED_ROWS, steps - 5))
         pids = rank_pids(proc.pid, exe)
         os.kill(pids[-1] if target == "rank" and pids else proc.pid, sig)
@@ -279,8 +287,10 @@ def mpi(exe, out, root):
             proc.wait()
             checks.append((f"np=2 {name}: still running (hung) 60 s after the signal", False))
             continue
-        checks.append((f"np=2 {name}: {signal.Signals(sig).name} to {target} ({len(pids)} ranks seen)", len(pids) == 2))
-        checks += stopped_run_checks(f"np=2 {name}", proc, run, proc.returncode, 0.3, signal.Signals(sig).name)
+        checks.append((f"np=2 {name}: {signal.Signals(sig).name} to {target} ({len(pids)} ranks seen; "
+                       f"exit code {proc.returncode})", len(pids) == 2))
+        checks += stopped_run_checks(f"np=2 {name}", proc, run, proc.returncode, 0.3, signal.Signals(sig).name,
+                                     expect_code=None if name == "mpirun_SIGTERM" else 4)
         checks += continued_checks(exe, f"np=2 {name}", heart, run, ref, sets, np=2)
     return checks
 
@@ -307,10 +317,45 @@ def disk(exe, out, root):
     return checks
 
 
+def slurm(exe, out, root):
+    """tools/slurm/chain.sbatch with stand-ins: srun runs its command, sbatch runs the next job at
+    once (with the variables it exports). The chain stops at its limit, continues, and ends with
+    the uninterrupted run's probes."""
+    heart = os.path.join(root, "configs", "porous_heart.yaml")
+    ref, ref_time = reference(exe, out, "slurm_heart", heart, HEART)
+    stubs, log = os.path.join(out, "slurm_stubs"), os.path.join(out, "slurm_jobs.log")
+    os.makedirs(stubs, exist_ok=True)
+    with open(os.path.join(stubs, "srun"), "w") as f:
+        f.write('#!/usr/bin/env bash\nexec "$@"\n')
+    with open(os.path.join(stubs, "sbatch"), "w") as f:
+        f.write('#!/usr/bin/env bash\necho "sbatch $*" >> "$CHAIN_LOG"\n'
+                'while [[ "${1:-}" == --* ]]; do\n'
+                '  [[ "$1" == --export=* ]] && for kv in $(tr , " " <<< "${1#--export=}"); do\n'
+                '    [[ "$kv" == *=* ]] && export "$kv"; done\n'
+                '  shift\ndone\nexec bash "$@"\n')
+    for stub in ("srun", "sbatch"):
+        os.chmod(os.path.join(stubs, stub), 0o755)
+    run = os.path.join(out, "slurm_run")
+    shutil.rmtree(run, ignore_errors=True)
+    if os.path.exists(log):
+        os.remove(log)
+    env = dict(os.environ, PATH=stubs + os.pathsep + os.environ["PATH"], CHAIN_LOG=log, CONFIG=heart,
+               RUN_DIR=run, POROHEART=exe, LIMIT=f"{0.8 * ref_time:.2f}")
+    sets = [a for s in HEART for a in ("--set", s)]
+    p = subprocess.run(["bash", os.path.join(root, "tools", "slurm", "chain.sbatch"), *sets], env=env,
+                       capture_output=True, text=True, timeout=600)
+    with open(log) if os.path.exists(log) else open(os.devnull) as f:
+        jobs = 1 + sum(1 for _ in f)
+    return [(f"slurm chain: {jobs} jobs of at most {env['LIMIT']} s, the last exit {p.returncode}: "
+             f"{p.stderr.strip()[-200:]}", p.returncode == 0 and jobs >= 2),
+            (f"slurm chain: its probes equal the uninterrupted run's bit for bit ({len(rows(run))} rows)",
+             summary(run).get("status") == "success" and rows(run) == rows(ref))]
+
+
 def main():
     exe, out, root, which = sys.argv[1:5]
     os.makedirs(out, exist_ok=True)
-    return report({"signals": signals, "mpi": mpi, "disk": disk}[which](exe, out, root))
+    return report({"signals": signals, "mpi": mpi, "disk": disk, "slurm": slurm}[which](exe, out, root))
 
 
 if __name__ == "__main__":
