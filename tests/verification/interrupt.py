@@ -267,16 +267,16 @@ def mpi(exe, out, root):
     ref, _ = reference(exe, out, "heart_np2", heart, sets, np=2)
     steps = len(rows(ref)) - 1
     checks = []
-    # SIGTERM to mpirun: it sends SIGTERM to the ranks and SIGKILL after odls_base_sigkill_timeout
-    # (1 s by default), raised here; mpirun's own exit code is then not the ranks' (reported).
-    cases = (("one_rank_SIGTERM", "rank", signal.SIGTERM, {}), ("mpirun_SIGUSR1", "mpirun", signal.SIGUSR1, {}),
-             ("mpirun_SIGTERM", "mpirun", signal.SIGTERM, {"OMPI_MCA_odls_base_sigkill_timeout": "30"}))
-    for name, target, sig, more_env in cases:
+    # SIGTERM to mpirun: Open MPI sends SIGTERM to the ranks and SIGKILL after
+    # odls_base_sigkill_timeout (1 s by default), long enough for these steps and the checkpoint;
+    # mpirun's own exit code is then not the ranks' (reported, not checked).
+    cases = (("one_rank_SIGTERM", "rank", signal.SIGTERM), ("mpirun_SIGUSR1", "mpirun", signal.SIGUSR1),
+             ("mpirun_SIGTERM", "mpirun", signal.SIGTERM))
+    for name, target, sig in cases:
         run = os.path.join(out, "heart_np2_" + name)
         shutil.rmtree(run, ignore_errors=True)
         proc = subprocess.Popen(command(exe, heart, run, sets, 2), stdout=subprocess.DEVNULL,
-                                stderr=subprocess.PIPE, text=True, env=dict(MPI_ENV, **more_env),
-                                start_new_session=True)
+                                stderr=subprocess.PIPE, text=True, env=MPI_ENV, start_new_session=True)
         wait_for_rows(proc, run, random.Random(len(name)).randint(LOADED_ROWS, steps - 5))
         pids = rank_pids(proc.pid, exe)
         os.kill(pids[-1] if target == "rank" and pids else proc.pid, sig)
