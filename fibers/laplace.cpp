@@ -4,14 +4,11 @@
 
 #include <stdexcept>
 
+#include "core/petsc_error.hpp"
 #include "fem/reference_element.hpp"
 
 namespace poroheart {
 namespace {
-
-void check(PetscErrorCode ierr) {
-  if (ierr) throw std::runtime_error("PETSc error " + std::to_string(ierr) + " in a fiber Laplace solve");
-}
 
 // Gradients of the linear shape functions of a cell's corners (constant for simplices; at the
 // centre for tensor cells) and the cell's measure.
@@ -41,8 +38,8 @@ std::vector<double> solve_laplace(const Mesh& mesh, const std::map<std::int64_t,
   const std::size_t n = mesh.X.size();
   const int nc = corner_count(mesh.cells.type);
   Mat A;
-  check(MatCreateSeqAIJ(PETSC_COMM_SELF, static_cast<PetscInt>(n), static_cast<PetscInt>(n), 27, nullptr, &A));
-  check(MatSetOption(A, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_FALSE));
+  PH_PETSC(MatCreateSeqAIJ(PETSC_COMM_SELF, static_cast<PetscInt>(n), static_cast<PetscInt>(n), 27, nullptr, &A));
+  PH_PETSC(MatSetOption(A, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_FALSE));
   Eigen::MatrixXd G;
   std::vector<char> is_corner(n, 0);
   for (std::size_t k = 0; k < mesh.cells.size(); ++k) {
@@ -52,47 +49,47 @@ std::vector<double> solve_laplace(const Mesh& mesh, const std::map<std::int64_t,
     std::vector<PetscInt> idx(c.begin(), c.begin() + nc);
     for (int a = 0; a < nc; ++a) is_corner[c[a]] = 1;
     const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> K = vol * G * G.transpose();
-    check(MatSetValues(A, nc, idx.data(), nc, idx.data(), K.data(), ADD_VALUES));
+    PH_PETSC(MatSetValues(A, nc, idx.data(), nc, idx.data(), K.data(), ADD_VALUES));
   }
   // Mid-edge nodes (quadratic meshes) are not unknowns here: identity rows.
   for (std::size_t i = 0; i < n; ++i)
-    if (!is_corner[i]) check(MatSetValue(A, static_cast<PetscInt>(i), static_cast<PetscInt>(i), 1.0, ADD_VALUES));
-  check(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY));
-  check(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY));
+    if (!is_corner[i]) PH_PETSC(MatSetValue(A, static_cast<PetscInt>(i), static_cast<PetscInt>(i), 1.0, ADD_VALUES));
+  PH_PETSC(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY));
+  PH_PETSC(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY));
 
   Vec x, b;
-  check(MatCreateVecs(A, &x, &b));
-  check(VecZeroEntries(x));
+  PH_PETSC(MatCreateVecs(A, &x, &b));
+  PH_PETSC(VecZeroEntries(x));
   std::vector<PetscInt> rows;
   for (const auto& [node, value] : prescribed) {
     if (!is_corner[node]) continue;
     rows.push_back(static_cast<PetscInt>(node));
-    check(VecSetValue(x, static_cast<PetscInt>(node), value, INSERT_VALUES));
+    PH_PETSC(VecSetValue(x, static_cast<PetscInt>(node), value, INSERT_VALUES));
   }
-  check(VecAssemblyBegin(x));
-  check(VecAssemblyEnd(x));
+  PH_PETSC(VecAssemblyBegin(x));
+  PH_PETSC(VecAssemblyEnd(x));
   // Dirichlet rows and columns: b = -A_free,prescribed x_prescribed, x kept on the prescribed rows.
-  check(MatZeroRowsColumns(A, static_cast<PetscInt>(rows.size()), rows.data(), 1.0, x, b));
+  PH_PETSC(MatZeroRowsColumns(A, static_cast<PetscInt>(rows.size()), rows.data(), 1.0, x, b));
   KSP ksp;
-  check(KSPCreate(PETSC_COMM_SELF, &ksp));
-  check(KSPSetOperators(ksp, A, A));
-  check(KSPSetType(ksp, KSPCG));
-  check(KSPSetTolerances(ksp, 1e-10, 1e-14, PETSC_DEFAULT, 5000));
-  check(KSPSetOptionsPrefix(ksp, "fibers_"));
+  PH_PETSC(KSPCreate(PETSC_COMM_SELF, &ksp));
+  PH_PETSC(KSPSetOperators(ksp, A, A));
+  PH_PETSC(KSPSetType(ksp, KSPCG));
+  PH_PETSC(KSPSetTolerances(ksp, 1e-10, 1e-14, PETSC_DEFAULT, 5000));
+  PH_PETSC(KSPSetOptionsPrefix(ksp, "fibers_"));
   PC pc;
-  check(KSPGetPC(ksp, &pc));
-  check(PCSetType(pc, PCGAMG));
-  check(KSPSetFromOptions(ksp));
-  check(KSPSolve(ksp, b, x));
+  PH_PETSC(KSPGetPC(ksp, &pc));
+  PH_PETSC(PCSetType(pc, PCGAMG));
+  PH_PETSC(KSPSetFromOptions(ksp));
+  PH_PETSC(KSPSolve(ksp, b, x));
   KSPConvergedReason reason;
-  check(KSPGetConvergedReason(ksp, &reason));
+  PH_PETSC(KSPGetConvergedReason(ksp, &reason));
   if (reason < 0) throw std::runtime_error("the fiber Laplace solve did not converge (KSP reason " +
                                            std::to_string(reason) + ")");
   std::vector<double> phi(n);
   const PetscScalar* xa;
-  check(VecGetArrayRead(x, &xa));
+  PH_PETSC(VecGetArrayRead(x, &xa));
   for (std::size_t i = 0; i < n; ++i) phi[i] = xa[i];
-  check(VecRestoreArrayRead(x, &xa));
+  PH_PETSC(VecRestoreArrayRead(x, &xa));
   KSPDestroy(&ksp);
   VecDestroy(&x);
   VecDestroy(&b);

@@ -8,12 +8,13 @@
 #include <regex>
 
 #include "core/errors.hpp"
+#include "core/petsc_error.hpp"
 
 namespace poroheart {
 namespace {
 
 void check(PetscErrorCode ierr, const std::filesystem::path& file) {
-  if (ierr) throw InputError(file.string() + ": HDF5 checkpoint error (PETSc error " + std::to_string(ierr) + ")");
+  if (ierr) throw InputError(file.string() + ": HDF5 checkpoint error: " + petsc_message(ierr));
 }
 
 int ranks() {

@@ -9,15 +9,12 @@
 
 #include "core/collectively.hpp"
 #include "core/errors.hpp"
+#include "core/petsc_error.hpp"
 #include "fem/reference_element.hpp"
 #include "io/probes.hpp"
 
 namespace poroheart {
 namespace {
-
-void check(PetscErrorCode ierr) {
-  if (ierr) throw std::runtime_error("PETSc error " + std::to_string(ierr) + " in the monodomain problem");
-}
 
 using Clock = std::chrono::steady_clock;
 double seconds(Clock::time_point a) { return std::chrono::duration<double>(Clock::now() - a).count(); }
@@ -77,11 +74,11 @@ Monodomain::Monodomain(const Mesh& mesh, const Topology& topo, Electrophysiology
   std::vector<PetscInt> d_nnz, o_nnz;
   count_nonzeros(mesh, topo, dofs_, d_nnz, o_nnz);
   auto create = [&](Mat& A) {
-    check(MatCreate(PETSC_COMM_WORLD, &A));
-    check(MatSetSizes(A, dofs_.n_owned, dofs_.n_owned, dofs_.n_global, dofs_.n_global));
-    check(MatSetType(A, MATAIJ));
-    check(MatSeqAIJSetPreallocation(A, 0, d_nnz.data()));
-    check(MatMPIAIJSetPreallocation(A, 0, d_nnz.data(), 0, o_nnz.data()));
+    PH_PETSC(MatCreate(PETSC_COMM_WORLD, &A));
+    PH_PETSC(MatSetSizes(A, dofs_.n_owned, dofs_.n_owned, dofs_.n_global, dofs_.n_global));
+    PH_PETSC(MatSetType(A, MATAIJ));
+    PH_PETSC(MatSeqAIJSetPreallocation(A, 0, d_nnz.data()));
+    PH_PETSC(MatMPIAIJSetPreallocation(A, 0, d_nnz.data(), 0, o_nnz.data()));
   };
   create(M_);
   create(K_);
@@ -115,32 +112,32 @@ Monodomain::Monodomain(const Mesh& mesh, const Topology& topo, Electrophysiology
       Me.setZero();
       Me.diagonal() = rows;
     }
-    check(MatSetValues(M_, nn, idx.data(), nn, idx.data(), Me.data(), ADD_VALUES));  // symmetric
-    check(MatSetValues(K_, nn, idx.data(), nn, idx.data(), Ke.data(), ADD_VALUES));
+    PH_PETSC(MatSetValues(M_, nn, idx.data(), nn, idx.data(), Me.data(), ADD_VALUES));  // symmetric
+    PH_PETSC(MatSetValues(K_, nn, idx.data(), nn, idx.data(), Ke.data(), ADD_VALUES));
   }
   for (Mat A : {M_, K_}) {
-    check(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY));
-    check(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY));
+    PH_PETSC(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY));
+    PH_PETSC(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY));
   }
-  check(VecCreateGhost(PETSC_COMM_WORLD, dofs_.n_owned, PETSC_DECIDE, static_cast<PetscInt>(dofs_.ghosts.size()),
+  PH_PETSC(VecCreateGhost(PETSC_COMM_WORLD, dofs_.n_owned, PETSC_DECIDE, static_cast<PetscInt>(dofs_.ghosts.size()),
                        dofs_.ghosts.data(), &V_));
-  check(VecDuplicate(V_, &b_));
-  check(KSPCreate(PETSC_COMM_WORLD, &ksp_));
-  check(KSPSetType(ksp_, KSPCG));
+  PH_PETSC(VecDuplicate(V_, &b_));
+  PH_PETSC(KSPCreate(PETSC_COMM_WORLD, &ksp_));
+  PH_PETSC(KSPSetType(ksp_, KSPCG));
   PC pc;
-  check(KSPGetPC(ksp_, &pc));
-  check(PCSetType(pc, PCBJACOBI));
-  check(KSPSetTolerances(ksp_, options_.linear_rtol, 1e-50, PETSC_DEFAULT, 1000));
-  check(KSPSetInitialGuessNonzero(ksp_, PETSC_TRUE));
-  check(KSPSetOptionsPrefix(ksp_, "ep_"));
-  check(KSPSetFromOptions(ksp_));
+  PH_PETSC(KSPGetPC(ksp_, &pc));
+  PH_PETSC(PCSetType(pc, PCBJACOBI));
+  PH_PETSC(KSPSetTolerances(ksp_, options_.linear_rtol, 1e-50, PETSC_DEFAULT, 1000));
+  PH_PETSC(KSPSetInitialGuessNonzero(ksp_, PETSC_TRUE));
+  PH_PETSC(KSPSetOptionsPrefix(ksp_, "ep_"));
+  PH_PETSC(KSPSetFromOptions(ksp_));
   {
     PetscScalar* v;
-    check(VecGetArray(V_, &v));
+    PH_PETSC(VecGetArray(V_, &v));
     for (std::size_t k = 0; k < owned_nodes_.size(); ++k) v[k] = states_[k * stride + vm_index_];
-    check(VecRestoreArray(V_, &v));
-    check(VecGhostUpdateBegin(V_, INSERT_VALUES, SCATTER_FORWARD));
-    check(VecGhostUpdateEnd(V_, INSERT_VALUES, SCATTER_FORWARD));
+    PH_PETSC(VecRestoreArray(V_, &v));
+    PH_PETSC(VecGhostUpdateBegin(V_, INSERT_VALUES, SCATTER_FORWARD));
+    PH_PETSC(VecGhostUpdateEnd(V_, INSERT_VALUES, SCATTER_FORWARD));
   }
 }
 
@@ -159,29 +156,29 @@ void Monodomain::build_system(double h) {
   const bool first = A_ == nullptr;
   MatDestroy(&A_);
   MatDestroy(&B_);
-  check(MatDuplicate(M_, MAT_COPY_VALUES, &A_));
-  check(MatAXPY(A_, options_.theta * h, K_, SUBSET_NONZERO_PATTERN));  // M + theta h K
-  check(MatDuplicate(M_, MAT_COPY_VALUES, &B_));
-  check(MatAXPY(B_, -(1.0 - options_.theta) * h, K_, SUBSET_NONZERO_PATTERN));  // M - (1 - theta) h K
-  check(KSPSetOperators(ksp_, A_, A_));
+  PH_PETSC(MatDuplicate(M_, MAT_COPY_VALUES, &A_));
+  PH_PETSC(MatAXPY(A_, options_.theta * h, K_, SUBSET_NONZERO_PATTERN));  // M + theta h K
+  PH_PETSC(MatDuplicate(M_, MAT_COPY_VALUES, &B_));
+  PH_PETSC(MatAXPY(B_, -(1.0 - options_.theta) * h, K_, SUBSET_NONZERO_PATTERN));  // M - (1 - theta) h K
+  PH_PETSC(KSPSetOperators(ksp_, A_, A_));
   system_h_ = h;
   if (!first) return;
   // Block Jacobi with incomplete Cholesky on each rank's block (the matrix is SPD and dominated by
   // M, so one or two CG iterations suffice); -ep_sub_pc_type and friends override.
-  check(KSPSetUp(ksp_));
+  PH_PETSC(KSPSetUp(ksp_));
   PC pc;
   PetscBool bjacobi;
-  check(KSPGetPC(ksp_, &pc));
-  check(PetscObjectTypeCompare(reinterpret_cast<PetscObject>(pc), PCBJACOBI, &bjacobi));
+  PH_PETSC(KSPGetPC(ksp_, &pc));
+  PH_PETSC(PetscObjectTypeCompare(reinterpret_cast<PetscObject>(pc), PCBJACOBI, &bjacobi));
   if (!bjacobi) return;
   PetscInt n_local = 0;
   KSP* sub;
-  check(PCBJacobiGetSubKSP(pc, &n_local, nullptr, &sub));
+  PH_PETSC(PCBJacobiGetSubKSP(pc, &n_local, nullptr, &sub));
   for (PetscInt i = 0; i < n_local; ++i) {
     PC sub_pc;
-    check(KSPGetPC(sub[i], &sub_pc));
-    check(PCSetType(sub_pc, PCICC));
-    check(KSPSetFromOptions(sub[i]));
+    PH_PETSC(KSPGetPC(sub[i], &sub_pc));
+    PH_PETSC(PCSetType(sub_pc, PCICC));
+    PH_PETSC(KSPSetFromOptions(sub[i]));
   }
 }
 
@@ -211,8 +208,8 @@ void Monodomain::stimulus_weights(const Mesh& mesh) {
   for (std::size_t s = 0; s < ns; ++s) {
     const Stimulus& st = options_.stimuli[s];
     Vec f, m;
-    check(VecCreateMPI(PETSC_COMM_WORLD, dofs_.n_owned, dofs_.n_global, &f));
-    check(VecDuplicate(f, &m));
+    PH_PETSC(VecCreateMPI(PETSC_COMM_WORLD, dofs_.n_owned, dofs_.n_global, &f));
+    PH_PETSC(VecDuplicate(f, &m));
     for (auto c : dofs_.my_cells) {
       const auto cell = mesh.cells.cell(c);
       for (int a = 0; a < nn; ++a) {
@@ -233,19 +230,19 @@ void Monodomain::stimulus_weights(const Mesh& mesh) {
           if (inside) fe[static_cast<std::size_t>(a)] += w * tab.N[q](a);
         }
       }
-      check(VecSetValues(f, nn, idx.data(), fe.data(), ADD_VALUES));
-      check(VecSetValues(m, nn, idx.data(), me.data(), ADD_VALUES));
+      PH_PETSC(VecSetValues(f, nn, idx.data(), fe.data(), ADD_VALUES));
+      PH_PETSC(VecSetValues(m, nn, idx.data(), me.data(), ADD_VALUES));
     }
     for (Vec v : {f, m}) {
-      check(VecAssemblyBegin(v));
-      check(VecAssemblyEnd(v));
+      PH_PETSC(VecAssemblyBegin(v));
+      PH_PETSC(VecAssemblyEnd(v));
     }
     const PetscScalar *fv, *mv;
-    check(VecGetArrayRead(f, &fv));
-    check(VecGetArrayRead(m, &mv));
+    PH_PETSC(VecGetArrayRead(f, &fv));
+    PH_PETSC(VecGetArrayRead(m, &mv));
     for (std::size_t k = 0; k < owned_nodes_.size(); ++k) stimulus_weight_[k * ns + s] = fv[k] / mv[k];
-    check(VecRestoreArrayRead(f, &fv));
-    check(VecRestoreArrayRead(m, &mv));
+    PH_PETSC(VecRestoreArrayRead(f, &fv));
+    PH_PETSC(VecRestoreArrayRead(m, &mv));
     VecDestroy(&f);
     VecDestroy(&m);
   }
@@ -287,22 +284,22 @@ void Monodomain::step(double t, double h) {
   // 2. Diffusion: (M + theta h K) V_new = M V - (1 - theta) h K V.
   const auto t1 = Clock::now();
   PetscScalar* v;
-  check(VecGetArray(V_, &v));
+  PH_PETSC(VecGetArray(V_, &v));
   for (std::size_t k = 0; k < owned_nodes_.size(); ++k) v[k] = states_[k * stride + vm_index_];
-  check(VecRestoreArray(V_, &v));
+  PH_PETSC(VecRestoreArray(V_, &v));
   build_system(h);
-  check(MatMult(B_, V_, b_));
-  check(KSPSolve(ksp_, b_, V_));
+  PH_PETSC(MatMult(B_, V_, b_));
+  PH_PETSC(KSPSolve(ksp_, b_, V_));
   KSPConvergedReason reason;
-  check(KSPGetConvergedReason(ksp_, &reason));
+  PH_PETSC(KSPGetConvergedReason(ksp_, &reason));
   if (reason < 0) throw SolveError("the monodomain diffusion solve did not converge at t = " + std::to_string(t + h));
   PetscInt its;
-  check(KSPGetIterationNumber(ksp_, &its));
+  PH_PETSC(KSPGetIterationNumber(ksp_, &its));
   linear_its_ += static_cast<int>(its);
-  check(VecGhostUpdateBegin(V_, INSERT_VALUES, SCATTER_FORWARD));
-  check(VecGhostUpdateEnd(V_, INSERT_VALUES, SCATTER_FORWARD));
+  PH_PETSC(VecGhostUpdateBegin(V_, INSERT_VALUES, SCATTER_FORWARD));
+  PH_PETSC(VecGhostUpdateEnd(V_, INSERT_VALUES, SCATTER_FORWARD));
   const PetscScalar* vr;
-  check(VecGetArrayRead(V_, &vr));
+  PH_PETSC(VecGetArrayRead(V_, &vr));
   for (std::size_t k = 0; k < owned_nodes_.size(); ++k) {
     const double V_new = vr[k];
     if (!std::isfinite(V_new))
@@ -311,21 +308,21 @@ void Monodomain::step(double t, double h) {
     if (activation_[k] < 0.0 && V_old[k] < options_.threshold && V_new >= options_.threshold)
       activation_[k] = t + h * (options_.threshold - V_old[k]) / (V_new - V_old[k]);
   }
-  check(VecRestoreArrayRead(V_, &vr));
+  PH_PETSC(VecRestoreArrayRead(V_, &vr));
 
   // Tracked points: P1 interpolation of V in their cell, on the rank that owns the cell.
   std::vector<double> values(points_.size(), 0.0), all(points_.size(), 0.0);
   Vec loc;
   const PetscScalar* lv;
-  check(VecGhostGetLocalForm(V_, &loc));
-  check(VecGetArrayRead(loc, &lv));
+  PH_PETSC(VecGhostGetLocalForm(V_, &loc));
+  PH_PETSC(VecGetArrayRead(loc, &lv));
   for (std::size_t i = 0; i < points_.size(); ++i) {
     if (points_[i].owner != dofs_.rank) continue;
     const auto cell = mesh_.cells.cell(points_[i].cell);
     for (std::size_t a = 0; a < cell.size(); ++a) values[i] += points_[i].N(a) * lv[dofs_.local(dofs_.p_dof[cell[a]])];
   }
-  check(VecRestoreArrayRead(loc, &lv));
-  check(VecGhostRestoreLocalForm(V_, &loc));
+  PH_PETSC(VecRestoreArrayRead(loc, &lv));
+  PH_PETSC(VecGhostRestoreLocalForm(V_, &loc));
   MPI_Allreduce(values.data(), all.data(), static_cast<int>(values.size()), MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD);
   for (std::size_t i = 0; i < points_.size(); ++i) {
     Tracked& p = points_[i];
@@ -354,11 +351,11 @@ void Monodomain::restore() {
   }
   const std::size_t stride = states_per_node();
   PetscScalar* v;
-  check(VecGetArray(V_, &v));
+  PH_PETSC(VecGetArray(V_, &v));
   for (std::size_t k = 0; k < owned_nodes_.size(); ++k) v[k] = states_[k * stride + vm_index_];
-  check(VecRestoreArray(V_, &v));
-  check(VecGhostUpdateBegin(V_, INSERT_VALUES, SCATTER_FORWARD));
-  check(VecGhostUpdateEnd(V_, INSERT_VALUES, SCATTER_FORWARD));
+  PH_PETSC(VecRestoreArray(V_, &v));
+  PH_PETSC(VecGhostUpdateBegin(V_, INSERT_VALUES, SCATTER_FORWARD));
+  PH_PETSC(VecGhostUpdateEnd(V_, INSERT_VALUES, SCATTER_FORWARD));
   if (options_.tension_model)
     for (std::size_t k = 0; k < owned_nodes_.size(); ++k)
       tension_[k] = options_.tension_model->tension(0.0, {states_.data() + k * stride + n_cell_, n_tension_});
@@ -404,44 +401,44 @@ void Monodomain::node_fields(const std::vector<std::int64_t>& nodes, std::vector
                              std::vector<double>& activation_time, std::vector<double>& tension) const {
   // Owned values straight from the states; ghosts through a scatter of a scratch ghosted vector.
   Vec at, ta;
-  check(VecDuplicate(V_, &at));
-  check(VecDuplicate(V_, &ta));
+  PH_PETSC(VecDuplicate(V_, &at));
+  PH_PETSC(VecDuplicate(V_, &ta));
   PetscScalar *a, *b;
-  check(VecGetArray(at, &a));
-  check(VecGetArray(ta, &b));
+  PH_PETSC(VecGetArray(at, &a));
+  PH_PETSC(VecGetArray(ta, &b));
   for (std::size_t k = 0; k < owned_nodes_.size(); ++k) {
     a[k] = activation_[k];
     b[k] = tension_[k];
   }
-  check(VecRestoreArray(at, &a));
-  check(VecRestoreArray(ta, &b));
+  PH_PETSC(VecRestoreArray(at, &a));
+  PH_PETSC(VecRestoreArray(ta, &b));
   potential.clear();
   activation_time.clear();
   tension.clear();
   Vec lv, la, lt;
   const PetscScalar *pv, *pa, *pt;
   for (Vec w : {at, ta}) {
-    check(VecGhostUpdateBegin(w, INSERT_VALUES, SCATTER_FORWARD));
-    check(VecGhostUpdateEnd(w, INSERT_VALUES, SCATTER_FORWARD));
+    PH_PETSC(VecGhostUpdateBegin(w, INSERT_VALUES, SCATTER_FORWARD));
+    PH_PETSC(VecGhostUpdateEnd(w, INSERT_VALUES, SCATTER_FORWARD));
   }
-  check(VecGhostGetLocalForm(V_, &lv));
-  check(VecGhostGetLocalForm(at, &la));
-  check(VecGhostGetLocalForm(ta, &lt));
-  check(VecGetArrayRead(lv, &pv));
-  check(VecGetArrayRead(la, &pa));
-  check(VecGetArrayRead(lt, &pt));
+  PH_PETSC(VecGhostGetLocalForm(V_, &lv));
+  PH_PETSC(VecGhostGetLocalForm(at, &la));
+  PH_PETSC(VecGhostGetLocalForm(ta, &lt));
+  PH_PETSC(VecGetArrayRead(lv, &pv));
+  PH_PETSC(VecGetArrayRead(la, &pa));
+  PH_PETSC(VecGetArrayRead(lt, &pt));
   for (auto n : nodes) {
     const PetscInt l = dofs_.local(dofs_.p_dof[n]);
     potential.push_back(pv[l]);
     activation_time.push_back(pa[l]);
     tension.push_back(pt[l]);
   }
-  check(VecRestoreArrayRead(lv, &pv));
-  check(VecRestoreArrayRead(la, &pa));
-  check(VecRestoreArrayRead(lt, &pt));
-  check(VecGhostRestoreLocalForm(V_, &lv));
-  check(VecGhostRestoreLocalForm(at, &la));
-  check(VecGhostRestoreLocalForm(ta, &lt));
+  PH_PETSC(VecRestoreArrayRead(lv, &pv));
+  PH_PETSC(VecRestoreArrayRead(la, &pa));
+  PH_PETSC(VecRestoreArrayRead(lt, &pt));
+  PH_PETSC(VecGhostRestoreLocalForm(V_, &lv));
+  PH_PETSC(VecGhostRestoreLocalForm(at, &la));
+  PH_PETSC(VecGhostRestoreLocalForm(ta, &lt));
   VecDestroy(&at);
   VecDestroy(&ta);
 }

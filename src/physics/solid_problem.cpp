@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "core/errors.hpp"
+#include "core/petsc_error.hpp"
 #include "physics/darcy_element.hpp"
 #include "physics/solid_element.hpp"
 
@@ -15,10 +16,6 @@ namespace {
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-void check(PetscErrorCode ierr) {
-  if (ierr) throw std::runtime_error("PETSc error " + std::to_string(ierr));
 }
 
 }  // namespace
@@ -104,20 +101,20 @@ SolidProblem::SolidProblem(const Mesh& mesh, const Topology& topo, const DofLayo
     dirichlet_value_.push_back(v.first);
     dirichlet_bc_.push_back(v.second);
   }
-  check(VecCreateGhost(PETSC_COMM_WORLD, dofs.n_owned, PETSC_DECIDE, static_cast<PetscInt>(dofs.ghosts.size()),
+  PH_PETSC(VecCreateGhost(PETSC_COMM_WORLD, dofs.n_owned, PETSC_DECIDE, static_cast<PetscInt>(dofs.ghosts.size()),
                        dofs.ghosts.data(), &local_u_));
   if (options.perfusion) {
-    check(VecDuplicate(local_u_, &local_u_n_));
-    check(VecZeroEntries(local_u_n_));
+    PH_PETSC(VecDuplicate(local_u_, &local_u_n_));
+    PH_PETSC(VecZeroEntries(local_u_n_));
   }
   if (options.inertia) assemble_mass();
 }
 
 void SolidProblem::set_previous_state(Vec U_n) {
   if (!local_u_n_) return;
-  check(VecCopy(U_n, local_u_n_));
-  check(VecGhostUpdateBegin(local_u_n_, INSERT_VALUES, SCATTER_FORWARD));
-  check(VecGhostUpdateEnd(local_u_n_, INSERT_VALUES, SCATTER_FORWARD));
+  PH_PETSC(VecCopy(U_n, local_u_n_));
+  PH_PETSC(VecGhostUpdateBegin(local_u_n_, INSERT_VALUES, SCATTER_FORWARD));
+  PH_PETSC(VecGhostUpdateEnd(local_u_n_, INSERT_VALUES, SCATTER_FORWARD));
 }
 
 SolidProblem::~SolidProblem() {
@@ -243,46 +240,46 @@ void SolidProblem::assemble_mass() {
     mass_cell(in, material_of_cell(cell).density, M);
     const std::vector<PetscInt> idx = cell_dofs(cell);
     const PetscInt n = nn * dofs_.ncomp;  // displacement dofs come first
-    check(MatSetValues(mass_, n, idx.data(), n, idx.data(), M.data(), ADD_VALUES));
+    PH_PETSC(MatSetValues(mass_, n, idx.data(), n, idx.data(), M.data(), ADD_VALUES));
   }
   // Explicit zeros on the pressure diagonal: initial_acceleration puts identity rows there.
   std::vector<PetscInt> u_rows, p_rows;
   field_rows(u_rows, p_rows);
-  for (PetscInt row : p_rows) check(MatSetValue(mass_, row, row, 0.0, ADD_VALUES));
-  check(MatAssemblyBegin(mass_, MAT_FINAL_ASSEMBLY));
-  check(MatAssemblyEnd(mass_, MAT_FINAL_ASSEMBLY));
+  for (PetscInt row : p_rows) PH_PETSC(MatSetValue(mass_, row, row, 0.0, ADD_VALUES));
+  PH_PETSC(MatAssemblyBegin(mass_, MAT_FINAL_ASSEMBLY));
+  PH_PETSC(MatAssemblyEnd(mass_, MAT_FINAL_ASSEMBLY));
 }
 
 void SolidProblem::initial_acceleration(Vec U, double t, Vec A) {
   Vec rhs = create_vector();
   Mat M;
-  check(MatDuplicate(mass_, MAT_COPY_VALUES, &M));
+  PH_PETSC(MatDuplicate(mass_, MAT_COPY_VALUES, &M));
   const Vec saved = inertia_history_;
   inertia_history_ = nullptr;  // the static residual only
   residual(U, t, rhs, true);
   inertia_history_ = saved;
-  check(VecScale(rhs, -1.0));
+  PH_PETSC(VecScale(rhs, -1.0));
   // Prescribed and pressure dofs get a = 0: identity rows, zero right-hand side.
   std::vector<PetscInt> fixed = dirichlet_rows_;
   std::vector<PetscInt> u_rows, p_rows;
   field_rows(u_rows, p_rows);
   fixed.insert(fixed.end(), p_rows.begin(), p_rows.end());
-  check(MatZeroRowsColumns(M, static_cast<PetscInt>(fixed.size()), fixed.data(), 1.0, nullptr, nullptr));
-  for (PetscInt row : fixed) check(VecSetValue(rhs, row, 0.0, INSERT_VALUES));
-  check(VecAssemblyBegin(rhs));
-  check(VecAssemblyEnd(rhs));
+  PH_PETSC(MatZeroRowsColumns(M, static_cast<PetscInt>(fixed.size()), fixed.data(), 1.0, nullptr, nullptr));
+  for (PetscInt row : fixed) PH_PETSC(VecSetValue(rhs, row, 0.0, INSERT_VALUES));
+  PH_PETSC(VecAssemblyBegin(rhs));
+  PH_PETSC(VecAssemblyEnd(rhs));
   KSP ksp;
-  check(KSPCreate(PETSC_COMM_WORLD, &ksp));
-  check(KSPSetOperators(ksp, M, M));
-  check(KSPSetType(ksp, KSPCG));
-  check(KSPSetTolerances(ksp, 1e-12, 1e-30, PETSC_DEFAULT, 10000));
+  PH_PETSC(KSPCreate(PETSC_COMM_WORLD, &ksp));
+  PH_PETSC(KSPSetOperators(ksp, M, M));
+  PH_PETSC(KSPSetType(ksp, KSPCG));
+  PH_PETSC(KSPSetTolerances(ksp, 1e-12, 1e-30, PETSC_DEFAULT, 10000));
   PC pc;
-  check(KSPGetPC(ksp, &pc));
-  check(PCSetType(pc, PCJACOBI));
-  check(KSPSolve(ksp, rhs, A));
-  check(KSPDestroy(&ksp));
-  check(MatDestroy(&M));
-  check(VecDestroy(&rhs));
+  PH_PETSC(KSPGetPC(ksp, &pc));
+  PH_PETSC(PCSetType(pc, PCJACOBI));
+  PH_PETSC(KSPSolve(ksp, rhs, A));
+  PH_PETSC(KSPDestroy(&ksp));
+  PH_PETSC(MatDestroy(&M));
+  PH_PETSC(VecDestroy(&rhs));
 }
 
 void SolidProblem::set_inertia(double shift, Vec a_hist) {
@@ -292,7 +289,7 @@ void SolidProblem::set_inertia(double shift, Vec a_hist) {
 
 Vec SolidProblem::create_vector() const {
   Vec v;
-  check(VecCreateMPI(PETSC_COMM_WORLD, dofs_.n_owned, dofs_.n_global, &v));
+  PH_PETSC(VecCreateMPI(PETSC_COMM_WORLD, dofs_.n_owned, dofs_.n_global, &v));
   return v;
 }
 
@@ -300,12 +297,12 @@ Mat SolidProblem::create_matrix() const {
   std::vector<PetscInt> d_nnz, o_nnz;
   count_nonzeros(mesh_, topo_, dofs_, d_nnz, o_nnz);
   Mat A;
-  check(MatCreate(PETSC_COMM_WORLD, &A));
-  check(MatSetSizes(A, dofs_.n_owned, dofs_.n_owned, dofs_.n_global, dofs_.n_global));
-  check(MatSetType(A, MATAIJ));
-  check(MatSeqAIJSetPreallocation(A, 0, d_nnz.data()));
-  check(MatMPIAIJSetPreallocation(A, 0, d_nnz.data(), 0, o_nnz.data()));
-  check(MatSetOption(A, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE));
+  PH_PETSC(MatCreate(PETSC_COMM_WORLD, &A));
+  PH_PETSC(MatSetSizes(A, dofs_.n_owned, dofs_.n_owned, dofs_.n_global, dofs_.n_global));
+  PH_PETSC(MatSetType(A, MATAIJ));
+  PH_PETSC(MatSeqAIJSetPreallocation(A, 0, d_nnz.data()));
+  PH_PETSC(MatMPIAIJSetPreallocation(A, 0, d_nnz.data(), 0, o_nnz.data()));
+  PH_PETSC(MatSetOption(A, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE));
   return A;
 }
 
@@ -332,18 +329,18 @@ std::vector<PetscInt> SolidProblem::facet_dofs(std::size_t facet) const {
 }
 
 const double* SolidProblem::read_local_u(Vec U, Vec& loc) {
-  check(VecCopy(U, local_u_));
-  check(VecGhostUpdateBegin(local_u_, INSERT_VALUES, SCATTER_FORWARD));
-  check(VecGhostUpdateEnd(local_u_, INSERT_VALUES, SCATTER_FORWARD));
-  check(VecGhostGetLocalForm(local_u_, &loc));
+  PH_PETSC(VecCopy(U, local_u_));
+  PH_PETSC(VecGhostUpdateBegin(local_u_, INSERT_VALUES, SCATTER_FORWARD));
+  PH_PETSC(VecGhostUpdateEnd(local_u_, INSERT_VALUES, SCATTER_FORWARD));
+  PH_PETSC(VecGhostGetLocalForm(local_u_, &loc));
   const PetscScalar* lu;
-  check(VecGetArrayRead(loc, &lu));
+  PH_PETSC(VecGetArrayRead(loc, &lu));
   return lu;
 }
 
 void SolidProblem::release_local_u(Vec loc, const double* values) {
-  check(VecRestoreArrayRead(loc, &values));
-  check(VecGhostRestoreLocalForm(local_u_, &loc));
+  PH_PETSC(VecRestoreArrayRead(loc, &values));
+  PH_PETSC(VecGhostRestoreLocalForm(local_u_, &loc));
 }
 
 double SolidProblem::inflow_rate(const BoundaryCondition& bc, double t) const {
@@ -382,8 +379,8 @@ void SolidProblem::assemble(Vec U, double t, bool want_tangent, Sink&& sink) {
   Vec loc_n = nullptr;
   const double* lu_n = nullptr;
   if (local_u_n_) {
-    check(VecGhostGetLocalForm(local_u_n_, &loc_n));
-    check(VecGetArrayRead(loc_n, &lu_n));
+    PH_PETSC(VecGhostGetLocalForm(local_u_n_, &loc_n));
+    PH_PETSC(VecGetArrayRead(loc_n, &lu_n));
   }
   auto value_n = [&](PetscInt g) { return lu_n[dofs_.local(g)]; };
 
@@ -408,8 +405,8 @@ void SolidProblem::assemble(Vec U, double t, bool want_tangent, Sink&& sink) {
     sink(cell_dofs(cell), out);
   }
   if (lu_n) {
-    check(VecRestoreArrayRead(loc_n, &lu_n));
-    check(VecGhostRestoreLocalForm(local_u_n_, &loc_n));
+    PH_PETSC(VecRestoreArrayRead(loc_n, &lu_n));
+    PH_PETSC(VecGhostRestoreLocalForm(local_u_n_, &loc_n));
   }
 
   FacetInput fin;
@@ -448,27 +445,27 @@ void SolidProblem::assemble(Vec U, double t, bool want_tangent, Sink&& sink) {
 
 bool SolidProblem::residual(Vec U, double t, Vec R, bool raw) {
   const auto t0 = std::chrono::steady_clock::now();
-  check(VecZeroEntries(R));
+  PH_PETSC(VecZeroEntries(R));
   assemble(U, t, false, [&](const std::vector<PetscInt>& idx, const SolidCellOutput& out) {
-    check(VecSetValues(R, static_cast<PetscInt>(idx.size()), idx.data(), out.R.data(), ADD_VALUES));
+    PH_PETSC(VecSetValues(R, static_cast<PetscInt>(idx.size()), idx.data(), out.R.data(), ADD_VALUES));
   });
-  check(VecAssemblyBegin(R));
-  check(VecAssemblyEnd(R));
+  PH_PETSC(VecAssemblyBegin(R));
+  PH_PETSC(VecAssemblyEnd(R));
   if (mass_ && inertia_history_) {  // + M a, a = shift U + a_hist
-    check(VecWAXPY(acceleration_, inertia_shift_, U, inertia_history_));
-    check(MatMultAdd(mass_, acceleration_, R, R));
+    PH_PETSC(VecWAXPY(acceleration_, inertia_shift_, U, inertia_history_));
+    PH_PETSC(MatMultAdd(mass_, acceleration_, R, R));
   }
   if (!raw && !dirichlet_rows_.empty()) {
     const PetscScalar* u;
     PetscScalar* r;
-    check(VecGetArrayRead(U, &u));
-    check(VecGetArray(R, &r));
+    PH_PETSC(VecGetArrayRead(U, &u));
+    PH_PETSC(VecGetArray(R, &r));
     for (std::size_t i = 0; i < dirichlet_rows_.size(); ++i) {
       const PetscInt row = dirichlet_rows_[i] - dofs_.first_owned;
       r[row] = u[row] - dirichlet_value_[i] * bcs_[dirichlet_bc_[i]].scale(t);
     }
-    check(VecRestoreArray(R, &r));
-    check(VecRestoreArrayRead(U, &u));
+    PH_PETSC(VecRestoreArray(R, &r));
+    PH_PETSC(VecRestoreArrayRead(U, &u));
   }
   // Every rank must agree on whether the state is admissible.
   double local_min = porosity_failed_ ? -1.0 : worst_J_, global_min = 0.0;
@@ -480,16 +477,16 @@ bool SolidProblem::residual(Vec U, double t, Vec R, bool raw) {
 
 void SolidProblem::jacobian(Vec U, double t, Mat J) {
   const auto t0 = std::chrono::steady_clock::now();
-  check(MatZeroEntries(J));
+  PH_PETSC(MatZeroEntries(J));
   assemble(U, t, true, [&](const std::vector<PetscInt>& idx, const SolidCellOutput& out) {
     const PetscInt n = static_cast<PetscInt>(idx.size());
-    check(MatSetValues(J, n, idx.data(), n, idx.data(), out.K.data(), ADD_VALUES));
+    PH_PETSC(MatSetValues(J, n, idx.data(), n, idx.data(), out.K.data(), ADD_VALUES));
   });
-  check(MatAssemblyBegin(J, MAT_FINAL_ASSEMBLY));
-  check(MatAssemblyEnd(J, MAT_FINAL_ASSEMBLY));
+  PH_PETSC(MatAssemblyBegin(J, MAT_FINAL_ASSEMBLY));
+  PH_PETSC(MatAssemblyEnd(J, MAT_FINAL_ASSEMBLY));
   // The mass matrix couples displacements only: its pattern is a subset of the Jacobian's.
-  if (mass_ && inertia_history_) check(MatAXPY(J, inertia_shift_, mass_, SUBSET_NONZERO_PATTERN));
-  check(MatZeroRowsColumns(J, static_cast<PetscInt>(dirichlet_rows_.size()), dirichlet_rows_.data(), 1.0,
+  if (mass_ && inertia_history_) PH_PETSC(MatAXPY(J, inertia_shift_, mass_, SUBSET_NONZERO_PATTERN));
+  PH_PETSC(MatZeroRowsColumns(J, static_cast<PetscInt>(dirichlet_rows_.size()), dirichlet_rows_.data(), 1.0,
                            nullptr, nullptr));
   timings_.jacobian_s += seconds_since(t0);
   ++timings_.jacobians;
@@ -497,10 +494,10 @@ void SolidProblem::jacobian(Vec U, double t, Mat J) {
 
 void SolidProblem::apply_dirichlet(Vec U, double t) const {
   PetscScalar* u;
-  check(VecGetArray(U, &u));
+  PH_PETSC(VecGetArray(U, &u));
   for (std::size_t i = 0; i < dirichlet_rows_.size(); ++i)
     u[dirichlet_rows_[i] - dofs_.first_owned] = dirichlet_value_[i] * bcs_[dirichlet_bc_[i]].scale(t);
-  check(VecRestoreArray(U, &u));
+  PH_PETSC(VecRestoreArray(U, &u));
 }
 
 void SolidProblem::field_rows(std::vector<PetscInt>& u_rows, std::vector<PetscInt>& p_rows) const {
@@ -514,7 +511,6 @@ void SolidProblem::field_rows(std::vector<PetscInt>& u_rows, std::vector<PetscIn
   std::sort(u_rows.begin(), u_rows.end());
   std::sort(p_rows.begin(), p_rows.end());
 }
-
 
 void SolidProblem::local_cell_fields(Vec U, double t, std::vector<double>& J, std::vector<double>& sigma) {
   Vec loc;
@@ -608,10 +604,10 @@ double SolidProblem::strain_energy(Vec U, double t) {
 double SolidProblem::kinetic_energy(Vec V) {
   if (!mass_) throw std::logic_error("kinetic_energy needs inertia (the mass matrix)");
   Vec MV;
-  check(VecDuplicate(V, &MV));
-  check(MatMult(mass_, V, MV));
+  PH_PETSC(VecDuplicate(V, &MV));
+  PH_PETSC(MatMult(mass_, V, MV));
   PetscScalar vMv = 0.0;
-  check(VecDot(V, MV, &vMv));
+  PH_PETSC(VecDot(V, MV, &vMv));
   VecDestroy(&MV);
   return 0.5 * vMv;
 }

@@ -3,14 +3,11 @@
 #include <chrono>
 
 #include "core/errors.hpp"
+#include "core/petsc_error.hpp"
 #include "core/stop_signal.hpp"
 
 namespace poroheart {
 namespace {
-
-void check(PetscErrorCode ierr) {
-  if (ierr) throw std::runtime_error("PETSc error " + std::to_string(ierr) + " in the Newton solver set-up");
-}
 
 // Rigid-body modes of the displacement dofs (the near-nullspace of elasticity for AMG):
 // built from the nodal coordinates in the displacement-dof order of this rank.
@@ -20,26 +17,26 @@ MatNullSpace rigid_body_modes(const Mesh& mesh, const DofLayout& d) {
     if (d.node_owner[n] == d.rank)
       for (int k = 0; k < d.ncomp; ++k) u_rows.push_back(d.u_dof[n] + k);
   Vec coords;
-  check(VecCreateMPI(PETSC_COMM_WORLD, static_cast<PetscInt>(u_rows.size()), PETSC_DETERMINE, &coords));
-  check(VecSetBlockSize(coords, d.ncomp));
+  PH_PETSC(VecCreateMPI(PETSC_COMM_WORLD, static_cast<PetscInt>(u_rows.size()), PETSC_DETERMINE, &coords));
+  PH_PETSC(VecSetBlockSize(coords, d.ncomp));
   PetscScalar* c;
-  check(VecGetArray(coords, &c));
+  PH_PETSC(VecGetArray(coords, &c));
   std::size_t i = 0;
   for (std::size_t n = 0; n < mesh.X.size(); ++n)
     if (d.node_owner[n] == d.rank)
       for (int k = 0; k < d.ncomp; ++k) c[i++] = mesh.X[n][k];
-  check(VecRestoreArray(coords, &c));
+  PH_PETSC(VecRestoreArray(coords, &c));
   MatNullSpace nsp;
-  check(MatNullSpaceCreateRigidBody(coords, &nsp));
-  check(VecDestroy(&coords));
+  PH_PETSC(MatNullSpaceCreateRigidBody(coords, &nsp));
+  PH_PETSC(VecDestroy(&coords));
   return nsp;
 }
 
 // Sets a PETSc option unless the options database has it already (from the config or the command line).
 void set_default_option(const char* name, const char* value) {
   PetscBool set = PETSC_FALSE;
-  check(PetscOptionsHasName(nullptr, nullptr, name, &set));
-  if (!set) check(PetscOptionsSetValue(nullptr, name, value));
+  PH_PETSC(PetscOptionsHasName(nullptr, nullptr, name, &set));
+  if (!set) PH_PETSC(PetscOptionsSetValue(nullptr, name, value));
 }
 
 }  // namespace
@@ -50,21 +47,21 @@ NewtonSolver::NewtonSolver(SolidProblem& problem, const Mesh& mesh, NewtonOption
   last_state_ = problem.create_vector();
   start_ = problem.create_vector();
   jacobian_ = problem.create_matrix();
-  check(SNESCreate(PETSC_COMM_WORLD, &snes_));
-  check(SNESSetType(snes_, SNESNEWTONLS));
-  check(SNESSetFunction(snes_, residual_, form_residual, this));
-  check(SNESSetJacobian(snes_, jacobian_, jacobian_, form_jacobian, this));
-  check(SNESSetTolerances(snes_, newton.atol, newton.rtol, newton.stol, newton.max_iterations, 100000));
-  check(SNESMonitorSet(snes_, monitor, this, nullptr));
-  check(SNESSetConvergenceTest(snes_, converged, this, nullptr));
+  PH_PETSC(SNESCreate(PETSC_COMM_WORLD, &snes_));
+  PH_PETSC(SNESSetType(snes_, SNESNEWTONLS));
+  PH_PETSC(SNESSetFunction(snes_, residual_, form_residual, this));
+  PH_PETSC(SNESSetJacobian(snes_, jacobian_, jacobian_, form_jacobian, this));
+  PH_PETSC(SNESSetTolerances(snes_, newton.atol, newton.rtol, newton.stol, newton.max_iterations, 100000));
+  PH_PETSC(SNESMonitorSet(snes_, monitor, this, nullptr));
+  PH_PETSC(SNESSetConvergenceTest(snes_, converged, this, nullptr));
   SNESLineSearch ls;
-  check(SNESGetLineSearch(snes_, &ls));
-  check(SNESLineSearchSetType(ls, newton.line_search.c_str()));
-  if (!linear.petsc_options.empty()) check(PetscOptionsInsertString(nullptr, linear.petsc_options.c_str()));
+  PH_PETSC(SNESGetLineSearch(snes_, &ls));
+  PH_PETSC(SNESLineSearchSetType(ls, newton.line_search.c_str()));
+  if (!linear.petsc_options.empty()) PH_PETSC(PetscOptionsInsertString(nullptr, linear.petsc_options.c_str()));
   reuse_ratio_ = newton.jacobian_reuse;
   stop_grace_ = newton.stop_grace;
   configure_linear_solver(mesh, linear);
-  check(SNESSetFromOptions(snes_));
+  PH_PETSC(SNESSetFromOptions(snes_));
 }
 
 NewtonSolver::~NewtonSolver() {
@@ -78,52 +75,52 @@ NewtonSolver::~NewtonSolver() {
 void NewtonSolver::configure_linear_solver(const Mesh& mesh, const LinearSolverOptions& linear) {
   KSP ksp;
   PC pc;
-  check(SNESGetKSP(snes_, &ksp));
-  check(KSPGetPC(ksp, &pc));
+  PH_PETSC(SNESGetKSP(snes_, &ksp));
+  PH_PETSC(KSPGetPC(ksp, &pc));
   const DofLayout& d = problem_.dofs();
   if (linear.type == "direct") {
-    check(KSPSetType(ksp, KSPPREONLY));
-    check(PCSetType(pc, PCLU));
-    check(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
+    PH_PETSC(KSPSetType(ksp, KSPPREONLY));
+    PH_PETSC(PCSetType(pc, PCLU));
+    PH_PETSC(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
   } else if (linear.type == "gamg" || linear.type == "hypre") {
-    check(KSPSetType(ksp, KSPGMRES));
-    check(KSPSetTolerances(ksp, linear.rtol, PETSC_DEFAULT, PETSC_DEFAULT, 2000));
+    PH_PETSC(KSPSetType(ksp, KSPGMRES));
+    PH_PETSC(KSPSetTolerances(ksp, linear.rtol, PETSC_DEFAULT, PETSC_DEFAULT, 2000));
     if (linear.type == "hypre") {
-      check(PCSetType(pc, PCHYPRE));
+      PH_PETSC(PCSetType(pc, PCHYPRE));
     } else {
-      check(PCSetType(pc, PCGAMG));
+      PH_PETSC(PCSetType(pc, PCGAMG));
       MatNullSpace nsp = rigid_body_modes(mesh, d);
-      check(MatSetNearNullSpace(jacobian_, nsp));
-      check(MatNullSpaceDestroy(&nsp));
+      PH_PETSC(MatSetNearNullSpace(jacobian_, nsp));
+      PH_PETSC(MatNullSpaceDestroy(&nsp));
     }
   } else if (linear.type == "fieldsplit") {
     // Schur complement on the pressure: A00 by AMG, S by the "selfp" approximation.
-    check(KSPSetType(ksp, KSPFGMRES));
-    check(KSPSetTolerances(ksp, linear.rtol, PETSC_DEFAULT, PETSC_DEFAULT, 2000));
-    check(PCSetType(pc, PCFIELDSPLIT));
+    PH_PETSC(KSPSetType(ksp, KSPFGMRES));
+    PH_PETSC(KSPSetTolerances(ksp, linear.rtol, PETSC_DEFAULT, PETSC_DEFAULT, 2000));
+    PH_PETSC(PCSetType(pc, PCFIELDSPLIT));
     std::vector<PetscInt> u_rows, p_rows;
     problem_.field_rows(u_rows, p_rows);
     IS is_u, is_p;
-    check(ISCreateGeneral(PETSC_COMM_WORLD, static_cast<PetscInt>(u_rows.size()), u_rows.data(), PETSC_COPY_VALUES, &is_u));
-    check(ISCreateGeneral(PETSC_COMM_WORLD, static_cast<PetscInt>(p_rows.size()), p_rows.data(), PETSC_COPY_VALUES, &is_p));
+    PH_PETSC(ISCreateGeneral(PETSC_COMM_WORLD, static_cast<PetscInt>(u_rows.size()), u_rows.data(), PETSC_COPY_VALUES, &is_u));
+    PH_PETSC(ISCreateGeneral(PETSC_COMM_WORLD, static_cast<PetscInt>(p_rows.size()), p_rows.data(), PETSC_COPY_VALUES, &is_p));
     // GAMG on the displacement block needs the rigid-body modes (composed on its index set).
     MatNullSpace nsp = rigid_body_modes(mesh, d);
-    check(PetscObjectCompose(reinterpret_cast<PetscObject>(is_u), "nearnullspace", reinterpret_cast<PetscObject>(nsp)));
-    check(MatNullSpaceDestroy(&nsp));
-    check(PCFieldSplitSetIS(pc, "u", is_u));
-    check(PCFieldSplitSetIS(pc, "p", is_p));
-    check(PCFieldSplitSetType(pc, PC_COMPOSITE_SCHUR));
-    check(PCFieldSplitSetSchurFactType(pc, PC_FIELDSPLIT_SCHUR_FACT_FULL));
-    check(PCFieldSplitSetSchurPre(pc, PC_FIELDSPLIT_SCHUR_PRE_SELFP, nullptr));
+    PH_PETSC(PetscObjectCompose(reinterpret_cast<PetscObject>(is_u), "nearnullspace", reinterpret_cast<PetscObject>(nsp)));
+    PH_PETSC(MatNullSpaceDestroy(&nsp));
+    PH_PETSC(PCFieldSplitSetIS(pc, "u", is_u));
+    PH_PETSC(PCFieldSplitSetIS(pc, "p", is_p));
+    PH_PETSC(PCFieldSplitSetType(pc, PC_COMPOSITE_SCHUR));
+    PH_PETSC(PCFieldSplitSetSchurFactType(pc, PC_FIELDSPLIT_SCHUR_FACT_FULL));
+    PH_PETSC(PCFieldSplitSetSchurPre(pc, PC_FIELDSPLIT_SCHUR_PRE_SELFP, nullptr));
     // Defaults of the blocks; solver.linear.petsc_options may set any of them otherwise.
     set_default_option("-fieldsplit_u_pc_type", "gamg");
     set_default_option("-fieldsplit_u_ksp_type", "preonly");
     set_default_option("-fieldsplit_p_pc_type", "jacobi");
     set_default_option("-fieldsplit_p_ksp_type", "preonly");
-    check(ISDestroy(&is_u));
-    check(ISDestroy(&is_p));
+    PH_PETSC(ISDestroy(&is_u));
+    PH_PETSC(ISDestroy(&is_p));
   }
-  check(KSPSetFromOptions(ksp));
+  PH_PETSC(KSPSetFromOptions(ksp));
 }
 
 PetscErrorCode NewtonSolver::form_residual(SNES snes, Vec x, Vec f, void* ctx) {
@@ -181,10 +178,10 @@ NewtonResult NewtonSolver::solve(Vec U, double t) {
   if (!keep_jacobian()) return solve_once(U, t);
   // Started with a kept Jacobian: if that fails, retry the same step in Newton proper before
   // the caller cuts it.
-  check(VecCopy(U, start_));
+  PH_PETSC(VecCopy(U, start_));
   NewtonResult res = solve_once(U, t);
   if (res.converged || res.abandoned) return res;
-  check(VecCopy(start_, U));
+  PH_PETSC(VecCopy(start_, U));
   NewtonResult fresh = solve_once(U, t);
   fresh.iterations += res.iterations;
   fresh.linear_iterations += res.linear_iterations;
@@ -218,7 +215,7 @@ NewtonResult NewtonSolver::solve_once(Vec U, double t) {
     // The last iterate must be admissible too (SNES may stop on a small step); SNES has usually
     // evaluated the residual there already.
     PetscBool same = PETSC_FALSE;
-    check(VecEqual(U, last_state_, &same));
+    PH_PETSC(VecEqual(U, last_state_, &same));
     const bool admissible = same ? last_admissible_ : problem_.residual(U, t, residual_);
     if (!admissible) {
       res.converged = false;
@@ -236,17 +233,17 @@ void NewtonSolver::write_kept_jacobian(CheckpointFile& f) const {
   if (!keep_jacobian()) return;
   f.write("jacobian_shift", jacobian_shift_);
   PetscInt begin, end;
-  check(MatGetOwnershipRange(jacobian_, &begin, &end));
+  PH_PETSC(MatGetOwnershipRange(jacobian_, &begin, &end));
   std::vector<double> lengths, columns, values;
   for (PetscInt row = begin; row < end; ++row) {
     PetscInt n;
     const PetscInt* cols;
     const PetscScalar* vals;
-    check(MatGetRow(jacobian_, row, &n, &cols, &vals));
+    PH_PETSC(MatGetRow(jacobian_, row, &n, &cols, &vals));
     lengths.push_back(static_cast<double>(n));
     columns.insert(columns.end(), cols, cols + n);
     values.insert(values.end(), vals, vals + n);
-    check(MatRestoreRow(jacobian_, row, &n, &cols, &vals));
+    PH_PETSC(MatRestoreRow(jacobian_, row, &n, &cols, &vals));
   }
   f.write("jacobian_row_lengths", lengths);
   f.write("jacobian_columns", columns);
@@ -257,7 +254,7 @@ void NewtonSolver::read_kept_jacobian(CheckpointFile& f) {
   jacobian_valid_ = false;
   if (!f.has("jacobian_kept") || f.read_scalar("jacobian_kept") == 0.0) return;
   PetscInt begin, end;
-  check(MatGetOwnershipRange(jacobian_, &begin, &end));
+  PH_PETSC(MatGetOwnershipRange(jacobian_, &begin, &end));
   std::vector<double> lengths(static_cast<std::size_t>(end - begin));
   f.read("jacobian_row_lengths", lengths);
   std::size_t nnz = 0;
@@ -265,17 +262,17 @@ void NewtonSolver::read_kept_jacobian(CheckpointFile& f) {
   std::vector<double> columns(nnz), values(nnz);
   f.read("jacobian_columns", columns);
   f.read("jacobian_values", values);
-  check(MatZeroEntries(jacobian_));
+  PH_PETSC(MatZeroEntries(jacobian_));
   std::vector<PetscInt> cols;
   std::size_t at = 0;
   for (PetscInt row = begin; row < end; ++row) {
     const auto n = static_cast<std::size_t>(lengths[static_cast<std::size_t>(row - begin)]);
     cols.assign(columns.begin() + static_cast<std::ptrdiff_t>(at), columns.begin() + static_cast<std::ptrdiff_t>(at + n));
-    check(MatSetValues(jacobian_, 1, &row, static_cast<PetscInt>(n), cols.data(), values.data() + at, INSERT_VALUES));
+    PH_PETSC(MatSetValues(jacobian_, 1, &row, static_cast<PetscInt>(n), cols.data(), values.data() + at, INSERT_VALUES));
     at += n;
   }
-  check(MatAssemblyBegin(jacobian_, MAT_FINAL_ASSEMBLY));
-  check(MatAssemblyEnd(jacobian_, MAT_FINAL_ASSEMBLY));
+  PH_PETSC(MatAssemblyBegin(jacobian_, MAT_FINAL_ASSEMBLY));
+  PH_PETSC(MatAssemblyEnd(jacobian_, MAT_FINAL_ASSEMBLY));
   jacobian_shift_ = f.read_scalar("jacobian_shift");
   jacobian_valid_ = true;
 }

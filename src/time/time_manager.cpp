@@ -14,6 +14,7 @@
 
 #include "core/collectively.hpp"
 #include "core/errors.hpp"
+#include "core/petsc_error.hpp"
 #include "fem/dof_layout.hpp"
 #include "io/checkpoint.hpp"
 #include "io/field_output.hpp"
@@ -31,28 +32,24 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds(Clock::time_point a) { return std::chrono::duration<double>(Clock::now() - a).count(); }
 
-void check(PetscErrorCode ierr) {
-  if (ierr) throw std::runtime_error("PETSc error " + std::to_string(ierr) + " in the time loop");
-}
-
 // Copies a distributed vector to a std::vector on rank 0 (empty elsewhere).
 class Gather {
  public:
-  explicit Gather(Vec v) { check(VecScatterCreateToZero(v, &scatter_, &full_)); }
+  explicit Gather(Vec v) { PH_PETSC(VecScatterCreateToZero(v, &scatter_, &full_)); }
   ~Gather() {
     VecScatterDestroy(&scatter_);
     VecDestroy(&full_);
   }
   std::vector<double> operator()(Vec v, int rank) {
-    check(VecScatterBegin(scatter_, v, full_, INSERT_VALUES, SCATTER_FORWARD));
-    check(VecScatterEnd(scatter_, v, full_, INSERT_VALUES, SCATTER_FORWARD));
+    PH_PETSC(VecScatterBegin(scatter_, v, full_, INSERT_VALUES, SCATTER_FORWARD));
+    PH_PETSC(VecScatterEnd(scatter_, v, full_, INSERT_VALUES, SCATTER_FORWARD));
     if (rank != 0) return {};
     PetscInt n;
     const PetscScalar* a;
-    check(VecGetSize(full_, &n));
-    check(VecGetArrayRead(full_, &a));
+    PH_PETSC(VecGetSize(full_, &n));
+    PH_PETSC(VecGetArrayRead(full_, &a));
     std::vector<double> out(a, a + n);
-    check(VecRestoreArrayRead(full_, &a));
+    PH_PETSC(VecRestoreArrayRead(full_, &a));
     return out;
   }
 
@@ -165,7 +162,7 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
   }
 
   Vec U = problem.create_vector(), U_prev = problem.create_vector(), R_raw = problem.create_vector();
-  check(VecZeroEntries(U));
+  PH_PETSC(VecZeroEntries(U));
   // Inertia (one-step-theta, endpoint form, DESIGN.md): with u_n, v_n, a_n of the last step,
   //   v = (u - u_n)/(theta dt) - (1-theta)/theta v_n,   a = (v - v_n)/(theta dt) - (1-theta)/theta a_n
   //     = shift u + a_hist,  shift = 1/(theta dt)^2,
@@ -176,9 +173,9 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
     V = problem.create_vector();
     A = problem.create_vector();
     A_hist = problem.create_vector();
-    check(VecZeroEntries(V));
-    check(VecZeroEntries(A));
-    check(VecZeroEntries(A_hist));
+    PH_PETSC(VecZeroEntries(V));
+    PH_PETSC(VecZeroEntries(A));
+    PH_PETSC(VecZeroEntries(A_hist));
     problem.apply_dirichlet(U, 0.0);
     problem.initial_acceleration(U, 0.0, A);
   }
@@ -323,7 +320,7 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
   while (t < to.t_end - 1e-12 * to.t_end) {
     if (stop_reason = stop.reason(); !stop_reason.empty()) break;
     const double dt_try = std::min(dt, to.t_end - t);
-    check(VecCopy(U, U_prev));
+    PH_PETSC(VecCopy(U, U_prev));
     // Cell stage: the activation ODEs over [t, t + dt] from the committed state, then the tension.
     for (auto& a : activations) a.step(t, dt_try);
     if (ep) {
@@ -335,21 +332,21 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
     // Quasi-static predictor: extrapolate the last accepted increment (saves about one Newton
     // iteration per step); kept only if the extrapolated state is admissible.
     if (U_older && dt_last > 0.0) {
-      check(VecAXPBYPCZ(U, dt_try / dt_last, -dt_try / dt_last, 1.0, U_prev, U_older));
+      PH_PETSC(VecAXPBYPCZ(U, dt_try / dt_last, -dt_try / dt_last, 1.0, U_prev, U_older));
       problem.apply_dirichlet(U, t + dt_try);
-      if (!problem.residual(U, t + dt_try, R_raw)) check(VecCopy(U_prev, U));
+      if (!problem.residual(U, t + dt_try, R_raw)) PH_PETSC(VecCopy(U_prev, U));
     }
     problem.apply_dirichlet(U, t + dt_try);
     double shift = 0.0;
     if (A_hist) {
       shift = 1.0 / (theta * dt_try * theta * dt_try);
-      check(VecAXPBYPCZ(A_hist, -shift, -1.0 / (theta * theta * dt_try), 0.0, U_prev, V));
-      check(VecAXPY(A_hist, -(1.0 - theta) / theta, A));
+      PH_PETSC(VecAXPBYPCZ(A_hist, -shift, -1.0 / (theta * theta * dt_try), 0.0, U_prev, V));
+      PH_PETSC(VecAXPY(A_hist, -(1.0 - theta) / theta, A));
       problem.set_inertia(shift, A_hist);
     }
     const NewtonResult res = newton.solve(U, t + dt_try);
     if (res.abandoned) {  // undone: the run stops at the last committed step
-      check(VecCopy(U_prev, U));
+      PH_PETSC(VecCopy(U_prev, U));
       if (ep) ep->restore();
       abandoned = "; the step from t = " + number_text(t) + " was abandoned after " + std::to_string(res.iterations) +
                   " Newton iterations";
@@ -358,7 +355,7 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
     s.newton_iterations += res.iterations;
     s.linear_iterations += res.linear_iterations;
     if (!res.converged || !all_finite(U)) {
-      check(VecCopy(U_prev, U));
+      PH_PETSC(VecCopy(U_prev, U));
       if (ep) ep->restore();
       ++s.step_cuts;
       dt = dt_try * to.cut_factor;
@@ -379,10 +376,10 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
       continue;
     }
     if (A_hist) {  // commit the new velocity and acceleration
-      check(VecAXPBYPCZ(V, 1.0 / (theta * dt_try), -1.0 / (theta * dt_try), -(1.0 - theta) / theta, U, U_prev));
-      check(VecWAXPY(A, shift, U, A_hist));
+      PH_PETSC(VecAXPBYPCZ(V, 1.0 / (theta * dt_try), -1.0 / (theta * dt_try), -(1.0 - theta) / theta, U, U_prev));
+      PH_PETSC(VecWAXPY(A, shift, U, A_hist));
     }
-    if (U_older) check(VecCopy(U_prev, U_older));
+    if (U_older) PH_PETSC(VecCopy(U_prev, U_older));
     dt_last = dt_try;
     t += dt_try;
     if (to.t_end - t < 1e-12 * to.t_end) t = to.t_end;  // no round-off at the end time
