@@ -1,7 +1,6 @@
 // A scene with electrophysiology and no mechanics (e.g. the Niederer et al. 2011 slab): the
 // monodomain advanced step by step, its probes (potential, activation time at points) every
 // step, the potential / activation-time fields every `output.every` steps, summary.json at the end.
-#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
@@ -14,6 +13,7 @@
 #include "io/probes.hpp"
 #include "io/summary.hpp"
 #include "mesh/topology.hpp"
+#include "time/progress.hpp"
 #include "time/run_stats.hpp"
 #include "time/stop_control.hpp"
 #include "time/time_manager.hpp"
@@ -105,10 +105,10 @@ RunSummary run_electrophysiology(const Scene& scene, const RunOptions& options) 
     record(true);
   }
 
-  const bool tty = !options.quiet && rank == 0 && isatty(STDOUT_FILENO);
   const double dt = scene.time.dt, t_end = scene.time.t_end;
   const int planned = static_cast<int>(std::ceil(t_end / dt - 1e-9));
   StopControl stop(PETSC_COMM_WORLD, options.max_wall_time_s, options.started);
+  Progress progress(options.quiet, rank, planned, t, t_end);
   std::string stop_reason;
   auto step_start = std::chrono::steady_clock::now();
   while (t < t_end - 1e-12 * t_end) {
@@ -133,14 +133,9 @@ RunSummary run_electrophysiology(const Scene& scene, const RunOptions& options) 
     const auto now = std::chrono::steady_clock::now();
     stop.step_taken(std::chrono::duration<double>(now - step_start).count());
     step_start = now;
-    if (!options.quiet && rank == 0 && (tty || step % 100 == 0 || step == planned)) {
-      const double e = elapsed();
-      std::printf("%sstep %d/%d  t = %.6g  elapsed %s  ETA %s%s", tty ? "\r" : "", step, planned, t,
-                  format_duration(e).c_str(), format_duration(e / t * (t_end - t)).c_str(), tty ? "   " : "\n");
-      std::fflush(stdout);
-    }
+    progress.step(step, t);
   }
-  if (tty) std::printf("\n");
+  progress.finish();
   if (!stop_reason.empty()) {
     s.checkpoint = write_checkpoint();
     finish("interrupted", stop_reason);

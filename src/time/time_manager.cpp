@@ -4,7 +4,6 @@
 
 #include <petscvec.h>
 #include <sys/resource.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -22,6 +21,7 @@
 #include "io/summary.hpp"
 #include "mesh/topology.hpp"
 #include "solve/newton.hpp"
+#include "time/progress.hpp"
 #include "time/region_activation.hpp"
 #include "time/stop_control.hpp"
 #include "verification/analytic.hpp"
@@ -220,7 +220,6 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
     s.output_s += seconds(t0);
   };
 
-  const bool tty = !options.quiet && rank == 0 && isatty(STDOUT_FILENO);
   const TimeOptions& to = scene.time;
   const int planned = static_cast<int>(std::ceil(to.t_end / to.dt - 1e-9));
   double t = 0.0, dt = to.dt_initial;
@@ -315,6 +314,7 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
   };
 
   StopControl stop(PETSC_COMM_WORLD, options.max_wall_time_s, options.started);
+  Progress progress(options.quiet, rank, planned, t, to.t_end);
   std::string stop_reason, abandoned;
   auto step_start = Clock::now();
   while (t < to.t_end - 1e-12 * to.t_end) {
@@ -370,9 +370,8 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
         finish("solve_failed", msg.str());
         throw SolveError(msg.str());
       }
-      if (!options.quiet && rank == 0)
-        std::printf("%sstep %d at t = %.6g: Newton failed (%s), cutting dt to %.4g\n", tty ? "\n" : "", step + 1, t,
-                    res.reason.c_str(), dt);
+      progress.note("step " + std::to_string(step + 1) + " at t = " + number_text(t) + ": Newton failed (" +
+                    res.reason + "), cutting dt to " + number_text(dt));
       continue;
     }
     if (A_hist) {  // commit the new velocity and acceleration
@@ -405,17 +404,12 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
     }
     stop.step_taken(seconds(step_start));
     step_start = Clock::now();
-    if (!options.quiet && rank == 0) {
-      const double elapsed = seconds(t_start);
-      const double eta = elapsed / t * (to.t_end - t);
-      const double r = res.residual_history.empty() ? 0.0 : res.residual_history.back();
-      std::printf("%sstep %d/%d  t = %.6g  newton %d  |R| = %.3e  elapsed %s  ETA %s%s", tty ? "\r" : "", step,
-                  std::max(planned, step), t, res.iterations, r, format_duration(elapsed).c_str(),
-                  format_duration(eta).c_str(), tty ? "   " : "\n");
-      std::fflush(stdout);
-    }
+    char detail[64];
+    std::snprintf(detail, sizeof detail, "newton %d  |R| = %.3e", res.iterations,
+                  res.residual_history.empty() ? 0.0 : res.residual_history.back());
+    progress.step(step, t, detail);
   }
-  if (tty) std::printf("\n");
+  progress.finish();
   if (!stop_reason.empty()) {
     s.checkpoint = write_checkpoint(true);
     finish("interrupted", stop_reason + abandoned);
