@@ -95,17 +95,11 @@ std::vector<double> solve_laplace(const Mesh& mesh, const std::map<std::int64_t,
   VecDestroy(&b);
   MatDestroy(&A);
   // Mid-edge nodes: the mean of their edge's ends.
-  if (nodes_per_cell(mesh.cells.type) > nc) {
-    static const int tet_edges[6][2] = {{0, 1}, {1, 2}, {2, 0}, {0, 3}, {1, 3}, {2, 3}};
-    static const int tri_edges[3][2] = {{0, 1}, {1, 2}, {2, 0}};
-    const bool tet = mesh.cells.type == CellType::Tet10;
-    for (std::size_t k = 0; k < mesh.cells.size(); ++k) {
-      const auto c = mesh.cells.cell(k);
-      for (int e = 0; e < (tet ? 6 : 3); ++e) {
-        const int* ed = tet ? tet_edges[e] : tri_edges[e];
-        phi[c[nc + e]] = 0.5 * (phi[c[ed[0]]] + phi[c[ed[1]]]);
-      }
-    }
+  const auto edges = mid_edge_corners(mesh.cells.type);
+  for (std::size_t k = 0; k < mesh.cells.size(); ++k) {
+    const auto c = mesh.cells.cell(k);
+    for (std::size_t e = 0; e < edges.size(); ++e)
+      phi[c[static_cast<std::size_t>(nc) + e]] = 0.5 * (phi[c[edges[e][0]]] + phi[c[edges[e][1]]]);
   }
   return phi;
 }

@@ -37,8 +37,7 @@ void p1_simplex(int dim, const Eigen::Vector3d& xi, Eigen::Ref<Eigen::VectorXd> 
 }
 
 // P2 simplex: corners L_i (2 L_i - 1), then 4 L_a L_b on the listed edges.
-template <std::size_t E>
-void p2_simplex(int dim, const std::array<std::array<int, 2>, E>& edges, const Eigen::Vector3d& xi,
+void p2_simplex(int dim, std::span<const std::array<int, 2>> edges, const Eigen::Vector3d& xi,
                 Eigen::Ref<Eigen::VectorXd> N, Eigen::Ref<Eigen::MatrixXd> dN) {
   std::array<double, 4> L{};
   barycentric(dim, xi, L);
@@ -47,7 +46,7 @@ void p2_simplex(int dim, const std::array<std::array<int, 2>, E>& edges, const E
     N(i) = Li * (2.0 * Li - 1.0);
     for (int d = 0; d < dim; ++d) dN(i, d) = (4.0 * Li - 1.0) * dbary(i, d);
   }
-  for (std::size_t e = 0; e < E; ++e) {
+  for (std::size_t e = 0; e < edges.size(); ++e) {
     const int a = edges[e][0], b = edges[e][1];
     const double La = L[static_cast<std::size_t>(a)], Lb = L[static_cast<std::size_t>(b)];
     const int row = dim + 1 + static_cast<int>(e);
@@ -55,11 +54,6 @@ void p2_simplex(int dim, const std::array<std::array<int, 2>, E>& edges, const E
     for (int d = 0; d < dim; ++d) dN(row, d) = 4.0 * (Lb * dbary(a, d) + La * dbary(b, d));
   }
 }
-
-constexpr std::array<std::array<int, 2>, 1> kLine3Edges{{{0, 1}}};
-constexpr std::array<std::array<int, 2>, 3> kTri6Edges{{{0, 1}, {1, 2}, {2, 0}}};
-constexpr std::array<std::array<int, 2>, 6> kTet10Edges{
-    {{0, 1}, {1, 2}, {2, 0}, {0, 3}, {1, 3}, {2, 3}}};
 
 // VTK corner signs of the Quad4 / Hex8 reference nodes.
 constexpr std::array<std::array<double, 3>, 8> kHexSigns{{{-1, -1, -1},
@@ -116,9 +110,9 @@ void shape_functions(CellType type, const Eigen::Vector3d& xi, Eigen::Ref<Eigen:
     case CellType::Line2: p1_simplex(1, xi, N, dN); return;
     case CellType::Tri3: p1_simplex(2, xi, N, dN); return;
     case CellType::Tet4: p1_simplex(3, xi, N, dN); return;
-    case CellType::Line3: p2_simplex(1, kLine3Edges, xi, N, dN); return;
-    case CellType::Tri6: p2_simplex(2, kTri6Edges, xi, N, dN); return;
-    case CellType::Tet10: p2_simplex(3, kTet10Edges, xi, N, dN); return;
+    case CellType::Line3: p2_simplex(1, mid_edge_corners(type), xi, N, dN); return;
+    case CellType::Tri6: p2_simplex(2, mid_edge_corners(type), xi, N, dN); return;
+    case CellType::Tet10: p2_simplex(3, mid_edge_corners(type), xi, N, dN); return;
     case CellType::Quad4: q1_box(2, xi, N, dN); return;
     case CellType::Hex8: q1_box(3, xi, N, dN); return;
   }
@@ -142,15 +136,15 @@ std::vector<Eigen::Vector3d> reference_nodes(CellType type) {
   switch (type) {
     case CellType::Line2: case CellType::Line3:
       p = {{0, 0, 0}, {1, 0, 0}};
-      if (type == CellType::Line3) add_p2_edges(kLine3Edges);
+      if (type == CellType::Line3) add_p2_edges(mid_edge_corners(type));
       break;
     case CellType::Tri3: case CellType::Tri6:
       p = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
-      if (type == CellType::Tri6) add_p2_edges(kTri6Edges);
+      if (type == CellType::Tri6) add_p2_edges(mid_edge_corners(type));
       break;
     case CellType::Tet4: case CellType::Tet10:
       p = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-      if (type == CellType::Tet10) add_p2_edges(kTet10Edges);
+      if (type == CellType::Tet10) add_p2_edges(mid_edge_corners(type));
       break;
     case CellType::Quad4:
       for (int i = 0; i < 4; ++i)

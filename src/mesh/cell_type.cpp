@@ -2,6 +2,21 @@
 
 namespace poroheart {
 
+namespace {
+constexpr std::array<std::array<int, 2>, 1> kLine3Edges{{{0, 1}}};
+constexpr std::array<std::array<int, 2>, 3> kTri6Edges{{{0, 1}, {1, 2}, {2, 0}}};
+constexpr std::array<std::array<int, 2>, 6> kTet10Edges{{{0, 1}, {1, 2}, {2, 0}, {0, 3}, {1, 3}, {2, 3}}};
+}  // namespace
+
+std::span<const std::array<int, 2>> mid_edge_corners(CellType t) {
+  switch (t) {
+    case CellType::Line3: return kLine3Edges;
+    case CellType::Tri6: return kTri6Edges;
+    case CellType::Tet10: return kTet10Edges;
+    default: return {};
+  }
+}
+
 int nodes_per_cell(CellType t) {
   switch (t) {
     case CellType::Line2: return 2;

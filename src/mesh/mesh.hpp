@@ -6,6 +6,7 @@
 //   Tri6:  corners 0-2, then edges (0,1) (1,2) (2,0);   Line3: ends 0,1 then middle.
 //   Hex8, Quad4: counter-clockwise bottom face then top face (VTK/Gmsh agree).
 #include <Eigen/Dense>
+#include <array>
 #include <cstdint>
 #include <map>
 #include <span>
@@ -24,6 +25,9 @@ int cell_dimension(CellType type);
 std::string_view cell_name(CellType type);
 CellType facet_type(CellType type);       // Tet10 -> Tri6, Hex8 -> Quad4, Tri3 -> Line2, ...
 int vtk_cell_type(CellType type);          // VTK_TETRA = 10, VTK_QUADRATIC_TETRA = 24, ...
+// The two corners of each mid-edge node of a quadratic cell, in the order above: node
+// corner_count(type) + e lies on edge e. Empty for linear cells. The one table of cell edges.
+std::span<const std::array<int, 2>> mid_edge_corners(CellType type);
 
 struct CellBlock {
   CellType type = CellType::Tet4;

@@ -543,18 +543,14 @@ void SolidProblem::local_node_fields(Vec U, const std::vector<std::int64_t>& nod
   if (options_.has_pressure()) {
     // Corner nodes carry the pressure; a mid-edge node takes the mean of its edge's ends.
     std::vector<double> node_p(mesh_.X.size(), 0.0);
-    static const int tet_edges[6][2] = {{0, 1}, {1, 2}, {2, 0}, {0, 3}, {1, 3}, {2, 3}};
-    static const int tri_edges[3][2] = {{0, 1}, {1, 2}, {2, 0}};
-    const bool tet = mesh_.cells.type == CellType::Tet10;
-    const int n_edges = tet ? 6 : 3, first_mid = tet ? 4 : 3;  // quadratic cells: Tet10, Tri6
-    const bool quadratic = nodes_per_cell(mesh_.cells.type) > corner_count(mesh_.cells.type);
+    const auto edges = mid_edge_corners(mesh_.cells.type);
+    const int corners = corner_count(mesh_.cells.type);
     for (auto cell : dofs_.my_cells) {
       const auto c = mesh_.cells.cell(cell);
-      for (int a = 0; a < corner_count(mesh_.cells.type); ++a) node_p[c[a]] = value(dofs_.p_dof[c[a]]);
-      for (int e = 0; quadratic && e < n_edges; ++e) {
-        const int* ed = tet ? tet_edges[e] : tri_edges[e];
-        node_p[c[first_mid + e]] = 0.5 * (value(dofs_.p_dof[c[ed[0]]]) + value(dofs_.p_dof[c[ed[1]]]));
-      }
+      for (int a = 0; a < corners; ++a) node_p[c[a]] = value(dofs_.p_dof[c[a]]);
+      for (std::size_t e = 0; e < edges.size(); ++e)
+        node_p[c[static_cast<std::size_t>(corners) + e]] =
+            0.5 * (value(dofs_.p_dof[c[edges[e][0]]]) + value(dofs_.p_dof[c[edges[e][1]]]));
     }
     for (auto n : nodes) p.push_back(node_p[n]);
   }

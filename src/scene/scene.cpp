@@ -58,16 +58,13 @@ void perturb_interior_nodes(Mesh& mesh, double amount, unsigned seed) {
     while (d.norm() > 1.0);
     mesh.X[n] += amount * h[n] * d;
   }
-  // Mid-side nodes (VTK order, mesh/mesh.hpp): Tet10 edges (0,1) (1,2) (2,0) (0,3) (1,3) (2,3),
-  // Tri6 edges (0,1) (1,2) (2,0).
-  static const int tet10_edges[6][2] = {{0, 1}, {1, 2}, {2, 0}, {0, 3}, {1, 3}, {2, 3}};
-  const int n_edges = mesh.cells.type == CellType::Tet10 ? 6 : mesh.cells.type == CellType::Tri6 ? 3 : 0;
+  // Mid-side nodes back onto their edges' midpoints.
+  const auto edges = mid_edge_corners(mesh.cells.type);
   for (std::size_t c = 0; c < mesh.cells.size(); ++c) {
     const auto cell = mesh.cells.cell(c);
-    for (int e = 0; e < n_edges; ++e) {
-      const auto mid = cell[static_cast<std::size_t>(nc + e)];
-      if (!on_boundary[mid])
-        mesh.X[mid] = 0.5 * (mesh.X[cell[tet10_edges[e][0]]] + mesh.X[cell[tet10_edges[e][1]]]);
+    for (std::size_t e = 0; e < edges.size(); ++e) {
+      const auto mid = cell[static_cast<std::size_t>(nc) + e];
+      if (!on_boundary[mid]) mesh.X[mid] = 0.5 * (mesh.X[cell[edges[e][0]]] + mesh.X[cell[edges[e][1]]]);
     }
   }
 }
