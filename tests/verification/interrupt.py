@@ -11,8 +11,8 @@ signals  one rank, the coarse porous heart (inertia, viscous history, the seed's
          --max-wall-time (and the config key checkpoint.max_wall_time) stops the run before the
          limit, measured from outside the process; a second signal ends it at once, its files
          still valid; the Niederer slab (electrophysiology alone) stops and continues the same way.
-mpi      two ranks: SIGTERM to one rank only (the other must not hang) and SIGUSR1 to mpirun
-         (which passes it on to every rank); the continued run equals the uninterrupted one to
+mpi      two ranks: SIGTERM or SIGINT to one rank only (the other must not hang), SIGUSR1 and
+         SIGTERM to mpirun (which passes them on to every rank); the continued run equals the uninterrupted one to
          1e-9 (two 2-rank runs differ in their last bits, tests/verification/restart.py).
 disk     a full disk (a 1.5 MB tmpfs; skipped, exit 77, where none can be mounted): exit 2 naming
          the file, and the files written before are valid.
@@ -270,8 +270,8 @@ def mpi(exe, out, root):
     # SIGTERM to mpirun: Open MPI sends SIGTERM to the ranks and SIGKILL after
     # odls_base_sigkill_timeout (1 s by default), long enough for these steps and the checkpoint;
     # mpirun's own exit code is then not the ranks' (reported, not checked).
-    cases = (("one_rank_SIGTERM", "rank", signal.SIGTERM), ("mpirun_SIGUSR1", "mpirun", signal.SIGUSR1),
-             ("mpirun_SIGTERM", "mpirun", signal.SIGTERM))
+    cases = (("one_rank_SIGTERM", "rank", signal.SIGTERM), ("one_rank_SIGINT", "rank", signal.SIGINT),
+             ("mpirun_SIGUSR1", "mpirun", signal.SIGUSR1), ("mpirun_SIGTERM", "mpirun", signal.SIGTERM))
     for name, target, sig in cases:
         run = os.path.join(out, "heart_np2_" + name)
         shutil.rmtree(run, ignore_errors=True)
