@@ -153,6 +153,12 @@ add_test(NAME restart COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verif
 set_tests_properties(restart PROPERTIES LABELS "coarse;mpi" TIMEOUT 1200 PROCESSORS 2
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMP_NUM_THREADS=1")
 
+# The guard of the engine's refactoring (issue 16): six coarse scenes give the probes recorded
+# with the main before it (tests/data/probe_regression/, commit f6bf853) to 1e-10.
+add_test(NAME probe_regression COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verification/probe_regression.py
+         $<TARGET_FILE:poroheart> ${VOUT}/probe_regression ${CMAKE_SOURCE_DIR})
+set_tests_properties(probe_regression PROPERTIES LABELS "coarse" TIMEOUT 600)
+
 # Long runs on shared machines (issue 25): SIGTERM / SIGINT / SIGUSR1 and the wall-time limit stop a
 # run cleanly (checkpoint, summary "interrupted", exit 4) and --restart continues it bit for bit;
 # a second signal stops at once; two ranks stop together when one is signalled; a full disk
@@ -205,4 +211,5 @@ set_tests_properties(heart_variants PROPERTIES LABELS "coarse" TIMEOUT 1800)
 # The tests that run the heart configs (porous_heart.yaml, heart_no_perfusion.yaml,
 # heart_electromechanics.yaml) load its DTI fibers: they need the volume first.
 set_tests_properties(porous_heart_coarse heart_dti heart_variants activation_signal_mpi stress_corner restart
-  interrupt_signals interrupt_mpi interrupt_disk interrupt_slurm PROPERTIES FIXTURES_REQUIRED heart_dti_volume)
+  interrupt_signals interrupt_mpi interrupt_disk interrupt_slurm probe_regression
+  PROPERTIES FIXTURES_REQUIRED heart_dti_volume)

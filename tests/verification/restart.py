@@ -42,9 +42,14 @@ def command(exe, config, out, sets, np, extra=()):
     return (["mpirun", "-np", str(np)] if np > 1 else []) + cmd
 
 
-def rows(run):
-    with open(os.path.join(run, "probes.csv")) as f:
+def csv_rows(path):
+    """The rows of a probes.csv after its header, as numbers."""
+    with open(path) as f:
         return [[float(v) for v in r] for r in list(csv.reader(f))[1:]]
+
+
+def rows(run):
+    return csv_rows(os.path.join(run, "probes.csv"))
 
 
 def close(a, b, rtol=1e-12):
