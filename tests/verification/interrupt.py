@@ -62,9 +62,12 @@ def summary(run):
 
 
 def reference(exe, out, name, config, sets, np=1):
-    """The uninterrupted run: its directory and the process's wall time (seconds)."""
+    """The uninterrupted run: its directory and the process's wall time (seconds). `check` first
+    makes the mesh (Gmsh, once per mesh size), so that the time is that of every later run."""
     ref = os.path.join(out, name + "_reference")
     shutil.rmtree(ref, ignore_errors=True)
+    check = [exe, "check", config] + [a for s in sets for a in ("--set", s)]
+    subprocess.run(check, capture_output=True, text=True, timeout=900)
     start = time.time()
     p = subprocess.run(command(exe, config, ref, sets, np), capture_output=True, text=True,
                        env=MPI_ENV if np > 1 else None, timeout=900)
@@ -239,13 +242,13 @@ def signals(exe, out, root):
         at = random.Random(seed).randint(LOADED_ROWS, steps - 5)
         checks += signal_case(exe, out, f"heart_{signal.Signals(sig).name}_seed{seed}", heart, HEART, ref, t_end,
                               sig, at)
-    # The wall-time limit at about 80 % of the uninterrupted process's time, as a flag.
-    checks += wall_time_case(exe, out, "heart_max_wall_time", heart, HEART, ref, t_end, f"{0.8 * ref_time:.2f}", "flag")
-    # A slower run stopped at about 80 % of its time by the config key, in the schedulers' MM:SS
+    # The wall-time limit at about 70 % of the uninterrupted process's time, as a flag.
+    checks += wall_time_case(exe, out, "heart_max_wall_time", heart, HEART, ref, t_end, f"{0.7 * ref_time:.2f}", "flag")
+    # A slower run stopped at about 70 % of its time by the config key, in the schedulers' MM:SS
     # form (every continued job stops at it again); then the second signal on the same run.
     slow_ref, slow_time = reference(exe, out, "slow_heart", heart, SLOW)
     checks += wall_time_case(exe, out, "slow_heart_max_wall_time", heart, SLOW, slow_ref, 0.2,
-                             f"0:{round(0.8 * slow_time):02d}", "config")
+                             f"0:{round(0.7 * slow_time):02d}", "config")
     checks += second_signal_case(exe, out, heart, SLOW, LOADED_ROWS)
     checks += abandoned_step_case(exe, out, heart, SLOW)
     # Electrophysiology alone (its own time loop).
