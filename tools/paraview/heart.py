@@ -1,7 +1,7 @@
 """Opens a poroheart run in ParaView with the views a cardiac modeller looks at first: the tissue
-warped by its displacement and coloured by the pore (or mixed) pressure, the fibers as line
-glyphs on the reference geometry, and the active tension (the potential too, for a run with
-electrophysiology). Works on any run directory: arrays are found by name, without their units.
+warped by its displacement, cut open along y = centre and coloured by the pore (or mixed)
+pressure, the fibers as line glyphs on the reference geometry, and the active tension (the
+potential too, for a run with electrophysiology); seen from the side, the long axis up. Works on any run directory: arrays are found by name, without their units.
 
   pvbatch  tools/paraview/heart.py RUN_DIR --screenshots OUT_DIR [--time T] [--size W H]
   pvpython tools/paraview/heart.py RUN_DIR --interact
@@ -14,7 +14,7 @@ import glob
 import os
 import sys
 
-from paraview.simple import (AssignViewToLayout, CellCenters, ColorBy, CreateLayout, CreateView, GetAnimationScene,
+from paraview.simple import (AssignViewToLayout, CellCenters, Clip, ColorBy, CreateLayout, CreateView, GetAnimationScene,
                              GetColorTransferFunction, Glyph, Interact, PVDReader, Render, SaveScreenshot, Show,
                              WarpByVector)
 
@@ -93,10 +93,17 @@ def main(argv):
         deformed = WarpByVector(Input=reader)
         deformed.Vectors = ["POINTS", displacement]
         deformed.ScaleFactor = 1.0
+    # The fields inside the wall: the half behind the plane y = (its centre), seen from -y.
+    bounds = reader.GetDataInformation().GetBounds()
+    cut = Clip(Input=deformed)
+    cut.ClipType = "Plane"
+    cut.ClipType.Origin = [0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), 0.5 * (bounds[4] + bounds[5])]
+    cut.ClipType.Normal = [0.0, 1.0, 0.0]
+    cut.Invert = 0
     if pressure:
-        coloured(new_view("pressure"), deformed, "POINTS", pressure, "pressure")
+        coloured(new_view("pressure"), cut, "POINTS", pressure, "pressure")
     elif displacement:
-        coloured(new_view("displacement"), deformed, "POINTS", displacement, "displacement")
+        coloured(new_view("displacement"), cut, "POINTS", displacement, "displacement")
     if fiber:
         view = new_view("fibers")
         surface = Show(reader, view)
@@ -107,19 +114,22 @@ def main(argv):
         glyphs.ScaleArray = ["POINTS", "No scale array"]
         glyphs.GlyphMode = "Uniform Spatial Distribution (Bounds Based)"
         glyphs.MaximumNumberOfSamplePoints = 4000
-        bounds = reader.GetDataInformation().GetBounds()
         glyphs.ScaleFactor = 0.04 * max(bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4])
         lines = Show(glyphs, view)
         lines.LineWidth = 2.0
         ColorBy(lines, ("POINTS", fiber, "Z"))
     if tension:
-        coloured(new_view("active_tension"), deformed, "CELLS", tension, "tension")
+        coloured(new_view("active_tension"), cut, "CELLS", tension, "tension")
     if potential:
-        coloured(new_view("potential"), deformed, "POINTS", potential, "potential")
+        coloured(new_view("potential"), cut, "POINTS", potential, "potential")
     if not views:
         sys.exit(f"heart.py: {pvd} has none of displacement, pressure, fiber, active_tension, potential")
 
+    # From the side, the long axis (z, base up) vertical: the view of the heart papers.
     for _, view in views:
+        view.CameraFocalPoint = [0.0, 0.0, 0.0]
+        view.CameraPosition = [0.0, -1.0, 0.0]
+        view.CameraViewUp = [0.0, 0.0, 1.0]
         view.ResetCamera()
         Render(view)
     if options["screenshots"]:
