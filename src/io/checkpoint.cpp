@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <regex>
 
+#include "core/collectively.hpp"
 #include "core/errors.hpp"
 #include "core/petsc_error.hpp"
 
@@ -104,14 +105,11 @@ void CheckpointFile::commit() {
   check(PetscViewerDestroy(&viewer_), tmp_);
   int rank = 0;
   MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
-  int failed = 0;
-  if (rank == 0) {
+  collectively([&] {  // rank 0 renames
     std::error_code ec;
-    std::filesystem::rename(tmp_, file_, ec);
-    failed = ec ? 1 : 0;
-  }
-  MPI_Bcast(&failed, 1, MPI_INT, 0, PETSC_COMM_WORLD);
-  if (failed) throw InputError(file_.string() + ": cannot rename the checkpoint into place");
+    if (rank == 0) std::filesystem::rename(tmp_, file_, ec);
+    if (ec) throw InputError(file_.string() + ": cannot rename the checkpoint into place (" + ec.message() + ")");
+  });
 }
 
 std::filesystem::path checkpoint_path(const std::filesystem::path& directory, int step) {

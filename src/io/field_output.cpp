@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "core/collectively.hpp"
 #include "core/errors.hpp"
 #include "io/pvtu_writer.hpp"
 #include "io/vtu_writer.hpp"
@@ -23,18 +24,11 @@ FieldOutput::FieldOutput(const Scene& scene, SolidProblem* problem, const Monodo
   for (auto c : my_cells)
     for (auto n : mesh.cells.cell(c))
       connectivity_.push_back(std::lower_bound(nodes_.begin(), nodes_.end(), n) - nodes_.begin());
-  std::string error;
-  if (dofs_.rank == 0) {
-    try {
-      const auto file = dir_ / (scene.name + ".pvd");
-      pvd_ = resume_at >= 0.0 ? std::make_unique<io::PvdSeries>(file, resume_at) : std::make_unique<io::PvdSeries>(file);
-    } catch (const std::exception& e) {
-      error = e.what();
-    }
-  }
-  int failed = !error.empty();
-  MPI_Bcast(&failed, 1, MPI_INT, 0, PETSC_COMM_WORLD);
-  if (failed) throw InputError(error.empty() ? "rank 0 cannot write the output index" : error);
+  collectively([&] {  // rank 0 writes the index
+    if (dofs_.rank != 0) return;
+    const auto file = dir_ / (scene.name + ".pvd");
+    pvd_ = resume_at >= 0.0 ? std::make_unique<io::PvdSeries>(file, resume_at) : std::make_unique<io::PvdSeries>(file);
+  });
 }
 
 void FieldOutput::write_mechanics(double t, Vec U, io::VtuPiece& piece) {

@@ -7,6 +7,7 @@
 #include <random>
 #include <sstream>
 
+#include "core/collectively.hpp"
 #include "core/duration.hpp"
 #include "core/errors.hpp"
 #include "core/suggest.hpp"
@@ -93,17 +94,13 @@ Mesh read_scene_mesh(const ConfigNode& node, std::string& mesh_file) {
     const int order = node.integer("order", 1, Range::closed(1, 2));
     file = geo.parent_path() / "generated" / (geo.stem().string() + suffix + "_o" + std::to_string(order) + ".msh");
     // One rank meshes, the others wait and read the same file.
-    std::string error;
-    if (mpi_rank() == 0) {
-      try {
-        generate_mesh(geo, params, order, file);
-      } catch (const InputError& e) {
-        error = e.what();
-      }
+    try {
+      collectively([&] {
+        if (mpi_rank() == 0) generate_mesh(geo, params, order, file);
+      });
+    } catch (const InputError& e) {
+      node.child("geo").fail(e.what());
     }
-    int failed = error.empty() ? 0 : 1;
-    MPI_Bcast(&failed, 1, MPI_INT, 0, MPI_COMM_WORLD);
-    if (failed) node.child("geo").fail(error.empty() ? "Gmsh could not mesh this script" : error);
   } else {
     file = node.existing_file("file");
   }

@@ -137,22 +137,14 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
   }
   std::unique_ptr<ProbeCsv> csv;
   std::unique_ptr<FieldOutput> fields;
-  int probe_error = 0;
-  std::string probe_message;
-  if (rank == 0) {
-    try {
-      probes = std::make_unique<Probes>(mesh, problem, scene.probes);
-      s.probe_columns = probes->columns();
-      if (!scene.probes.empty())
-        csv = restart ? std::make_unique<ProbeCsv>(scene.output.directory / "probes.csv", s.probe_columns, resume_at)
-                      : std::make_unique<ProbeCsv>(scene.output.directory / "probes.csv", s.probe_columns);
-    } catch (const InputError& e) {
-      probe_error = 1;
-      probe_message = e.what();
-    }
-  }
-  MPI_Bcast(&probe_error, 1, MPI_INT, 0, PETSC_COMM_WORLD);
-  if (probe_error) throw InputError(rank == 0 ? probe_message : "probe set-up failed on rank 0");
+  collectively([&] {
+    if (rank != 0) return;
+    probes = std::make_unique<Probes>(mesh, problem, scene.probes);
+    s.probe_columns = probes->columns();
+    if (!scene.probes.empty())
+      csv = restart ? std::make_unique<ProbeCsv>(scene.output.directory / "probes.csv", s.probe_columns, resume_at)
+                    : std::make_unique<ProbeCsv>(scene.output.directory / "probes.csv", s.probe_columns);
+  });
   if (scene.output.vtu) fields = std::make_unique<FieldOutput>(scene, &problem, ep.get(), resume_at);
   bool needs_reactions = rank == 0 && probes->needs_reactions();
   {
