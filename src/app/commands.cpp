@@ -192,21 +192,14 @@ int check(const std::vector<std::string>& args, const Registries& reg) {
     }
     std::printf("boundary condition: %s on '%s'\n", kind, bc.surface.c_str());
   }
-  std::string stages = scene.mechanics ? (scene.solid.inertia ? "solid_dynamic_theta" : "solid_quasi_static") : "";
-  if (scene.solid.perfusion) stages += " + darcy_theta";
   if (scene.electrophysiology) {
     const auto& ep = *scene.electrophysiology;
     std::printf("electrophysiology: %s%s, D = (%g, %g, %g) mm^2/s along (f, s, n), dt %g s, %zu stimuli\n",
                 ep.cell_model_name.c_str(), ep.tension_model ? (" -> " + ep.tension_model_name).c_str() : "",
                 ep.diffusivity.x(), ep.diffusivity.y(), ep.diffusivity.z(), ep.dt, ep.stimuli.size());
-    stages = "cell_ode, monodomain_diffusion" + (stages.empty() ? "" : ", " + stages);
   }
-  for (const auto& m : scene.materials)
-    if (m.activation) {
-      stages = "activation_ode, " + stages;
-      break;
-    }
-  std::printf("stages: %s; time 0 .. %g s, dt %g s\n", stages.c_str(), scene.time.t_end, scene.time.dt);
+  std::printf("stages: %s; time 0 .. %g s, dt %g s\n", join(stage_names(scene)).c_str(), scene.time.t_end,
+              scene.time.dt);
   std::printf("linear solver: %s; probes: %zu; output: %s\n", scene.mechanics ? scene.linear.type.c_str() : "CG + ICC (monodomain)", scene.probes.size(),
               scene.output.directory.string().c_str());
   return 0;

@@ -297,6 +297,24 @@ double duration_seconds(const ConfigNode& node) {
 
 }  // namespace
 
+std::vector<std::string> stage_names(const Scene& scene) {
+  std::vector<std::string> stages;
+  bool activation = false, ode = false;
+  for (const auto& m : scene.materials)
+    if (m.activation) {
+      activation = true;
+      ode = ode || !m.activation->states().empty();
+    }
+  if (activation) stages.emplace_back(ode ? "activation_ode" : "activation_prescribed");
+  if (scene.electrophysiology) {
+    stages.emplace_back(scene.electrophysiology->tension_model ? "cell_ode+tension" : "cell_ode");
+    stages.emplace_back("monodomain_diffusion");
+  }
+  if (scene.mechanics) stages.emplace_back(scene.solid.inertia ? "solid_dynamic_theta" : "solid_quasi_static");
+  if (scene.solid.perfusion) stages.emplace_back("darcy_theta");
+  return stages;
+}
+
 Scene build_scene(const Config& config, const Registries& registries) {
   Scene sc;
   const ConfigNode root = config.root();

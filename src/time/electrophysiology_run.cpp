@@ -37,7 +37,7 @@ RunSummary run_electrophysiology(const Scene& scene, const RunOptions& options) 
   s.mpi_ranks = ranks;
   s.dofs_total = s.dofs_potential = ep.dofs().n_global;
   s.fields = {"potential"};
-  s.stages = {scene.electrophysiology->tension_model ? "cell_ode+tension" : "cell_ode", "monodomain_diffusion"};
+  s.stages = stage_names(scene);
   std::vector<int> widths(scene.probes.size(), 1);
   for (const auto& p : scene.probes) s.probe_columns.push_back(p.name);
 

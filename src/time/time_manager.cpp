@@ -86,8 +86,7 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
   s.dofs_pressure = dofs.n_p_global;
   s.fields = {"displacement"};
   if (scene.solid.has_pressure()) s.fields.push_back(scene.solid.perfusion ? "pore_pressure" : "pressure");
-  s.stages = {scene.solid.inertia ? "solid_dynamic_theta" : "solid_quasi_static"};
-  if (scene.solid.perfusion) s.stages.push_back("darcy_theta");
+  s.stages = stage_names(scene);
   // Electrophysiology (staggered): the monodomain over [t, t + dt] before each mechanics step,
   // its tension per cell handed to the solid. The coupling is one-way (tension from the reference
   // potential; no stretch feedback), so it stays stable as dt shrinks.
@@ -101,20 +100,12 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
     s.dofs_potential = ep->dofs().n_global;
     s.dofs_total += s.dofs_potential;
     s.fields.push_back("potential");
-    s.stages.insert(s.stages.begin(), {scene.electrophysiology->tension_model ? "cell_ode+tension" : "cell_ode",
-                                       "monodomain_diffusion"});
   }
   // Activation: each region's cell model (uniform over the region without electrophysiology,
   // unless the model varies in space), time/region_activation.hpp.
   std::vector<RegionActivation> activations;
   for (const auto& m : problem.materials())
     if (m.activation) activations.emplace_back(m, problem, scene.time.cell);
-  if (!activations.empty()) {
-    const bool ode = std::any_of(activations.begin(), activations.end(), [](const RegionActivation& a) {
-      return a.integrates_ode();
-    });
-    s.stages.insert(s.stages.begin(), ode ? "activation_ode" : "activation_prescribed");
-  }
   std::unique_ptr<AnalyticSolution> analytic;
   if (scene.verification) analytic = make_analytic_solution(*scene.verification);
   double error2 = 0.0, reference2 = 0.0;  // space-time integrals of the pressure error

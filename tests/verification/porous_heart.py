@@ -114,9 +114,10 @@ def main():
                    and "pore_pressure" in s["fields"]))
     # The same heart with another activation model, chosen on the command line only.
     swap = os.path.join(out, "twitch")
-    cmd = [exe, "run", os.path.join(root, "configs", "porous_heart.yaml"), "-o", swap, "--quiet", "--overwrite"]
-    for s_ in COARSE + ["time.t_end=0.3", "materials.0.activation={type: twitch_tension, T_peak: 300, t_peak: 0.3}"]:
-        cmd += ["--set", s_]
+    config = os.path.join(root, "configs", "porous_heart.yaml")
+    sets = [a for s_ in COARSE + ["time.t_end=0.3", "materials.0.activation={type: twitch_tension, T_peak: 300, "
+                                  "t_peak: 0.3}"] for a in ("--set", s_)]
+    cmd = [exe, "run", config, "-o", swap, "--quiet", "--overwrite"] + sets
     proc = subprocess.run(cmd, capture_output=True, text=True, timeout=1800)
     ok = proc.returncode == 0
     if ok:
@@ -125,10 +126,13 @@ def main():
         with open(os.path.join(swap, "summary.json")) as f:
             ts = json.load(f)
         ta_end = tw[-1]["sigma_a"]
+        # `poroheart check` names the stages the run reported.
+        check = subprocess.run([exe, "check", config] + sets, capture_output=True, text=True, timeout=600)
         ok = (ts["stages"][0] == "activation_prescribed" and abs(ta_end - 300.0) < 1e-9
-              and tw[-1]["lv_volume"] < tw[0]["lv_volume"])
-    checks.append(("activation swapped by --set (twitch_tension): prescribed stage, Ta(0.3 s) = 300 kPa, the LV "
-                   "contracts" + ("" if proc.returncode == 0 else f" -- exit {proc.returncode}: {proc.stderr.strip()}"),
+              and tw[-1]["lv_volume"] < tw[0]["lv_volume"]
+              and f"stages: {', '.join(ts['stages'])};" in check.stdout)
+    checks.append(("activation swapped by --set (twitch_tension): prescribed stage (also in `poroheart check`), "
+                   "Ta(0.3 s) = 300 kPa, the LV contracts" + ("" if proc.returncode == 0 else f" -- exit {proc.returncode}: {proc.stderr.strip()}"),
                    ok))
     return report(checks)
 
