@@ -19,28 +19,58 @@ find_library(GMSH_LIBRARY NAMES gmsh REQUIRED)
 find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
 # Checkpoints through PETSc's HDF5 viewer: parallel HDF5 (Debian libhdf5-openmpi-dev).
 pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5-openmpi)
-# CVODE for the cell models (Debian libsundials-dev; only src/time/cell_cvode.cpp includes it).
+# CVODE for the cell models (Debian libsundials-dev; only src/ode/cell_cvode.cpp includes it).
 find_package(SUNDIALS 6 REQUIRED COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense)
 # muParser for activation signals given as expressions (Debian libmuparser-dev; only
 # models/activation/activation_signal.cpp includes it).
 pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
 
-# The engine, the models and the fiber tools form one library; the CLI and tests link it.
-file(GLOB_RECURSE PH_SOURCES CONFIGURE_DEPENDS
-  ${CMAKE_SOURCE_DIR}/src/*.cpp ${CMAKE_SOURCE_DIR}/models/*.cpp ${CMAKE_SOURCE_DIR}/fibers/*.cpp)
-list(FILTER PH_SOURCES EXCLUDE REGEX ".*/src/app/main\\.cpp$")
-add_library(poroheart_core STATIC ${PH_SOURCES})
-target_include_directories(poroheart_core PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR} ${GMSH_INCLUDE_DIR})
-target_compile_definitions(poroheart_core PUBLIC PORO_VERSION="${PROJECT_VERSION}" EIGEN_NO_DEBUG)
-target_compile_options(poroheart_core PRIVATE -Wall -Wextra)
-target_link_libraries(poroheart_core PUBLIC PkgConfig::PETSc MPI::MPI_CXX Eigen3::Eigen yaml-cpp
-  nlohmann_json::nlohmann_json ${VTK_LIBRARIES} ${GMSH_LIBRARY} PkgConfig::HDF5)
-target_link_libraries(poroheart_core PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
-  SUNDIALS::sunlinsoldense PkgConfig::MUPARSER)
-vtk_module_autoinit(TARGETS poroheart_core MODULES ${VTK_LIBRARIES})
+# Layers, bottom up (docs/architecture.md). Each is a library that links only layers below it
+# and sees only their headers: an include of "<layer>/x.hpp" resolves through
+# build/layers/<layer>/<layer>, a link to the layer's sources, which a target gets only by linking
+# that layer. An include from a lower layer into a higher one does not compile
+# (tests/layers/, ctest layer_include_check).
+function(poroheart_layer name dir)
+  set(view ${CMAKE_BINARY_DIR}/layers/${name})
+  file(MAKE_DIRECTORY ${view})
+  file(CREATE_LINK ${dir} ${view}/${name} SYMBOLIC)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${dir}/*.cpp)
+  list(FILTER sources EXCLUDE REGEX ".*/src/app/main\\.cpp$")
+  add_library(ph_${name} STATIC ${sources})
+  target_include_directories(ph_${name} PUBLIC ${view})
+  target_compile_options(ph_${name} PRIVATE -Wall -Wextra)
+  target_link_libraries(ph_${name} PUBLIC ${ARGN})
+endfunction()
+
+poroheart_layer(core ${CMAKE_SOURCE_DIR}/src/core PkgConfig::PETSc MPI::MPI_CXX Eigen3::Eigen yaml-cpp ${VTK_LIBRARIES})
+target_compile_definitions(ph_core PUBLIC PORO_VERSION="${PROJECT_VERSION}" EIGEN_NO_DEBUG)
+poroheart_layer(models ${CMAKE_SOURCE_DIR}/models ph_core)
+target_link_libraries(ph_models PRIVATE PkgConfig::MUPARSER)
+poroheart_layer(mesh ${CMAKE_SOURCE_DIR}/src/mesh ph_core ${GMSH_LIBRARY})
+target_include_directories(ph_mesh PRIVATE ${GMSH_INCLUDE_DIR})
+poroheart_layer(io ${CMAKE_SOURCE_DIR}/src/io ph_mesh PkgConfig::HDF5)
+poroheart_layer(fem ${CMAKE_SOURCE_DIR}/src/fem ph_mesh)
+poroheart_layer(fibers ${CMAKE_SOURCE_DIR}/fibers ph_models ph_fem ph_io)
+poroheart_layer(ode ${CMAKE_SOURCE_DIR}/src/ode ph_models)
+target_link_libraries(ph_ode PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
+  SUNDIALS::sunlinsoldense)
+poroheart_layer(physics ${CMAKE_SOURCE_DIR}/src/physics ph_fibers ph_ode)
+poroheart_layer(solve ${CMAKE_SOURCE_DIR}/src/solve ph_physics)
+poroheart_layer(time ${CMAKE_SOURCE_DIR}/src/time ph_solve)
+poroheart_layer(verification ${CMAKE_SOURCE_DIR}/src/verification ph_models)
+poroheart_layer(output ${CMAKE_SOURCE_DIR}/src/output ph_time ph_verification)
+poroheart_layer(scene ${CMAKE_SOURCE_DIR}/src/scene ph_output nlohmann_json::nlohmann_json)
+poroheart_layer(app ${CMAKE_SOURCE_DIR}/src/app ph_scene)
+foreach(layer core models mesh io fem fibers ode physics solve time verification output scene app)
+  vtk_module_autoinit(TARGETS ph_${layer} MODULES ${VTK_LIBRARIES})
+endforeach()
+
+# Everything below the command line, for the tests.
+add_library(poroheart_core INTERFACE)
+target_link_libraries(poroheart_core INTERFACE ph_app)
 
 add_executable(poroheart src/app/main.cpp)
-target_link_libraries(poroheart PRIVATE poroheart_core)
+target_link_libraries(poroheart PRIVATE ph_app)
 set_target_properties(poroheart PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 enable_testing()

@@ -4,7 +4,7 @@
 #include "fibers/dti_import.hpp"
 
 #include "core/errors.hpp"
-#include "io/vtk_quiet.hpp"
+#include "core/vtk_quiet.hpp"
 
 #include <vtkDataArray.h>
 #include <vtkExecutive.h>

@@ -3,7 +3,7 @@
 // model dy/dt = f(t, y, inputs) with named states, an optional analytic Jacobian, and its outputs
 // (the active tension Ta that the tissue's active stress uses, and for ionic models V_m and
 // Ca_i). The states live outside the model, contiguous per point, so one model object serves every
-// point and the integrators (time/cell_integrators) are separate from the models.
+// point and the integrators (ode/cell_integrators) are separate from the models.
 //
 // Units at the interface: time in s (rhs returns d/dt per second), V_m in mV, Ca_i in uM, currents
 // per membrane capacitance in uA/uF (= mV/ms), tension in kPa. Models keep their native units

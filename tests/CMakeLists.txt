@@ -213,3 +213,30 @@ set_tests_properties(heart_variants PROPERTIES LABELS "coarse" TIMEOUT 1800)
 set_tests_properties(porous_heart_coarse heart_dti heart_variants activation_signal_mpi stress_corner restart
   interrupt_signals interrupt_mpi interrupt_disk interrupt_slurm probe_regression
   PROPERTIES FIXTURES_REQUIRED heart_dti_volume)
+
+# Layers the build enforces: a header of a higher layer included from a lower one must not be
+# found (each pair compiles tests/layers/include_header.cpp with the lower layer's include paths
+# only); the controls include a header of a layer below, which must compile.
+set(LAYER_CHECKS
+  "core:models/registries.hpp:fails" "models:mesh/mesh.hpp:fails" "mesh:fem/quadrature.hpp:fails"
+  "io:physics/solid_problem.hpp:fails" "physics:time/stop_control.hpp:fails"
+  "solve:output/probes.hpp:fails" "time:scene/scene.hpp:fails" "output:scene/summary.hpp:fails"
+  "verification:scene/scene.hpp:fails" "physics:mesh/mesh.hpp:compiles" "scene:solve/newton.hpp:compiles")
+foreach(check ${LAYER_CHECKS})
+  string(REPLACE ":" ";" parts ${check})
+  list(GET parts 0 layer)
+  list(GET parts 1 header)
+  list(GET parts 2 expect)
+  if(NOT EXISTS ${CMAKE_SOURCE_DIR}/src/${header} AND NOT EXISTS ${CMAKE_SOURCE_DIR}/${header})
+    message(FATAL_ERROR "layer check ${check}: ${header} does not exist (a check of a missing header cannot fail)")
+  endif()
+  string(MAKE_C_IDENTIFIER "${layer}_${header}" id)
+  add_library(layer_${id} OBJECT EXCLUDE_FROM_ALL layers/include_header.cpp)
+  target_compile_definitions(layer_${id} PRIVATE HEADER="${header}")
+  target_link_libraries(layer_${id} PRIVATE ph_${layer})
+  add_test(NAME layer_include_check_${id} COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target layer_${id})
+  if(expect STREQUAL "fails")
+    set_tests_properties(layer_include_check_${id} PROPERTIES PASS_REGULAR_EXPRESSION "${header}: No such file")
+  endif()
+  set_tests_properties(layer_include_check_${id} PROPERTIES LABELS "layers" TIMEOUT 300 RUN_SERIAL TRUE)
+endforeach()

@@ -15,9 +15,9 @@
 
 #include "app/commands.hpp"
 #include "core/errors.hpp"
-#include "core/registries.hpp"
+#include "models/registries.hpp"
 #include "core/suggest.hpp"
-#include "time/cell_integrators.hpp"
+#include "ode/cell_integrators.hpp"
 
 namespace poroheart {
 namespace {

@@ -10,7 +10,7 @@
 
 #include "core/duration.hpp"
 #include "core/errors.hpp"
-#include "core/registries.hpp"
+#include "models/registries.hpp"
 #include "core/stop_signal.hpp"
 #include "core/suggest.hpp"
 #include "fem/dof_layout.hpp"
@@ -18,7 +18,7 @@
 #include "mesh/read_mesh.hpp"
 #include "mesh/topology.hpp"
 #include "scene/scene.hpp"
-#include "time/time_manager.hpp"
+#include "scene/run_scene.hpp"
 
 namespace poroheart {
 namespace {

@@ -1,7 +1,7 @@
 #include "io/vtu_writer.hpp"
 
 #include "core/errors.hpp"
-#include "io/vtk_quiet.hpp"
+#include "core/vtk_quiet.hpp"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>

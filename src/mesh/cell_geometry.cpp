@@ -66,4 +66,11 @@ BadCells find_bad_cells(const Mesh& m) {
   return bad;
 }
 
+Eigen::MatrixXd cell_coordinates(const Mesh& mesh, std::size_t i) {
+  const auto c = mesh.cells.cell(i);
+  Eigen::MatrixXd x(c.size(), 3);
+  for (std::size_t a = 0; a < c.size(); ++a) x.row(a) = mesh.X[c[a]].transpose();
+  return x;
+}
+
 }  // namespace poroheart

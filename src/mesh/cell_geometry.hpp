@@ -1,6 +1,7 @@
 #pragma once
 // Geometric validity of cells, shared by the mesh readers: every reader hands out meshes
 // whose cells have a positive measure in VTK node order.
+#include <Eigen/Dense>
 #include <span>
 
 #include "mesh/mesh.hpp"
@@ -22,5 +23,8 @@ struct BadCells {
   double first_measure = 0.0;
 };
 BadCells find_bad_cells(const Mesh& m);
+
+// The coordinates of cell i's nodes, one row per node.
+Eigen::MatrixXd cell_coordinates(const Mesh& mesh, std::size_t i);
 
 }  // namespace poroheart

@@ -1,7 +1,7 @@
 #include "mesh/vtu_reader.hpp"
 
 #include "core/errors.hpp"
-#include "io/vtk_quiet.hpp"
+#include "core/vtk_quiet.hpp"
 #include "mesh/cell_geometry.hpp"
 
 #include <Eigen/LU>  // Matrix3d::determinant

@@ -10,8 +10,8 @@
 #include "core/collectively.hpp"
 #include "core/errors.hpp"
 #include "core/petsc_error.hpp"
+#include "fem/locate_point.hpp"
 #include "fem/reference_element.hpp"
-#include "io/probes.hpp"
 
 namespace poroheart {
 namespace {

@@ -28,7 +28,7 @@
 #include "mesh/mesh.hpp"
 #include "mesh/topology.hpp"
 #include "models/activation_model.hpp"
-#include "time/cell_integrators.hpp"
+#include "ode/cell_integrators.hpp"
 
 namespace poroheart {
 

@@ -9,57 +9,17 @@
 #include <vector>
 
 #include "core/config.hpp"
-#include "core/registries.hpp"
-#include "io/vtu_writer.hpp"
+#include "models/registries.hpp"
 #include "mesh/mesh.hpp"
 #include "physics/monodomain.hpp"
 #include "physics/solid_problem.hpp"
 #include "solve/newton.hpp"
-#include "time/cell_integrators.hpp"
+#include "output/output_options.hpp"
+#include "output/probes.hpp"
+#include "time/time_options.hpp"
+#include "verification/analytic.hpp"
 
 namespace poroheart {
-
-struct TimeOptions {
-  double t_end = 1.0;
-  double dt = 1.0;          // the largest step
-  double dt_initial = 1.0;  // the first step; later ones grow by `growth` after easy steps, up to dt
-  double theta = 1.0;       // one-step-theta: 1 backward Euler, 0.5 trapezoidal (inertia only)
-  double dt_min = 1e-6;     // smallest step after cuts (s)
-  double cut_factor = 0.5;  // dt multiplier after a failed step
-  double growth = 1.5;      // dt multiplier after an easy step, up to dt
-  int easy_iterations = 4;  // a step that took at most this many Newton iterations is easy
-  CellIntegratorOptions cell;  // activation ODEs: method, substeps per time step, tolerances
-};
-
-struct OutputOptions {
-  std::filesystem::path directory;
-  int every = 1;                 // output every N accepted steps (the last step always)
-  std::set<std::string> fields;  // of: displacement, pressure, J, cauchy_stress, fibers, region,
-                                 // porosity, fluid_content, darcy_flux (perfusion)
-  bool vtu = true;
-  io::Compression compression = io::Compression::ZLib;
-};
-
-enum class ProbeKind {
-  Position, Displacement, Pressure, ReactionForce, CavityVolume, FluidMass, FluidOutflow, ActiveTension,
-  PressureMax, PressureMin, ActivationTime, Potential, StrainEnergy, KineticEnergy
-};
-
-struct ProbeSpec {
-  std::string name;
-  ProbeKind kind = ProbeKind::Position;
-  Vec3 point = Vec3::Zero();
-  std::string surface;
-  int tag = 0;
-  std::optional<int> region;  // pressure_max / pressure_min over this region's cells (else all)
-};
-
-// An analytic solution the run is compared with (summary.json "errors"): its name and the
-// parameters that define it, stated independently of the scene's own model blocks.
-struct VerificationSpec {
-  std::string solution;                 // terzaghi | mandel
-  std::map<std::string, double> parameters;
-};
 
 struct Scene {
   std::string name;

@@ -10,7 +10,7 @@
 
 #include "io/checkpoint.hpp"
 #include "physics/solid_problem.hpp"
-#include "time/cell_integrators.hpp"
+#include "ode/cell_integrators.hpp"
 
 namespace poroheart {
 

@@ -3,13 +3,20 @@
 // Both are small-strain Biot consolidation with Biot coefficient 1 and incompressible
 // constituents (Skempton B = 1, undrained Poisson ratio 1/2), drained modulus from E and nu,
 // mobility k/mu_f; consolidation coefficient c = (k/mu_f)(lambda + 2G).
+#include <map>
 #include <memory>
 #include <string>
 
 #include "models/tissue_model.hpp"
-#include "scene/scene.hpp"
 
 namespace poroheart {
+
+// An analytic solution the run is compared with (summary.json "errors"): its name and the
+// parameters that define it, stated independently of the scene's own model blocks.
+struct VerificationSpec {
+  std::string solution;                 // terzaghi | mandel
+  std::map<std::string, double> parameters;
+};
 
 class AnalyticSolution {
  public:

@@ -1,6 +1,6 @@
 #pragma once
 // The registries with every built-in model, built once for the unit tests.
-#include "core/registries.hpp"
+#include "models/registries.hpp"
 
 namespace poroheart::testing {
 

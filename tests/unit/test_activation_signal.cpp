@@ -17,7 +17,7 @@
 #include "core/errors.hpp"
 #include "input_error.hpp"
 #include "temp_dir_test.hpp"
-#include "time/cell_integrators.hpp"
+#include "ode/cell_integrators.hpp"
 
 using namespace poroheart;
 using poroheart::testing::builtin;

@@ -1,4 +1,4 @@
-// The cell integrators (time/cell_integrators): Rush–Larsen, forward Euler and CVODE on a test
+// The cell integrators (ode/cell_integrators): Rush–Larsen, forward Euler and CVODE on a test
 // model with a known solution, and every registered activation model through every method.
 //
 // The test model: a decaying input V and one gate y that follows it,
@@ -16,7 +16,7 @@
 
 #include "builtin_registries.hpp"
 #include "core/errors.hpp"
-#include "time/cell_integrators.hpp"
+#include "ode/cell_integrators.hpp"
 
 using namespace poroheart;
 using poroheart::testing::builtin;

@@ -14,7 +14,7 @@
 #include "core/config.hpp"
 #include "core/errors.hpp"
 #include "core/parameters.hpp"
-#include "core/registries.hpp"
+#include "models/registries.hpp"
 #include "core/registry.hpp"
 #include "core/suggest.hpp"
 #include "input_error.hpp"

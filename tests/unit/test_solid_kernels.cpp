@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "core/registries.hpp"
+#include "models/registries.hpp"
 #include "fem/reference_element.hpp"
 #include "mesh/mesh.hpp"
 #include "physics/material.hpp"

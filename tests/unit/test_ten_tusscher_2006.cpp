@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "builtin_registries.hpp"
-#include "time/cell_integrators.hpp"
+#include "ode/cell_integrators.hpp"
 
 using namespace poroheart;
 using poroheart::testing::builtin;

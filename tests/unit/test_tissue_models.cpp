@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "core/parameters.hpp"
-#include "core/registries.hpp"
+#include "models/registries.hpp"
 #include "models/tissue_model.hpp"
 #include "physics/material.hpp"
 

@@ -4,7 +4,7 @@
 
 #include <array>
 
-#include "core/registries.hpp"
+#include "models/registries.hpp"
 
 using namespace poroheart;
 

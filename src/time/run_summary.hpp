@@ -1,14 +1,12 @@
 #pragma once
-// Advances a scene in time: for each step, Newton on the solid at t_{n+1} (quasi-static,
-// loads and prescribed displacements scaled by their time functions); a failed step is cut
-// and retried; accepted steps record probes and, every N steps, the VTU/PVD output.
+// What a run is asked to do (restart, wall-time limit) and what it did (summary.json).
 #include <chrono>
 #include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "scene/scene.hpp"
+#include <filesystem>
 #include "time/run_stats.hpp"
 
 namespace poroheart {
@@ -45,13 +43,5 @@ struct RunSummary {
   std::map<std::string, double> errors;  // against the verification solution, if any
   double cpu_time_s = 0.0;               // summed over ranks
 };
-
-// Runs the scene; throws SolveError (after writing summary.json with status "solve_failed")
-// when a step cannot be completed even after cutting it down to dt_min. A run stopped by a
-// signal or the wall-time limit returns with status "interrupted" after writing a checkpoint.
-RunSummary run_scene(const Scene& scene, const RunOptions& options);
-
-// A scene without mechanics: monodomain electrophysiology alone (called by run_scene).
-RunSummary run_electrophysiology(const Scene& scene, const RunOptions& options);
 
 }  // namespace poroheart

@@ -12,7 +12,7 @@
 //                   gates.
 //   cvode:          SUNDIALS CVODE, variable-order BDF with Newton's method and a dense direct
 //                   solver (the model's Jacobian, else CVODE's difference quotients), rtol/atol;
-//                   it stops exactly at t + dt and ignores substeps (time/cell_cvode.cpp).
+//                   it stops exactly at t + dt and ignores substeps (ode/cell_cvode.cpp).
 #include <memory>
 #include <span>
 #include <string>

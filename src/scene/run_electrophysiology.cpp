@@ -9,14 +9,14 @@
 #include "core/collectively.hpp"
 #include "core/errors.hpp"
 #include "io/checkpoint.hpp"
-#include "io/field_output.hpp"
-#include "io/probes.hpp"
-#include "io/summary.hpp"
+#include "output/field_output.hpp"
+#include "output/probes.hpp"
+#include "scene/summary.hpp"
 #include "mesh/topology.hpp"
 #include "time/progress.hpp"
 #include "time/run_stats.hpp"
 #include "time/stop_control.hpp"
-#include "time/time_manager.hpp"
+#include "scene/run_scene.hpp"
 
 namespace poroheart {
 
@@ -57,7 +57,7 @@ RunSummary run_electrophysiology(const Scene& scene, const RunOptions& options) 
     csv = restart ? std::make_unique<ProbeCsv>(scene.output.directory / "probes.csv", s.probe_columns, resume_at)
                   : std::make_unique<ProbeCsv>(scene.output.directory / "probes.csv", s.probe_columns);
   std::unique_ptr<FieldOutput> fields;
-  if (scene.output.vtu) fields = std::make_unique<FieldOutput>(scene, nullptr, &ep, resume_at);
+  if (scene.output.vtu) fields = std::make_unique<FieldOutput>(scene.name, scene.mesh, scene.output, nullptr, &ep, resume_at);
 
   double t = 0.0;
   int step = 0;

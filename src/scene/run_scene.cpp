@@ -1,4 +1,4 @@
-#include "time/time_manager.hpp"
+#include "scene/run_scene.hpp"
 
 #include "time/run_stats.hpp"
 
@@ -16,9 +16,9 @@
 #include "core/petsc_error.hpp"
 #include "fem/dof_layout.hpp"
 #include "io/checkpoint.hpp"
-#include "io/field_output.hpp"
-#include "io/probes.hpp"
-#include "io/summary.hpp"
+#include "output/field_output.hpp"
+#include "output/probes.hpp"
+#include "scene/summary.hpp"
 #include "mesh/topology.hpp"
 #include "solve/newton.hpp"
 #include "time/progress.hpp"
@@ -136,7 +136,7 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
       csv = restart ? std::make_unique<ProbeCsv>(scene.output.directory / "probes.csv", s.probe_columns, resume_at)
                     : std::make_unique<ProbeCsv>(scene.output.directory / "probes.csv", s.probe_columns);
   });
-  if (scene.output.vtu) fields = std::make_unique<FieldOutput>(scene, &problem, ep.get(), resume_at);
+  if (scene.output.vtu) fields = std::make_unique<FieldOutput>(scene.name, scene.mesh, scene.output, &problem, ep.get(), resume_at);
   bool needs_reactions = rank == 0 && probes->needs_reactions();
   {
     int nr = needs_reactions;

@@ -2,7 +2,7 @@
 #include <filesystem>
 
 #include "scene/scene.hpp"
-#include "time/time_manager.hpp"
+#include "time/run_summary.hpp"
 
 namespace poroheart {
 

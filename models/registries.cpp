@@ -1,4 +1,4 @@
-#include "core/registries.hpp"
+#include "models/registries.hpp"
 
 #include "models/activation/register.hpp"
 #include "models/perfusion/register.hpp"

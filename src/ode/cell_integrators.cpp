@@ -1,4 +1,4 @@
-#include "time/cell_integrators.hpp"
+#include "ode/cell_integrators.hpp"
 
 #include <Eigen/Dense>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "core/errors.hpp"
-#include "time/cell_cvode.hpp"
+#include "ode/cell_cvode.hpp"
 
 namespace poroheart {
 namespace {

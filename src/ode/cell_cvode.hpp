@@ -1,5 +1,5 @@
 #pragma once
-// The CVODE workspace of one CellIntegrator (time/cell_cvode.cpp is the only file that includes
+// The CVODE workspace of one CellIntegrator (ode/cell_cvode.cpp is the only file that includes
 // SUNDIALS): BDF, Newton's method, a dense direct linear solver, the model's analytic Jacobian
 // when it has one (CVODE's difference quotients otherwise). Built once for the model's number of
 // states; every advance() re-initialises it (CVodeReInit) from the state of the point at hand.
@@ -21,7 +21,7 @@ class CvodeCell {
   // Throws SolveError with CVODE's flag and message if CVODE fails.
   void advance(double t, double dt, const ActivationInputs& in, std::span<double> y);
 
-  struct Impl;  // SUNDIALS' objects (time/cell_cvode.cpp)
+  struct Impl;  // SUNDIALS' objects (ode/cell_cvode.cpp)
 
  private:
   std::unique_ptr<Impl> impl_;

@@ -1,4 +1,4 @@
-#include "io/summary.hpp"
+#include "scene/summary.hpp"
 
 #include <fstream>
 #include <nlohmann/json.hpp>

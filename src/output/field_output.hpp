@@ -10,7 +10,7 @@
 #include "io/vtu_writer.hpp"
 #include "physics/monodomain.hpp"
 #include "physics/solid_problem.hpp"
-#include "scene/scene.hpp"
+#include "output/output_options.hpp"
 
 namespace poroheart {
 
@@ -18,14 +18,17 @@ class FieldOutput {
  public:
   // Either may be null (no mechanics, no electrophysiology); not both. resume_at >= 0: a restart,
   // the existing .pvd index is continued from its entries up to that time.
-  FieldOutput(const Scene& scene, SolidProblem* problem, const Monodomain* ep, double resume_at = -1.0);
+  FieldOutput(std::string name, const Mesh& mesh, const OutputOptions& options, SolidProblem* problem,
+              const Monodomain* ep, double resume_at = -1.0);
   // Writes the fields the scene asks for at step/time t (all ranks call it); U is the solid's
   // solution (unused without mechanics).
   void write(int step, double t, Vec U);
 
  private:
   void write_mechanics(double t, Vec U, io::VtuPiece& piece);
-  const Scene& scene_;
+  std::string name_;
+  const Mesh& mesh_;
+  const OutputOptions& options_;
   SolidProblem* problem_;
   const Monodomain* ep_;
   const DofLayout& dofs_;

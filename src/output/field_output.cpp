@@ -1,4 +1,4 @@
-#include "io/field_output.hpp"
+#include "output/field_output.hpp"
 
 #include <mpi.h>
 
@@ -12,10 +12,10 @@
 
 namespace poroheart {
 
-FieldOutput::FieldOutput(const Scene& scene, SolidProblem* problem, const Monodomain* ep, double resume_at)
-    : scene_(scene), problem_(problem), ep_(ep), dofs_(problem ? problem->dofs() : ep->dofs()),
-      dir_(scene.output.directory) {
-  const Mesh& mesh = scene.mesh;
+FieldOutput::FieldOutput(std::string name, const Mesh& mesh, const OutputOptions& options, SolidProblem* problem,
+                         const Monodomain* ep, double resume_at)
+    : name_(std::move(name)), mesh_(mesh), options_(options), problem_(problem), ep_(ep),
+      dofs_(problem ? problem->dofs() : ep->dofs()), dir_(options.directory) {
   const auto& my_cells = dofs_.my_cells;
   for (auto c : my_cells)
     for (auto n : mesh.cells.cell(c)) nodes_.push_back(n);
@@ -26,13 +26,13 @@ FieldOutput::FieldOutput(const Scene& scene, SolidProblem* problem, const Monodo
       connectivity_.push_back(std::lower_bound(nodes_.begin(), nodes_.end(), n) - nodes_.begin());
   collectively([&] {  // rank 0 writes the index
     if (dofs_.rank != 0) return;
-    const auto file = dir_ / (scene.name + ".pvd");
+    const auto file = dir_ / (name_ + ".pvd");
     pvd_ = resume_at >= 0.0 ? std::make_unique<io::PvdSeries>(file, resume_at) : std::make_unique<io::PvdSeries>(file);
   });
 }
 
 void FieldOutput::write_mechanics(double t, Vec U, io::VtuPiece& piece) {
-  const auto& fields = scene_.output.fields;
+  const auto& fields = options_.fields;
   const DofLayout& d = dofs_;
   std::vector<double> u, p;
   problem_->local_node_fields(U, nodes_, u, p);
@@ -68,8 +68,8 @@ void FieldOutput::write_mechanics(double t, Vec U, io::VtuPiece& piece) {
 }
 
 void FieldOutput::write(int step, double t, Vec U) {
-  const Mesh& mesh = scene_.mesh;
-  const auto& fields = scene_.output.fields;
+  const Mesh& mesh = mesh_;
+  const auto& fields = options_.fields;
   const DofLayout& d = dofs_;
   io::VtuPiece piece;
   for (auto n : nodes_) piece.points.push_back(mesh.X[n]);
@@ -89,12 +89,12 @@ void FieldOutput::write(int step, double t, Vec U) {
 
   char stem[64];
   std::snprintf(stem, sizeof stem, "_%06d", step);
-  const std::string base = scene_.name + stem;
+  const std::string base = name_ + stem;
   const std::string file = d.ranks == 1 ? base + ".vtu" : base + "_p" + std::to_string(d.rank) + ".vtu";
   // A failure on one rank must stop all of them (no rank may wait for another forever).
   std::string error;
   try {
-    io::write_vtu(dir_ / file, piece, scene_.output.compression);
+    io::write_vtu(dir_ / file, piece, options_.compression);
   } catch (const std::exception& e) {
     error = e.what();
   }

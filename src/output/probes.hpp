@@ -3,18 +3,28 @@
 // (summary.json): field values at reference points, reaction forces, cavity volumes.
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "mesh/mesh.hpp"
 #include "physics/solid_problem.hpp"
-#include "scene/scene.hpp"
 
 namespace poroheart {
 
-// The cell of `mesh` that contains the reference point x, and the shape function values there
-// (the best fit when x lies on faces shared by cells); false if x is outside the mesh.
-bool locate_point(const Mesh& mesh, const Vec3& x, std::size_t& cell, Eigen::VectorXd& N);
+enum class ProbeKind {
+  Position, Displacement, Pressure, ReactionForce, CavityVolume, FluidMass, FluidOutflow, ActiveTension,
+  PressureMax, PressureMin, ActivationTime, Potential, StrainEnergy, KineticEnergy
+};
+
+struct ProbeSpec {
+  std::string name;
+  ProbeKind kind = ProbeKind::Position;
+  Vec3 point = Vec3::Zero();
+  std::string surface;
+  int tag = 0;
+  std::optional<int> region;  // pressure_max / pressure_min over this region's cells (else all)
+};
 
 class Probes {
  public:

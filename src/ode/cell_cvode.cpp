@@ -3,7 +3,7 @@
 // The only file that includes SUNDIALS. One workspace per CellIntegrator; CVodeReInit on every call,
 // because the integrator serves many points in turn, and a stop time so that CVODE never steps (or
 // evaluates the model) past t + dt.
-#include "time/cell_cvode.hpp"
+#include "ode/cell_cvode.hpp"
 
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
