@@ -136,6 +136,36 @@ std::vector<std::pair<int, std::filesystem::path>> checkpoints(const std::filesy
 
 }  // namespace
 
+void CheckpointState::entry(const std::string& name, Vec v) {
+  if (reading_) {
+    file_.read(name, v);
+  } else {
+    file_.write(name, v);
+  }
+}
+
+void CheckpointState::entry(const std::string& name, std::vector<double>& local) {
+  if (reading_) {
+    file_.read(name, local);
+  } else {
+    file_.write(name, local);
+  }
+}
+
+void CheckpointState::entry(const std::string& name, double& value) {
+  if (reading_) {
+    value = file_.read_scalar(name);
+  } else {
+    file_.write(name, value);
+  }
+}
+
+void CheckpointState::entry(const std::string& name, int& value) {
+  double v = value;
+  entry(name, v);
+  value = static_cast<int>(v);
+}
+
 std::filesystem::path latest_checkpoint(const std::filesystem::path& directory) {
   const auto found = checkpoints(directory);
   return found.empty() ? std::filesystem::path() : found.back().second;

@@ -41,6 +41,30 @@ class CheckpointFile {
   PetscViewer viewer_ = nullptr;
 };
 
+// One list of a stage's state for both directions: each entry is named once, and written to a
+// checkpoint or read back from one on restart, so that the two cannot disagree. `t` is the
+// checkpoint's time (what a stage needs to rebuild derived values on reading); `at_stop` marks a
+// checkpoint written because the run stops (it may hold more, e.g. a kept Jacobian).
+class CheckpointState {
+ public:
+  CheckpointState(CheckpointFile& file, bool reading, double t, bool at_stop = false)
+      : file_(file), reading_(reading), t_(t), at_stop_(at_stop) {}
+  bool reading() const { return reading_; }
+  bool at_stop() const { return at_stop_; }
+  double t() const { return t_; }
+  CheckpointFile& file() { return file_; }
+  void entry(const std::string& name, Vec v);                         // a distributed vector
+  void entry(const std::string& name, std::vector<double>& local);    // this rank's part
+  void entry(const std::string& name, double& value);
+  void entry(const std::string& name, int& value);
+
+ private:
+  CheckpointFile& file_;
+  bool reading_;
+  double t_;
+  bool at_stop_;
+};
+
 // The newest checkpoint in `directory` (checkpoint_<step>.h5), or an empty path if none.
 std::filesystem::path latest_checkpoint(const std::filesystem::path& directory);
 // checkpoint_<step>.h5 in `directory`.

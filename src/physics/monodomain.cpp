@@ -361,23 +361,14 @@ void Monodomain::restore() {
       tension_[k] = options_.tension_model->tension(0.0, {states_.data() + k * stride + n_cell_, n_tension_});
 }
 
-void Monodomain::write_checkpoint(CheckpointFile& file) const {
-  file.write("ep_states", states_n_);
-  file.write("ep_activation", activation_n_);
+void Monodomain::state(CheckpointState& c) {
+  c.entry("ep_states", states_n_);
+  c.entry("ep_activation", activation_n_);
   for (std::size_t i = 0; i < points_.size(); ++i) {  // replicated on every rank
-    file.write("ep_point_" + std::to_string(i) + "_value", points_[i].value_n);
-    file.write("ep_point_" + std::to_string(i) + "_activation", points_[i].activation_n);
+    c.entry("ep_point_" + std::to_string(i) + "_value", points_[i].value_n);
+    c.entry("ep_point_" + std::to_string(i) + "_activation", points_[i].activation_n);
   }
-}
-
-void Monodomain::read_checkpoint(CheckpointFile& file) {
-  file.read("ep_states", states_n_);
-  file.read("ep_activation", activation_n_);
-  for (std::size_t i = 0; i < points_.size(); ++i) {
-    points_[i].value_n = file.read_scalar("ep_point_" + std::to_string(i) + "_value");
-    points_[i].activation_n = file.read_scalar("ep_point_" + std::to_string(i) + "_activation");
-  }
-  restore();
+  if (c.reading()) restore();
 }
 
 int Monodomain::track_point(const Vec3& X) {

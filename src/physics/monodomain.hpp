@@ -73,9 +73,8 @@ class Monodomain {
   void commit();
   void restore();
 
-  // The committed state (cell states, activation times, tracked points) to/from a checkpoint.
-  void write_checkpoint(CheckpointFile& file) const;
-  void read_checkpoint(CheckpointFile& file);
+  // The committed state (cell states, activation times, tracked points) in a checkpoint.
+  void state(CheckpointState& c);
 
   // A point whose potential and activation time are tracked (InputError if outside the mesh);
   // returns its index. Call before the first advance().

@@ -1,7 +1,6 @@
 #pragma once
-// Advances a scene in time: for each step, Newton on the solid at t_{n+1} (quasi-static,
-// loads and prescribed displacements scaled by their time functions); a failed step is cut
-// and retried; accepted steps record probes and, every N steps, the VTU/PVD output.
+// Runs a scene: builds the fields and stages it names (activation, electrophysiology, mechanics,
+// output) and advances them with the time loop (time/time_loop.hpp); writes summary.json.
 #include "scene/scene.hpp"
 #include "time/run_summary.hpp"
 
@@ -11,8 +10,5 @@ namespace poroheart {
 // when a step cannot be completed even after cutting it down to dt_min. A run stopped by a
 // signal or the wall-time limit returns with status "interrupted" after writing a checkpoint.
 RunSummary run_scene(const Scene& scene, const RunOptions& options);
-
-// A scene without mechanics: monodomain electrophysiology alone (called by run_scene).
-RunSummary run_electrophysiology(const Scene& scene, const RunOptions& options);
 
 }  // namespace poroheart

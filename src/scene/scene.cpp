@@ -307,12 +307,14 @@ std::vector<std::string> stage_names(const Scene& scene) {
       ode = ode || !m.activation->states().empty();
     }
   if (activation) stages.emplace_back(ode ? "activation_ode" : "activation_prescribed");
-  if (scene.electrophysiology) {
-    stages.emplace_back(scene.electrophysiology->tension_model ? "cell_ode+tension" : "cell_ode");
-    stages.emplace_back("monodomain_diffusion");
+  if (scene.electrophysiology)
+    stages.emplace_back(scene.electrophysiology->tension_model ? "cell_ode+tension+monodomain_diffusion"
+                                                               : "cell_ode+monodomain_diffusion");
+  if (scene.mechanics) {
+    const std::string solid = scene.solid.inertia ? "solid_dynamic_theta" : "solid_quasi_static";
+    stages.push_back(scene.solid.perfusion ? solid + "+darcy_theta" : solid);
   }
-  if (scene.mechanics) stages.emplace_back(scene.solid.inertia ? "solid_dynamic_theta" : "solid_quasi_static");
-  if (scene.solid.perfusion) stages.emplace_back("darcy_theta");
+  stages.emplace_back("output");
   return stages;
 }
 

@@ -42,11 +42,12 @@ struct Scene {
   std::optional<double> max_wall_time_s;
 };
 
-// The stages a run of this scene advances each step, in their order: the regions' activation
-// (activation_ode, or activation_prescribed when no model has ODE states), the cells and the
-// monodomain (cell_ode or cell_ode+tension, monodomain_diffusion), the solid
-// (solid_quasi_static or solid_dynamic_theta) and Darcy flow (darcy_theta). summary.json and
-// `poroheart check` list these.
+// The names of the stages a run of this scene advances each step, in their order (the stages'
+// own name(), without building them): the regions' activation (activation_ode, or
+// activation_prescribed when no model has ODE states), the monodomain (cell_ode or
+// cell_ode+tension, then +monodomain_diffusion), the solid (solid_quasi_static or
+// solid_dynamic_theta, +darcy_theta with perfusion: one monolithic solve) and the output.
+// summary.json and `poroheart check` list these.
 std::vector<std::string> stage_names(const Scene& scene);
 
 // A uniform frame {f: [x, y, z], s: [x, y, z]} (s optional, made orthogonal to f).

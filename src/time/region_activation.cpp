@@ -53,24 +53,15 @@ double RegionActivation::apply_point_tensions(double t) {
   return global[1] > 0.0 ? global[0] / global[1] : 0.0;
 }
 
-void RegionActivation::write(CheckpointFile& f, const std::string& key) const {
+void RegionActivation::state(CheckpointState& c, const std::string& key) {
   if (varies_) {
-    f.write(key + "points", y_n_);
-    return;
+    c.entry(key + "points", y_n_);
+  } else {
+    for (std::size_t k = 0; k < y_n_.size(); ++k) c.entry(key + std::to_string(k), y_n_[k]);
   }
-  for (std::size_t k = 0; k < y_n_.size(); ++k) f.write(key + std::to_string(k), y_n_[k]);
-}
-
-void RegionActivation::read(CheckpointFile& f, const std::string& key, double t) {
-  if (varies_) {
-    f.read(key + "points", y_n_);
-    y_ = y_n_;
-    Ta_ = apply_point_tensions(t);
-    return;
-  }
-  for (std::size_t k = 0; k < y_n_.size(); ++k) y_n_[k] = f.read_scalar(key + std::to_string(k));
+  if (!c.reading()) return;
   y_ = y_n_;
-  Ta_ = material_.activation->tension(t, y_n_);
+  Ta_ = varies_ ? apply_point_tensions(c.t()) : material_.activation->tension(c.t(), y_n_);
 }
 
 }  // namespace poroheart

@@ -29,9 +29,8 @@ class RegionActivation {
   // The region's tension (kPa) of the last step: where it varies in space, its volume mean.
   double tension() const { return Ta_; }
 
-  // The committed state under names that start with `key`; read() resumes at time t. Collective.
-  void write(CheckpointFile& f, const std::string& key) const;
-  void read(CheckpointFile& f, const std::string& key, double t);
+  // The committed state in a checkpoint, under names that start with `key`. Collective.
+  void state(CheckpointState& c, const std::string& key);
 
  private:
   const Material& material_;

@@ -56,7 +56,7 @@ def main():
         checks.append((f"heart_no_perfusion: dofs {s['dofs']}, fields {s['fields']}, stages {s['stages']}: "
                        "no pressure field, no Darcy stage, no potential field or EP stage",
                        "pressure" not in s["dofs"] and "pore_pressure" not in s["fields"]
-                       and "darcy_theta" not in s["stages"] and "potential" not in s["dofs"]
+                       and not any("darcy" in x for x in s["stages"]) and "potential" not in s["dofs"]
                        and "potential" not in s["fields"] and not any("monodomain" in x for x in s["stages"])))
         checks.append((f"heart_no_perfusion contracts: LV {v0:.0f} -> {vmin:.0f} mm^3", vmin < v0 * (1 - 0.002)))
 
@@ -66,7 +66,7 @@ def main():
         checks.append(("heart_electromechanics runs: " + err, False))
     else:
         checks.append((f"heart_electromechanics: stages {s['stages']}, fields {s['fields']}",
-                       s["stages"][:2] == ["cell_ode+tension", "monodomain_diffusion"] and "potential" in s["fields"]
+                       s["stages"][0] == "cell_ode+tension+monodomain_diffusion" and "potential" in s["fields"]
                        and "activation_ode" not in s["stages"] and s["dofs"].get("potential", 0) > 0))
         vmax_apex = max(r["V_apex"] for r in rows)
         fw, sp = rows[-1]["activation_free_wall"], rows[-1]["activation_septum"]

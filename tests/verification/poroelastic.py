@@ -64,7 +64,7 @@ def terzaghi(exe, out, root):
         (f"Terzaghi: fluid volume out {vout:.10e} = stored-fluid loss {change:.10e} (rel. {mismatch:.1e} <= 1e-8)",
          mismatch <= 1e-8),
         ("Terzaghi: summary lists the Darcy stage and pressure dofs",
-         "darcy_theta" in s["stages"] and s["dofs"].get("pressure", 0) > 0 and "pore_pressure" in s["fields"]),
+         "solid_quasi_static+darcy_theta" in s["stages"] and s["dofs"].get("pressure", 0) > 0 and "pore_pressure" in s["fields"]),
     ]
 
 
@@ -160,7 +160,7 @@ probes:
     d = run(exe, dry, os.path.join(out, "dry"))
     return [
         ("without perfusion: no pressure dofs, no Darcy stage, no pore pressure field",
-         "pressure" not in d["dofs"] and d["stages"] == ["solid_quasi_static"] and "pore_pressure" not in d["fields"]
+         "pressure" not in d["dofs"] and d["stages"] == ["solid_quasi_static", "output"] and "pore_pressure" not in d["fields"]
          and "perfusion" not in d),
         (f"inflow: stored fluid grows by {gain:.10e} = inflow {vol_in:.10e} (rel. {rel:.1e} <= 1e-8)", rel <= 1e-8),
         (f"inflow: the inflow volume {vol_in:.10f} is the theta-rule integral {expected:.10f} of the prescribed cosine-ramp rate",

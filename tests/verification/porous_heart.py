@@ -110,7 +110,7 @@ def main():
     checks.append((f"{len(rows) - 1} steps, all probe values finite, status {s['status']}",
                    finite and s["status"] == "success" and t[-1] == 0.9))
     checks.append(("the scene built the activation, solid and Darcy stages and the pore pressure field",
-                   s["stages"] == ["activation_ode", "solid_dynamic_theta", "darcy_theta"]
+                   s["stages"] == ["activation_ode", "solid_dynamic_theta+darcy_theta", "output"]
                    and "pore_pressure" in s["fields"]))
     # The same heart with another activation model, chosen on the command line only.
     swap = os.path.join(out, "twitch")

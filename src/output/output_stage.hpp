@@ -1,0 +1,69 @@
+#pragma once
+// The output stage: at every accepted step (and the initial state) the probes (probes.csv,
+// written by rank 0), every `output.every` steps the VTU/PVD fields, and, for a verification
+// scene, the space–time error of the pressure against the analytic solution.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "output/field_output.hpp"
+#include "output/output_options.hpp"
+#include "output/probes.hpp"
+#include "time/activation_stage.hpp"
+#include "time/mechanics_stage.hpp"
+#include "time/stage.hpp"
+#include "verification/analytic.hpp"
+
+namespace poroheart {
+
+// What the output reads; the solid parts are null without mechanics, ep without electrophysiology.
+struct OutputSources {
+  const Mesh* mesh = nullptr;
+  SolidProblem* problem = nullptr;
+  const MechanicsStage* mechanics = nullptr;
+  const ActivationStage* activation = nullptr;
+  Monodomain* ep = nullptr;
+  const AnalyticSolution* analytic = nullptr;
+};
+
+class OutputStage : public Stage {
+ public:
+  // resume_at >= 0: a restart at that time (probes.csv and the .pvd index are cut back to it and
+  // continued). Collective; InputError if a probe cannot be set up.
+  OutputStage(const std::string& name, const OutputOptions& options, std::vector<ProbeSpec> probes,
+              const OutputSources& sources, double resume_at);
+  ~OutputStage() override;
+  OutputStage(const OutputStage&) = delete;
+  OutputStage& operator=(const OutputStage&) = delete;
+
+  std::string name() const override { return "output"; }
+  StageStep advance(double, double) override { return {}; }
+  void accept(const AcceptedStep& step) override;
+  void state(CheckpointState& c) override;
+  void report(RunSummary& s) const override;
+
+  const std::vector<ProbeSpec>& probes() const { return specs_; }
+  const std::vector<int>& probe_widths() const { return widths_; }
+
+ private:
+  std::vector<double> probe_values(const AcceptedStep& step);
+  std::vector<double> on_rank_zero(Vec v);  // the whole vector on rank 0 (collective)
+  OutputSources in_;
+  std::vector<ProbeSpec> specs_;
+  std::vector<int> widths_;
+  std::vector<std::string> columns_;
+  std::vector<int> tracked_;                 // per probe: its electrophysiology point, or -1
+  std::unique_ptr<Probes> probes_;           // rank 0, with mechanics
+  std::unique_ptr<ProbeCsv> csv_;            // rank 0
+  std::unique_ptr<FieldOutput> fields_;
+  bool needs_reactions_ = false;
+  Vec R_raw_ = nullptr;
+  VecScatter to_zero_ = nullptr;             // the whole solid solution on rank 0, for the probes
+  Vec full_ = nullptr;
+  int rank_ = 0;
+  std::vector<double> last_values_;
+  double error2_ = 0.0, reference2_ = 0.0;   // space–time integrals of the pressure error
+  double output_s_ = 0.0, verification_s_ = 0.0;
+};
+
+}  // namespace poroheart
