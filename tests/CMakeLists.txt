@@ -220,8 +220,8 @@ set_tests_properties(porous_heart_coarse heart_dti heart_variants activation_sig
 set(LAYER_CHECKS
   "core:models/registries.hpp:fails" "models:mesh/mesh.hpp:fails" "mesh:fem/quadrature.hpp:fails"
   "io:physics/solid_problem.hpp:fails" "physics:time/stop_control.hpp:fails"
-  "solve:output/probes.hpp:fails" "time:scene/scene.hpp:fails" "output:scene/summary.hpp:fails"
-  "verification:scene/scene.hpp:fails" "physics:mesh/mesh.hpp:compiles" "scene:solve/newton.hpp:compiles")
+  "solve:physics/solid_problem.hpp:fails" "time:scene/scene.hpp:fails" "output:scene/summary.hpp:fails"
+  "verification:scene/scene.hpp:fails" "physics:mesh/mesh.hpp:compiles" "physics:solve/nonlinear_problem.hpp:compiles")
 foreach(check ${LAYER_CHECKS})
   string(REPLACE ":" ";" parts ${check})
   list(GET parts 0 layer)

@@ -17,7 +17,7 @@
 #include "fibers/write_fibers.hpp"
 #include "mesh/read_mesh.hpp"
 #include "mesh/topology.hpp"
-#include "scene/scene.hpp"
+#include "scene/readers.hpp"
 #include "scene/run_scene.hpp"
 
 namespace poroheart {

@@ -321,4 +321,12 @@ const QuadratureRule& quadrature(CellType type, int degree) {
   return rule_table()[static_cast<std::size_t>(ty)][static_cast<std::size_t>(degree)];
 }
 
+int default_quadrature_degree(CellType type, bool perfusion) {
+  switch (type) {
+    case CellType::Tet10: case CellType::Tri6: return 4;
+    case CellType::Hex8: case CellType::Quad4: return 3;
+    default: return perfusion ? 2 : 1;
+  }
+}
+
 }  // namespace poroheart

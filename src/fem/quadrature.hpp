@@ -28,6 +28,11 @@ inline constexpr int kMaxQuadratureDegree = 12;
 // Throws std::invalid_argument for degree < 0 or degree > kMaxQuadratureDegree.
 const QuadratureRule& quadrature(CellType type, int degree);
 
+// The default degree of a solid on cells of `type`: exact for the mass matrix of the cell's own
+// shape functions (quadratic cells, tensor-product cells, and the fluid content of P1-P1 simplices
+// with perfusion), one point for the constant strain of linear simplices.
+int default_quadrature_degree(CellType type, bool perfusion);
+
 // n-point Gauss–Jacobi rule for the weight (1-t)^alpha on [0,1] (alpha = 0: Gauss–Legendre),
 // computed by Golub–Welsch and polished by Newton; exact for polynomials of degree 2n-1.
 // Exposed for tests and for special integrals.

@@ -102,7 +102,7 @@ std::vector<double> OutputStage::probe_values(const AcceptedStep& step) {
     const Vec U = in_.mechanics->displacement();
     full = on_rank_zero(U);
     if (needs_reactions_) {
-      in_.problem->residual(U, step.t, R_raw_, true);
+      in_.problem->raw_residual(U, step.t, R_raw_);
       raw = on_rank_zero(R_raw_);
     }
   }

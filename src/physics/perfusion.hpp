@@ -2,8 +2,10 @@
 // Darcy perfusion of the tissue (Vuong, Yoshihara & Wall, CMAME 283 (2015) 1240): the laws and
 // fluid constants a scene's `perfusion` block names. A scene without the block has none of it.
 #include <memory>
+#include <vector>
 
 #include "models/perfusion_model.hpp"
+#include "physics/material.hpp"
 
 namespace poroheart {
 
@@ -17,5 +19,9 @@ struct Perfusion {
   // constrained modulus; 0 switches it off (Taylor–Hood needs none).
   double stabilization_modulus = 0.0;
 };
+
+// The default M of the stabilisation: the largest normal stiffness dS_ii/dE_ii of the materials
+// at rest (lambda + 2 mu for isotropic laws).
+double rest_normal_stiffness(const std::vector<Material>& materials, int dim);
 
 }  // namespace poroheart

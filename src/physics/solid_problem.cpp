@@ -243,9 +243,9 @@ void SolidProblem::assemble_mass() {
     PH_PETSC(MatSetValues(mass_, n, idx.data(), n, idx.data(), M.data(), ADD_VALUES));
   }
   // Explicit zeros on the pressure diagonal: initial_acceleration puts identity rows there.
-  std::vector<PetscInt> u_rows, p_rows;
-  field_rows(u_rows, p_rows);
-  for (PetscInt row : p_rows) PH_PETSC(MatSetValue(mass_, row, row, 0.0, ADD_VALUES));
+  const std::vector<FieldRows> f = fields();
+  if (f.size() > 1)
+    for (PetscInt row : f[1].rows) PH_PETSC(MatSetValue(mass_, row, row, 0.0, ADD_VALUES));
   PH_PETSC(MatAssemblyBegin(mass_, MAT_FINAL_ASSEMBLY));
   PH_PETSC(MatAssemblyEnd(mass_, MAT_FINAL_ASSEMBLY));
 }
@@ -256,14 +256,13 @@ void SolidProblem::initial_acceleration(Vec U, double t, Vec A) {
   PH_PETSC(MatDuplicate(mass_, MAT_COPY_VALUES, &M));
   const Vec saved = inertia_history_;
   inertia_history_ = nullptr;  // the static residual only
-  residual(U, t, rhs, true);
+  raw_residual(U, t, rhs);
   inertia_history_ = saved;
   PH_PETSC(VecScale(rhs, -1.0));
   // Prescribed and pressure dofs get a = 0: identity rows, zero right-hand side.
   std::vector<PetscInt> fixed = dirichlet_rows_;
-  std::vector<PetscInt> u_rows, p_rows;
-  field_rows(u_rows, p_rows);
-  fixed.insert(fixed.end(), p_rows.begin(), p_rows.end());
+  const std::vector<FieldRows> f = fields();
+  if (f.size() > 1) fixed.insert(fixed.end(), f[1].rows.begin(), f[1].rows.end());
   PH_PETSC(MatZeroRowsColumns(M, static_cast<PetscInt>(fixed.size()), fixed.data(), 1.0, nullptr, nullptr));
   for (PetscInt row : fixed) PH_PETSC(VecSetValue(rhs, row, 0.0, INSERT_VALUES));
   PH_PETSC(VecAssemblyBegin(rhs));
@@ -443,7 +442,7 @@ void SolidProblem::assemble(Vec U, double t, bool want_tangent, Sink&& sink) {
   release_local_u(loc, lu);
 }
 
-bool SolidProblem::residual(Vec U, double t, Vec R, bool raw) {
+bool SolidProblem::assemble_residual(Vec U, double t, Vec R, bool raw) {
   const auto t0 = std::chrono::steady_clock::now();
   PH_PETSC(VecZeroEntries(R));
   assemble(U, t, false, [&](const std::vector<PetscInt>& idx, const SolidCellOutput& out) {
@@ -500,16 +499,41 @@ void SolidProblem::apply_dirichlet(Vec U, double t) const {
   PH_PETSC(VecRestoreArray(U, &u));
 }
 
-void SolidProblem::field_rows(std::vector<PetscInt>& u_rows, std::vector<PetscInt>& p_rows) const {
-  u_rows.clear();
-  p_rows.clear();
+std::vector<FieldRows> SolidProblem::fields() const {
+  FieldRows u{"u", {}}, p{"p", {}};
   for (std::size_t n = 0; n < mesh_.X.size(); ++n) {
     if (dofs_.node_owner[n] != dofs_.rank) continue;
-    for (int k = 0; k < dofs_.ncomp; ++k) u_rows.push_back(dofs_.u_dof[n] + k);
-    if (dofs_.p_dof[n] >= 0) p_rows.push_back(dofs_.p_dof[n]);
+    for (int k = 0; k < dofs_.ncomp; ++k) u.rows.push_back(dofs_.u_dof[n] + k);
+    if (dofs_.p_dof[n] >= 0) p.rows.push_back(dofs_.p_dof[n]);
   }
-  std::sort(u_rows.begin(), u_rows.end());
-  std::sort(p_rows.begin(), p_rows.end());
+  std::sort(u.rows.begin(), u.rows.end());
+  std::sort(p.rows.begin(), p.rows.end());
+  if (!options_.has_pressure()) return {u};
+  return {u, p};
+}
+
+// Rigid-body modes of the displacement dofs (the near-nullspace of elasticity for AMG):
+// built from the nodal coordinates in the displacement-dof order of this rank.
+MatNullSpace SolidProblem::near_null_space() const {
+  const DofLayout& d = dofs_;
+  std::vector<PetscInt> u_rows;
+  for (std::size_t n = 0; n < mesh_.X.size(); ++n)
+    if (d.node_owner[n] == d.rank)
+      for (int k = 0; k < d.ncomp; ++k) u_rows.push_back(d.u_dof[n] + k);
+  Vec coords;
+  PH_PETSC(VecCreateMPI(PETSC_COMM_WORLD, static_cast<PetscInt>(u_rows.size()), PETSC_DETERMINE, &coords));
+  PH_PETSC(VecSetBlockSize(coords, d.ncomp));
+  PetscScalar* c;
+  PH_PETSC(VecGetArray(coords, &c));
+  std::size_t i = 0;
+  for (std::size_t n = 0; n < mesh_.X.size(); ++n)
+    if (d.node_owner[n] == d.rank)
+      for (int k = 0; k < d.ncomp; ++k) c[i++] = mesh_.X[n][k];
+  PH_PETSC(VecRestoreArray(coords, &c));
+  MatNullSpace nsp;
+  PH_PETSC(MatNullSpaceCreateRigidBody(coords, &nsp));
+  PH_PETSC(VecDestroy(&coords));
+  return nsp;
 }
 
 void SolidProblem::local_cell_fields(Vec U, double t, std::vector<double>& J, std::vector<double>& sigma) {

@@ -15,6 +15,7 @@
 #include "physics/perfusion.hpp"
 #include "fibers/fiber_field.hpp"
 #include "physics/solid_element.hpp"
+#include "solve/nonlinear_problem.hpp"
 
 namespace poroheart {
 
@@ -34,22 +35,27 @@ struct AssemblyTimings {
   long long residuals = 0, jacobians = 0;  // how many of each were assembled
 };
 
-class SolidProblem {
+class SolidProblem : public NonlinearProblem {
  public:
   SolidProblem(const Mesh& mesh, const Topology& topo, const DofLayout& dofs, std::vector<Material> materials,
                std::vector<BoundaryCondition> bcs, SolidOptions options);
-  ~SolidProblem();
+  ~SolidProblem() override;
   SolidProblem(const SolidProblem&) = delete;
   SolidProblem& operator=(const SolidProblem&) = delete;
 
-  Vec create_vector() const;   // distributed, this layout
-  Mat create_matrix() const;   // preallocated MPIAIJ
+  Vec create_vector() const override;   // distributed, this layout
+  Mat create_matrix() const override;   // preallocated MPIAIJ
 
-  // R(U) at time t. Dirichlet rows hold U_i - g_i(t) unless raw (then the assembled
-  // f_int - f_ext, used for reaction forces). Returns false if an element is inverted
+  // R(U) at time t; Dirichlet rows hold U_i - g_i(t). Returns false if an element is inverted
   // (det F <= min_jacobian) — the caller must reject the state.
-  bool residual(Vec U, double t, Vec R, bool raw = false);
-  void jacobian(Vec U, double t, Mat J);
+  bool residual(Vec U, double t, Vec R) override { return assemble_residual(U, t, R, false); }
+  // The assembled f_int - f_ext in every row, Dirichlet rows too (for reaction forces).
+  bool raw_residual(Vec U, double t, Vec R) { return assemble_residual(U, t, R, true); }
+  void jacobian(Vec U, double t, Mat J) override;
+  double jacobian_parameter() const override { return inertia_shift_; }
+  std::vector<FieldRows> fields() const override;  // "u", and "p" with a pressure field
+  MatNullSpace near_null_space() const override;   // rigid-body modes of the displacement dofs
+  double assembly_seconds() const override { return timings_.residual_s + timings_.jacobian_s; }
   // Inertia for the coming step: the acceleration is a = shift U + a_hist (one-step-theta,
   // endpoint form), so the residual gains M a and the Jacobian shift M.
   void set_inertia(double shift, Vec a_hist);
@@ -128,8 +134,6 @@ class SolidProblem {
   const std::vector<BoundaryCondition>& bcs() const { return bcs_; }
   const SolidOptions& options() const { return options_; }
   const AssemblyTimings& timings() const { return timings_; }
-  // Global rows of the displacement and pressure fields (for fieldsplit).
-  void field_rows(std::vector<PetscInt>& u_rows, std::vector<PetscInt>& p_rows) const;
 
  private:
   const Mesh& mesh_;
@@ -170,6 +174,7 @@ class SolidProblem {
   void release_local_u(Vec loc, const double* values);
 
   const Material& material_of_cell(std::size_t cell) const;
+  bool assemble_residual(Vec U, double t, Vec R, bool raw);
   void assemble_mass();
   template <class Sink>
   void assemble(Vec U, double t, bool want_tangent, Sink&& sink);

@@ -21,7 +21,7 @@
 // per capacitance I/(chi C_m) = current[uA/cm^3] / (10 chi[1/mm] C_m[uF/cm^2]) uA/uF.
 #include "core/errors.hpp"
 #include "mesh/topology.hpp"
-#include "scene/scene.hpp"
+#include "scene/readers.hpp"
 
 namespace poroheart {
 namespace {

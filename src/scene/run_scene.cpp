@@ -34,7 +34,7 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
   if (scene.mechanics) {
     dofs = std::make_unique<DofLayout>(build_dof_layout(mesh, topo, scene.solid.has_pressure(), rank, ranks));
     problem = std::make_unique<SolidProblem>(mesh, topo, *dofs, scene.materials, scene.bcs, scene.solid);
-    newton = std::make_unique<NewtonSolver>(*problem, mesh, scene.newton, scene.linear);
+    newton = std::make_unique<NewtonSolver>(*problem, scene.newton, scene.linear);
     activation = std::make_unique<ActivationStage>(*problem, scene.time.cell);
     mechanics = std::make_unique<MechanicsStage>(*problem, *newton, scene.time.theta);
     s.dofs_total = dofs->n_global;

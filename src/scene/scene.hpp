@@ -50,17 +50,6 @@ struct Scene {
 // summary.json and `poroheart check` list these.
 std::vector<std::string> stage_names(const Scene& scene);
 
-// A uniform frame {f: [x, y, z], s: [x, y, z]} (s optional, made orthogonal to f).
-FiberFrame read_frame(const ConfigNode& node);
-
-// The fiber field a `fibers` block describes (rule or file) on `mesh`; InputError on bad input.
-std::shared_ptr<const FiberField> build_fiber_field(const ConfigNode& node, const Mesh& mesh);
-
-// The `electrophysiology` block (monodomain, cell and tension models, conductivities, stimuli);
-// `fibers` is the scene's fiber field, if any. InputError on bad input.
-ElectrophysiologyOptions read_electrophysiology(const ConfigNode& node, const Mesh& mesh, const Registries& registries,
-                                                std::shared_ptr<const FiberField> fibers);
-
 // Reads the config (and the mesh it names) into a Scene; InputError on anything wrong.
 // Unknown keys are rejected once the whole scene has been read.
 Scene build_scene(const Config& config, const Registries& registries);

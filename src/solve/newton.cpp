@@ -9,29 +9,6 @@
 namespace poroheart {
 namespace {
 
-// Rigid-body modes of the displacement dofs (the near-nullspace of elasticity for AMG):
-// built from the nodal coordinates in the displacement-dof order of this rank.
-MatNullSpace rigid_body_modes(const Mesh& mesh, const DofLayout& d) {
-  std::vector<PetscInt> u_rows;
-  for (std::size_t n = 0; n < mesh.X.size(); ++n)
-    if (d.node_owner[n] == d.rank)
-      for (int k = 0; k < d.ncomp; ++k) u_rows.push_back(d.u_dof[n] + k);
-  Vec coords;
-  PH_PETSC(VecCreateMPI(PETSC_COMM_WORLD, static_cast<PetscInt>(u_rows.size()), PETSC_DETERMINE, &coords));
-  PH_PETSC(VecSetBlockSize(coords, d.ncomp));
-  PetscScalar* c;
-  PH_PETSC(VecGetArray(coords, &c));
-  std::size_t i = 0;
-  for (std::size_t n = 0; n < mesh.X.size(); ++n)
-    if (d.node_owner[n] == d.rank)
-      for (int k = 0; k < d.ncomp; ++k) c[i++] = mesh.X[n][k];
-  PH_PETSC(VecRestoreArray(coords, &c));
-  MatNullSpace nsp;
-  PH_PETSC(MatNullSpaceCreateRigidBody(coords, &nsp));
-  PH_PETSC(VecDestroy(&coords));
-  return nsp;
-}
-
 // Sets a PETSc option unless the options database has it already (from the config or the command line).
 void set_default_option(const char* name, const char* value) {
   PetscBool set = PETSC_FALSE;
@@ -41,7 +18,7 @@ void set_default_option(const char* name, const char* value) {
 
 }  // namespace
 
-NewtonSolver::NewtonSolver(SolidProblem& problem, const Mesh& mesh, NewtonOptions newton, LinearSolverOptions linear)
+NewtonSolver::NewtonSolver(NonlinearProblem& problem, NewtonOptions newton, LinearSolverOptions linear)
     : problem_(problem) {
   residual_ = problem.create_vector();
   last_state_ = problem.create_vector();
@@ -60,7 +37,7 @@ NewtonSolver::NewtonSolver(SolidProblem& problem, const Mesh& mesh, NewtonOption
   if (!linear.petsc_options.empty()) PH_PETSC(PetscOptionsInsertString(nullptr, linear.petsc_options.c_str()));
   reuse_ratio_ = newton.jacobian_reuse;
   stop_grace_ = newton.stop_grace;
-  configure_linear_solver(mesh, linear);
+  configure_linear_solver(linear);
   PH_PETSC(SNESSetFromOptions(snes_));
 }
 
@@ -72,12 +49,11 @@ NewtonSolver::~NewtonSolver() {
   MatDestroy(&jacobian_);
 }
 
-void NewtonSolver::configure_linear_solver(const Mesh& mesh, const LinearSolverOptions& linear) {
+void NewtonSolver::configure_linear_solver(const LinearSolverOptions& linear) {
   KSP ksp;
   PC pc;
   PH_PETSC(SNESGetKSP(snes_, &ksp));
   PH_PETSC(KSPGetPC(ksp, &pc));
-  const DofLayout& d = problem_.dofs();
   if (linear.type == "direct") {
     PH_PETSC(KSPSetType(ksp, KSPPREONLY));
     PH_PETSC(PCSetType(pc, PCLU));
@@ -89,7 +65,7 @@ void NewtonSolver::configure_linear_solver(const Mesh& mesh, const LinearSolverO
       PH_PETSC(PCSetType(pc, PCHYPRE));
     } else {
       PH_PETSC(PCSetType(pc, PCGAMG));
-      MatNullSpace nsp = rigid_body_modes(mesh, d);
+      MatNullSpace nsp = problem_.near_null_space();
       PH_PETSC(MatSetNearNullSpace(jacobian_, nsp));
       PH_PETSC(MatNullSpaceDestroy(&nsp));
     }
@@ -98,13 +74,15 @@ void NewtonSolver::configure_linear_solver(const Mesh& mesh, const LinearSolverO
     PH_PETSC(KSPSetType(ksp, KSPFGMRES));
     PH_PETSC(KSPSetTolerances(ksp, linear.rtol, PETSC_DEFAULT, PETSC_DEFAULT, 2000));
     PH_PETSC(PCSetType(pc, PCFIELDSPLIT));
-    std::vector<PetscInt> u_rows, p_rows;
-    problem_.field_rows(u_rows, p_rows);
+    const std::vector<FieldRows> fields = problem_.fields();
+    const std::vector<PetscInt>& u_rows = fields.at(0).rows;
+    std::vector<PetscInt> p_rows;
+    for (std::size_t f = 1; f < fields.size(); ++f) p_rows.insert(p_rows.end(), fields[f].rows.begin(), fields[f].rows.end());
     IS is_u, is_p;
     PH_PETSC(ISCreateGeneral(PETSC_COMM_WORLD, static_cast<PetscInt>(u_rows.size()), u_rows.data(), PETSC_COPY_VALUES, &is_u));
     PH_PETSC(ISCreateGeneral(PETSC_COMM_WORLD, static_cast<PetscInt>(p_rows.size()), p_rows.data(), PETSC_COPY_VALUES, &is_p));
     // GAMG on the displacement block needs the rigid-body modes (composed on its index set).
-    MatNullSpace nsp = rigid_body_modes(mesh, d);
+    MatNullSpace nsp = problem_.near_null_space();
     PH_PETSC(PetscObjectCompose(reinterpret_cast<PetscObject>(is_u), "nearnullspace", reinterpret_cast<PetscObject>(nsp)));
     PH_PETSC(MatNullSpaceDestroy(&nsp));
     PH_PETSC(PCFieldSplitSetIS(pc, "u", is_u));
@@ -141,7 +119,7 @@ PetscErrorCode NewtonSolver::form_jacobian(SNES, Vec x, Mat, Mat P, void* ctx) {
   try {
     self->problem_.jacobian(x, self->t_, P);
     self->jacobian_valid_ = true;
-    self->jacobian_shift_ = self->problem_.inertia_shift();
+    self->jacobian_parameter_ = self->problem_.jacobian_parameter();
   } catch (const std::exception&) {
     return PETSC_ERR_LIB;
   }
@@ -171,7 +149,7 @@ PetscErrorCode NewtonSolver::converged(SNES snes, PetscInt it, PetscReal xnorm, 
 }
 
 bool NewtonSolver::keep_jacobian() const {
-  return reuse_ratio_ > 0.0 && jacobian_valid_ && jacobian_shift_ == problem_.inertia_shift();
+  return reuse_ratio_ > 0.0 && jacobian_valid_ && jacobian_parameter_ == problem_.jacobian_parameter();
 }
 
 NewtonResult NewtonSolver::solve(Vec U, double t) {
@@ -194,10 +172,10 @@ NewtonResult NewtonSolver::solve_once(Vec U, double t) {
   abandoned_ = false;
   NewtonResult res;
   const auto t0 = std::chrono::steady_clock::now();
-  const double assembly_before = problem_.timings().residual_s + problem_.timings().jacobian_s;
+  const double assembly_before = problem_.assembly_seconds();
   const PetscErrorCode ierr = SNESSolve(snes_, nullptr, U);
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const double assembly = problem_.timings().residual_s + problem_.timings().jacobian_s - assembly_before;
+  const double assembly = problem_.assembly_seconds() - assembly_before;
   linear_s_ += std::max(0.0, total - assembly);
   SNESConvergedReason reason;
   SNESGetConvergedReason(snes_, &reason);
@@ -231,7 +209,7 @@ NewtonResult NewtonSolver::solve_once(Vec U, double t) {
 void NewtonSolver::write_kept_jacobian(CheckpointFile& f) const {
   f.write("jacobian_kept", keep_jacobian() ? 1.0 : 0.0);
   if (!keep_jacobian()) return;
-  f.write("jacobian_shift", jacobian_shift_);
+  f.write("jacobian_parameter", jacobian_parameter_);
   PetscInt begin, end;
   PH_PETSC(MatGetOwnershipRange(jacobian_, &begin, &end));
   std::vector<double> lengths, columns, values;
@@ -273,7 +251,7 @@ void NewtonSolver::read_kept_jacobian(CheckpointFile& f) {
   }
   PH_PETSC(MatAssemblyBegin(jacobian_, MAT_FINAL_ASSEMBLY));
   PH_PETSC(MatAssemblyEnd(jacobian_, MAT_FINAL_ASSEMBLY));
-  jacobian_shift_ = f.read_scalar("jacobian_shift");
+  jacobian_parameter_ = f.read_scalar("jacobian_parameter");
   jacobian_valid_ = true;
 }
 

@@ -1,13 +1,14 @@
 #pragma once
-// Newton's method on the solid residual through PETSc SNES (line search, tolerances, and any
-// -snes_/-ksp_/-pc_ option passed through), with the linear solver chosen in the config.
+// Newton's method on a NonlinearProblem (solve/nonlinear_problem.hpp) through PETSc SNES (line
+// search, tolerances, and any -snes_/-ksp_/-pc_ option passed through), with the linear solver
+// chosen in the config.
 #include <petscsnes.h>
 
 #include <string>
 #include <vector>
 
 #include "io/checkpoint.hpp"
-#include "physics/solid_problem.hpp"
+#include "solve/nonlinear_problem.hpp"
 
 namespace poroheart {
 
@@ -47,7 +48,7 @@ struct NewtonResult {
 
 class NewtonSolver {
  public:
-  NewtonSolver(SolidProblem& problem, const Mesh& mesh, NewtonOptions newton, LinearSolverOptions linear);
+  NewtonSolver(NonlinearProblem& problem, NewtonOptions newton, LinearSolverOptions linear);
   ~NewtonSolver();
   NewtonSolver(const NewtonSolver&) = delete;
   NewtonSolver& operator=(const NewtonSolver&) = delete;
@@ -65,7 +66,7 @@ class NewtonSolver {
   void read_kept_jacobian(CheckpointFile& f);
 
  private:
-  SolidProblem& problem_;
+  NonlinearProblem& problem_;
   SNES snes_ = nullptr;
   Vec residual_ = nullptr;
   Mat jacobian_ = nullptr;
@@ -73,10 +74,10 @@ class NewtonSolver {
   double linear_s_ = 0.0;
   std::vector<double> history_;
   // Jacobian reuse: whether the matrix held in jacobian_ may serve the next iteration, and the
-  // inertia shift it was assembled with (a new dt changes the operator).
+  // problem's Jacobian parameter it was assembled with (the inertia shift: a new dt changes it).
   double reuse_ratio_ = 0.0;
   bool jacobian_valid_ = false;
-  double jacobian_shift_ = 0.0;
+  double jacobian_parameter_ = 0.0;
   bool keep_jacobian() const;
   // The state of the last residual evaluation and whether it was admissible (saves evaluating
   // the converged state once more).
@@ -91,7 +92,7 @@ class NewtonSolver {
                                   SNESConvergedReason* reason, void* ctx);
   double stop_grace_ = 2.0;
   bool abandoned_ = false;
-  void configure_linear_solver(const Mesh& mesh, const LinearSolverOptions& linear);
+  void configure_linear_solver(const LinearSolverOptions& linear);
 };
 
 }  // namespace poroheart

@@ -9,6 +9,7 @@
 // It starts from rest (v_0 = 0) with a_0 in equilibrium with the loads at t = 0.
 #include <petscvec.h>
 
+#include "physics/solid_problem.hpp"
 #include "solve/newton.hpp"
 #include "time/stage.hpp"
 

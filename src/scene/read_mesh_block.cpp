@@ -1,0 +1,71 @@
+// The `mesh` block of a scene: a mesh file, or a Gmsh script meshed by one rank.
+#include <mpi.h>
+
+#include <sstream>
+
+#include "core/collectively.hpp"
+#include "core/errors.hpp"
+#include "mesh/cell_geometry.hpp"
+#include "mesh/perturb.hpp"
+#include "mesh/read_mesh.hpp"
+#include "scene/readers.hpp"
+
+namespace poroheart {
+
+// mesh: {file: PATH} or {geo: PATH, parameters: {N: 40}, order: 2}, optionally perturb: 0.2
+// (interior nodes moved by up to 0.2 h, for the stress tests) and seed: N
+Mesh read_scene_mesh(const ConfigNode& node, std::string& mesh_file) {
+  std::filesystem::path file;
+  const bool has_geo = node.has("geo"), has_file = node.has("file");
+  if (has_geo == has_file)
+    node.fail(has_geo ? "give either 'file' (a mesh) or 'geo' (a Gmsh script to mesh), not both"
+                      : "expected {file: PATH} (a .msh or .vtu mesh) or {geo: PATH, parameters: {...}, order: 1 or 2} "
+                        "(a Gmsh script to mesh)");
+  if (has_geo) {
+    const std::filesystem::path geo = node.existing_file("geo");
+    std::map<std::string, double> params;
+    std::string suffix;
+    if (auto p = node.optional_child("parameters")) {
+      for (const auto& k : p->keys()) {
+        params[k] = p->child(k).as_number();
+        std::ostringstream s;
+        s << "_" << k << params[k];
+        suffix += s.str();
+      }
+    }
+    const int order = node.integer("order", 1, Range::closed(1, 2));
+    file = geo.parent_path() / "generated" / (geo.stem().string() + suffix + "_o" + std::to_string(order) + ".msh");
+    // One rank meshes, the others wait and read the same file.
+    int rank = 0;
+    MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
+    try {
+      collectively([&] {
+        if (rank == 0) generate_mesh(geo, params, order, file);
+      });
+    } catch (const InputError& e) {
+      node.child("geo").fail(e.what());
+    }
+  } else {
+    file = node.existing_file("file");
+  }
+  mesh_file = file.string();
+  Mesh mesh;
+  try {
+    mesh = read_mesh(file);
+  } catch (const InputError& e) {  // the mesh file's own error, at the key that named it
+    node.child(has_geo ? "geo" : "file").fail(e.what());
+  }
+  if (node.has("perturb")) {  // the stress tests' distorted meshes
+    const double amount = node.number("perturb", Range::closed(0.0, 0.5));
+    const auto seed = static_cast<unsigned>(node.integer("seed", 1, Range::closed(0, 1e9)));
+    perturb_interior_nodes(mesh, amount, seed);
+    const BadCells bad = find_bad_cells(mesh);
+    if (bad.count > 0)
+      node.child("perturb").fail("perturbing the nodes by " + std::to_string(amount) + " h inverts " +
+                                 std::to_string(bad.count) + " cells (first: cell " + std::to_string(bad.first) +
+                                 "); use a smaller amount");
+  }
+  return mesh;
+}
+
+}  // namespace poroheart

@@ -1,0 +1,55 @@
+#pragma once
+// One reader per block of a scene's config; build_scene (scene/scene.cpp) calls them in order.
+// Each reports bad input as InputError at the offending key (FILE:LINE).
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "scene/scene.hpp"
+
+namespace poroheart {
+
+// mesh: {file: PATH} or {geo: PATH, parameters: {N: 40}, order: 2}, optionally perturb: 0.2
+// (interior nodes moved by up to 0.2 h, for the stress tests) and seed: N. mesh_file: the mesh read.
+Mesh read_scene_mesh(const ConfigNode& node, std::string& mesh_file);
+// time: {t_end, dt, dt_initial, dt_min, cut_factor, growth, theta, cell_integrator, ...}
+TimeOptions read_time(const ConfigNode& node);
+// solid: {formulation: displacement | mixed, dynamics: quasi_static | inertia}
+void read_solid(const std::optional<ConfigNode>& node, const Mesh& mesh, const std::string& mesh_file,
+                SolidOptions& solid);
+// verification: {solution: terzaghi | mandel, parameters...}; the solution it names.
+VerificationSpec read_verification(const ConfigNode& node, std::shared_ptr<const AnalyticSolution>& analytic);
+// materials: one per region (or list of regions); every region of the mesh needs one.
+std::vector<Material> read_materials(const ConfigNode& node, const Mesh& mesh, const Registries& registries);
+// perfusion: {porosity, permeability, fluid: {viscosity, density}, stabilization, ...}
+std::shared_ptr<const Perfusion> read_perfusion(const ConfigNode& node, const Mesh& mesh,
+                                                const std::vector<Material>& materials, const Registries& registries);
+// boundary_conditions: on named surfaces; `scale` may follow the analytic solution.
+std::vector<BoundaryCondition> read_boundary_conditions(const ConfigNode& node, const Mesh& mesh, const Scene& scene,
+                                                        const std::shared_ptr<const AnalyticSolution>& analytic);
+// solver: {newton: {...}, linear: {type, rtol, petsc_options}, min_jacobian}
+void read_solver(const ConfigNode& node, Scene& scene);
+// output: {directory, every, vtu, compression, fields}; the fields default to all the scene has.
+OutputOptions read_output(const std::optional<ConfigNode>& node, const Scene& scene);
+// probes: [{name, type, point | surface | region}, ...]
+std::vector<ProbeSpec> read_probes(const ConfigNode& node, const Scene& scene);
+// checkpoint: {every, max_wall_time, stop_grace}
+void read_checkpoint(const ConfigNode& node, Scene& scene);
+
+// fibers: the fiber field of the whole mesh (a rule or a file), and a material's uniform frame.
+// A uniform frame {f: [x, y, z], s: [x, y, z]} (s optional, made orthogonal to f).
+FiberFrame read_frame(const ConfigNode& node);
+
+// The fiber field a `fibers` block describes (rule or file) on `mesh`; InputError on bad input.
+std::shared_ptr<const FiberField> build_fiber_field(const ConfigNode& node, const Mesh& mesh);
+
+// The `electrophysiology` block (monodomain, cell and tension models, conductivities, stimuli);
+// `fibers` is the scene's fiber field, if any. InputError on bad input.
+ElectrophysiologyOptions read_electrophysiology(const ConfigNode& node, const Mesh& mesh, const Registries& registries,
+                                                std::shared_ptr<const FiberField> fibers);
+
+// A point or vector of the mesh's dimension (z = 0 in 2D).
+Vec3 read_vector(const ConfigNode& node, int dim);
+
+}  // namespace poroheart
