@@ -49,14 +49,8 @@ OutputStage::OutputStage(const std::string& name, const OutputOptions& options, 
   int needs = rank_ == 0 && probes_->needs_reactions();
   MPI_Bcast(&needs, 1, MPI_INT, 0, PETSC_COMM_WORLD);
   needs_reactions_ = needs;
-  R_raw_ = in_.problem->create_vector();
-  PH_PETSC(VecScatterCreateToZero(R_raw_, &to_zero_, &full_));
-}
-
-OutputStage::~OutputStage() {
-  VecDestroy(&R_raw_);
-  VecScatterDestroy(&to_zero_);
-  VecDestroy(&full_);
+  R_raw_.reset(in_.problem->create_vector());
+  PH_PETSC(VecScatterCreateToZero(R_raw_, to_zero_.out(), full_.out()));
 }
 
 std::vector<double> OutputStage::on_rank_zero(Vec v) {

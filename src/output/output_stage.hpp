@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/petsc_handle.hpp"
 #include "output/field_output.hpp"
 #include "output/output_options.hpp"
 #include "output/probes.hpp"
@@ -32,9 +33,6 @@ class OutputStage : public Stage {
   // continued). Collective; InputError if a probe cannot be set up.
   OutputStage(const std::string& name, const OutputOptions& options, std::vector<ProbeSpec> probes,
               const OutputSources& sources, double resume_at);
-  ~OutputStage() override;
-  OutputStage(const OutputStage&) = delete;
-  OutputStage& operator=(const OutputStage&) = delete;
 
   std::string name() const override { return "output"; }
   StageStep advance(double, double) override { return {}; }
@@ -57,9 +55,9 @@ class OutputStage : public Stage {
   std::unique_ptr<ProbeCsv> csv_;            // rank 0
   std::unique_ptr<FieldOutput> fields_;
   bool needs_reactions_ = false;
-  Vec R_raw_ = nullptr;
-  VecScatter to_zero_ = nullptr;             // the whole solid solution on rank 0, for the probes
-  Vec full_ = nullptr;
+  PetscHandle<Vec> R_raw_;
+  PetscHandle<VecScatter> to_zero_;          // the whole solid solution on rank 0, for the probes
+  PetscHandle<Vec> full_;
   int rank_ = 0;
   std::vector<double> last_values_;
   double error2_ = 0.0, reference2_ = 0.0;   // space–time integrals of the pressure error

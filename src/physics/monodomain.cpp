@@ -73,8 +73,9 @@ Monodomain::Monodomain(const Mesh& mesh, const Topology& topo, Electrophysiology
   // M and K over this rank's cells: P1 on the corners, D = sum_i D_i a_i a_i^T in the fiber frame.
   std::vector<PetscInt> d_nnz, o_nnz;
   count_nonzeros(mesh, topo, dofs_, d_nnz, o_nnz);
-  auto create = [&](Mat& A) {
-    PH_PETSC(MatCreate(PETSC_COMM_WORLD, &A));
+  auto create = [&](PetscHandle<Mat>& handle) {
+    PH_PETSC(MatCreate(PETSC_COMM_WORLD, handle.out()));
+    Mat A = handle;
     PH_PETSC(MatSetSizes(A, dofs_.n_owned, dofs_.n_owned, dofs_.n_global, dofs_.n_global));
     PH_PETSC(MatSetType(A, MATAIJ));
     PH_PETSC(MatSeqAIJSetPreallocation(A, 0, d_nnz.data()));
@@ -115,14 +116,14 @@ Monodomain::Monodomain(const Mesh& mesh, const Topology& topo, Electrophysiology
     PH_PETSC(MatSetValues(M_, nn, idx.data(), nn, idx.data(), Me.data(), ADD_VALUES));  // symmetric
     PH_PETSC(MatSetValues(K_, nn, idx.data(), nn, idx.data(), Ke.data(), ADD_VALUES));
   }
-  for (Mat A : {M_, K_}) {
+  for (Mat A : {M_.get(), K_.get()}) {
     PH_PETSC(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY));
     PH_PETSC(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY));
   }
   PH_PETSC(VecCreateGhost(PETSC_COMM_WORLD, dofs_.n_owned, PETSC_DECIDE, static_cast<PetscInt>(dofs_.ghosts.size()),
-                       dofs_.ghosts.data(), &V_));
-  PH_PETSC(VecDuplicate(V_, &b_));
-  PH_PETSC(KSPCreate(PETSC_COMM_WORLD, &ksp_));
+                       dofs_.ghosts.data(), V_.out()));
+  PH_PETSC(VecDuplicate(V_, b_.out()));
+  PH_PETSC(KSPCreate(PETSC_COMM_WORLD, ksp_.out()));
   PH_PETSC(KSPSetType(ksp_, KSPCG));
   PC pc;
   PH_PETSC(KSPGetPC(ksp_, &pc));
@@ -141,24 +142,12 @@ Monodomain::Monodomain(const Mesh& mesh, const Topology& topo, Electrophysiology
   }
 }
 
-Monodomain::~Monodomain() {
-  MatDestroy(&M_);
-  MatDestroy(&K_);
-  MatDestroy(&A_);
-  MatDestroy(&B_);
-  KSPDestroy(&ksp_);
-  VecDestroy(&V_);
-  VecDestroy(&b_);
-}
-
 void Monodomain::build_system(double h) {
   if (A_ && std::abs(h - system_h_) <= 1e-12 * h) return;
-  const bool first = A_ == nullptr;
-  MatDestroy(&A_);
-  MatDestroy(&B_);
-  PH_PETSC(MatDuplicate(M_, MAT_COPY_VALUES, &A_));
+  const bool first = A_.get() == nullptr;
+  PH_PETSC(MatDuplicate(M_, MAT_COPY_VALUES, A_.out()));
   PH_PETSC(MatAXPY(A_, options_.theta * h, K_, SUBSET_NONZERO_PATTERN));  // M + theta h K
-  PH_PETSC(MatDuplicate(M_, MAT_COPY_VALUES, &B_));
+  PH_PETSC(MatDuplicate(M_, MAT_COPY_VALUES, B_.out()));
   PH_PETSC(MatAXPY(B_, -(1.0 - options_.theta) * h, K_, SUBSET_NONZERO_PATTERN));  // M - (1 - theta) h K
   PH_PETSC(KSPSetOperators(ksp_, A_, A_));
   system_h_ = h;

@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "core/petsc_handle.hpp"
 #include "fem/dof_layout.hpp"
 #include "fibers/fiber_field.hpp"
 #include "io/checkpoint.hpp"
@@ -63,7 +64,6 @@ class Monodomain {
  public:
   // Assembles M and K on the cells this rank owns (same partition as the solid).
   Monodomain(const Mesh& mesh, const Topology& topo, ElectrophysiologyOptions options);
-  ~Monodomain();
   Monodomain(const Monodomain&) = delete;
   Monodomain& operator=(const Monodomain&) = delete;
 
@@ -113,10 +113,10 @@ class Monodomain {
   std::vector<double> tension_;            // per owned node (kPa)
   std::vector<double> stimulus_weight_;    // per owned node and stimulus: int N_i chi / int N_i
   std::unique_ptr<CellIntegrator> cell_integrator_, tension_integrator_;
-  Mat M_ = nullptr, K_ = nullptr, A_ = nullptr, B_ = nullptr;  // A = M + theta h K, B = M - (1 - theta) h K
-  KSP ksp_ = nullptr;
+  PetscHandle<Mat> M_, K_, A_, B_;  // A = M + theta h K, B = M - (1 - theta) h K
+  PetscHandle<KSP> ksp_;
   double system_h_ = -1.0;
-  Vec V_ = nullptr, b_ = nullptr;  // V_ is ghosted
+  PetscHandle<Vec> V_, b_;  // V_ is ghosted
   std::vector<double> V_old_;      // per owned node: V before the step (activation crossings)
   struct Tracked {
     std::size_t cell;

@@ -102,9 +102,9 @@ SolidProblem::SolidProblem(const Mesh& mesh, const Topology& topo, const DofLayo
     dirichlet_bc_.push_back(v.second);
   }
   PH_PETSC(VecCreateGhost(PETSC_COMM_WORLD, dofs.n_owned, PETSC_DECIDE, static_cast<PetscInt>(dofs.ghosts.size()),
-                       dofs.ghosts.data(), &local_u_));
+                       dofs.ghosts.data(), local_u_.out()));
   if (options.perfusion) {
-    PH_PETSC(VecDuplicate(local_u_, &local_u_n_));
+    PH_PETSC(VecDuplicate(local_u_, local_u_n_.out()));
     PH_PETSC(VecZeroEntries(local_u_n_));
   }
   if (options.inertia) assemble_mass();
@@ -117,12 +117,6 @@ void SolidProblem::set_previous_state(Vec U_n) {
   PH_PETSC(VecGhostUpdateEnd(local_u_n_, INSERT_VALUES, SCATTER_FORWARD));
 }
 
-SolidProblem::~SolidProblem() {
-  VecDestroy(&local_u_);
-  VecDestroy(&local_u_n_);
-  MatDestroy(&mass_);
-  VecDestroy(&acceleration_);
-}
 
 SolidCellInput SolidProblem::cell_input(double t) const {
   SolidCellInput in;
@@ -230,8 +224,8 @@ void SolidProblem::gather_previous(std::size_t cell, Value&& value, SolidCellInp
 }
 
 void SolidProblem::assemble_mass() {
-  mass_ = create_matrix();
-  acceleration_ = create_vector();
+  mass_.reset(create_matrix());
+  acceleration_.reset(create_vector());
   SolidCellInput in = cell_input(0.0);
   const int nn = nodes_per_cell(mesh_.cells.type);
   ElementMatrix M;

@@ -8,6 +8,7 @@
 #include <memory>
 #include <vector>
 
+#include "core/petsc_handle.hpp"
 #include "fem/dof_layout.hpp"
 #include "fem/reference_element.hpp"
 #include "physics/boundary_conditions.hpp"
@@ -39,7 +40,6 @@ class SolidProblem : public NonlinearProblem {
  public:
   SolidProblem(const Mesh& mesh, const Topology& topo, const DofLayout& dofs, std::vector<Material> materials,
                std::vector<BoundaryCondition> bcs, SolidOptions options);
-  ~SolidProblem() override;
   SolidProblem(const SolidProblem&) = delete;
   SolidProblem& operator=(const SolidProblem&) = delete;
 
@@ -153,16 +153,16 @@ class SolidProblem : public NonlinearProblem {
   std::vector<PetscInt> dirichlet_rows_;   // owned rows with a prescribed value
   std::vector<double> dirichlet_value_;    // value at scale 1
   std::vector<int> dirichlet_bc_;          // which bc scales it
-  Vec local_u_ = nullptr;                  // ghosted copy of U
-  Mat mass_ = nullptr;                     // consistent mass matrix (inertia only)
-  Vec acceleration_ = nullptr;
+  PetscHandle<Vec> local_u_;               // ghosted copy of U
+  PetscHandle<Mat> mass_;                  // consistent mass matrix (inertia only)
+  PetscHandle<Vec> acceleration_;
   double inertia_shift_ = 0.0;
   Vec inertia_history_ = nullptr;          // not owned
   std::int64_t worst_cell_ = -1;
   double worst_J_ = 1.0;
   AssemblyTimings timings_;
   double dt_ = 0.0, theta_ = 1.0;
-  Vec local_u_n_ = nullptr;                // ghosted last accepted state (perfusion)
+  PetscHandle<Vec> local_u_n_;             // ghosted last accepted state (perfusion)
   std::vector<double> tau_;                // per my cell: P1-P1 stabilisation (perfusion)
   std::vector<FiberFrame> point_frames_;   // per my cell, per quadrature point (with options.fibers)
   std::vector<std::int64_t> my_index_;     // cell -> its position in dofs.my_cells (-1: not mine)

@@ -20,11 +20,11 @@ void set_default_option(const char* name, const char* value) {
 
 NewtonSolver::NewtonSolver(NonlinearProblem& problem, NewtonOptions newton, LinearSolverOptions linear)
     : problem_(problem) {
-  residual_ = problem.create_vector();
-  last_state_ = problem.create_vector();
-  start_ = problem.create_vector();
-  jacobian_ = problem.create_matrix();
-  PH_PETSC(SNESCreate(PETSC_COMM_WORLD, &snes_));
+  residual_.reset(problem.create_vector());
+  last_state_.reset(problem.create_vector());
+  start_.reset(problem.create_vector());
+  jacobian_.reset(problem.create_matrix());
+  PH_PETSC(SNESCreate(PETSC_COMM_WORLD, snes_.out()));
   PH_PETSC(SNESSetType(snes_, SNESNEWTONLS));
   PH_PETSC(SNESSetFunction(snes_, residual_, form_residual, this));
   PH_PETSC(SNESSetJacobian(snes_, jacobian_, jacobian_, form_jacobian, this));
@@ -39,14 +39,6 @@ NewtonSolver::NewtonSolver(NonlinearProblem& problem, NewtonOptions newton, Line
   stop_grace_ = newton.stop_grace;
   configure_linear_solver(linear);
   PH_PETSC(SNESSetFromOptions(snes_));
-}
-
-NewtonSolver::~NewtonSolver() {
-  SNESDestroy(&snes_);
-  VecDestroy(&residual_);
-  VecDestroy(&last_state_);
-  VecDestroy(&start_);
-  MatDestroy(&jacobian_);
 }
 
 void NewtonSolver::configure_linear_solver(const LinearSolverOptions& linear) {

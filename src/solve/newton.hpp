@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/petsc_handle.hpp"
 #include "io/checkpoint.hpp"
 #include "solve/nonlinear_problem.hpp"
 
@@ -49,7 +50,6 @@ struct NewtonResult {
 class NewtonSolver {
  public:
   NewtonSolver(NonlinearProblem& problem, NewtonOptions newton, LinearSolverOptions linear);
-  ~NewtonSolver();
   NewtonSolver(const NewtonSolver&) = delete;
   NewtonSolver& operator=(const NewtonSolver&) = delete;
 
@@ -67,9 +67,9 @@ class NewtonSolver {
 
  private:
   NonlinearProblem& problem_;
-  SNES snes_ = nullptr;
-  Vec residual_ = nullptr;
-  Mat jacobian_ = nullptr;
+  PetscHandle<SNES> snes_;
+  PetscHandle<Vec> residual_;
+  PetscHandle<Mat> jacobian_;
   double t_ = 0.0;
   double linear_s_ = 0.0;
   std::vector<double> history_;
@@ -81,9 +81,9 @@ class NewtonSolver {
   bool keep_jacobian() const;
   // The state of the last residual evaluation and whether it was admissible (saves evaluating
   // the converged state once more).
-  Vec last_state_ = nullptr;
+  PetscHandle<Vec> last_state_;
   bool last_admissible_ = false;
-  Vec start_ = nullptr;  // the initial guess, for a retry
+  PetscHandle<Vec> start_;  // the initial guess, for a retry
   NewtonResult solve_once(Vec U, double t);
   static PetscErrorCode form_residual(SNES, Vec x, Vec f, void* ctx);
   static PetscErrorCode form_jacobian(SNES, Vec x, Mat J, Mat P, void* ctx);

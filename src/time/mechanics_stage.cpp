@@ -18,26 +18,24 @@ bool all_finite(Vec v) {
 }  // namespace
 
 MechanicsStage::MechanicsStage(SolidProblem& problem, NewtonSolver& newton, double theta)
-    : problem_(problem), newton_(newton), theta_(theta) {
-  U_ = problem.create_vector();
-  U_n_ = problem.create_vector();
-  R_ = problem.create_vector();
+    : problem_(problem),
+      newton_(newton),
+      theta_(theta),
+      U_(problem.create_vector()),
+      U_n_(problem.create_vector()),
+      R_(problem.create_vector()) {
   PH_PETSC(VecZeroEntries(U_));
   if (!problem.options().inertia) {
-    U_older_ = problem.create_vector();
+    U_older_.reset(problem.create_vector());
     return;
   }
-  for (Vec* v : {&V_, &A_, &V_n_, &A_n_, &A_hist_}) {
-    *v = problem.create_vector();
+  for (PetscHandle<Vec>* v : {&V_, &A_, &V_n_, &A_n_, &A_hist_}) {
+    v->reset(problem.create_vector());
     PH_PETSC(VecZeroEntries(*v));
   }
   problem.apply_dirichlet(U_, 0.0);
   problem.initial_acceleration(U_, 0.0, A_);
   PH_PETSC(VecCopy(A_, A_n_));
-}
-
-MechanicsStage::~MechanicsStage() {
-  for (Vec* v : {&U_, &U_n_, &R_, &U_older_, &V_, &A_, &V_n_, &A_n_, &A_hist_}) VecDestroy(v);
 }
 
 std::string MechanicsStage::name() const {

@@ -7,8 +7,7 @@
 //     = shift u + a_hist,  shift = 1/(theta dt)^2,
 //   a_hist = -shift u_n - v_n/(theta^2 dt) - (1-theta)/theta a_n.
 // It starts from rest (v_0 = 0) with a_0 in equilibrium with the loads at t = 0.
-#include <petscvec.h>
-
+#include "core/petsc_handle.hpp"
 #include "physics/solid_problem.hpp"
 #include "solve/newton.hpp"
 #include "time/stage.hpp"
@@ -18,9 +17,6 @@ namespace poroheart {
 class MechanicsStage : public Stage {
  public:
   MechanicsStage(SolidProblem& problem, NewtonSolver& newton, double theta);
-  ~MechanicsStage() override;
-  MechanicsStage(const MechanicsStage&) = delete;
-  MechanicsStage& operator=(const MechanicsStage&) = delete;
 
   std::string name() const override;
   StageStep advance(double t, double dt) override;
@@ -37,10 +33,10 @@ class MechanicsStage : public Stage {
   SolidProblem& problem_;
   NewtonSolver& newton_;
   double theta_;
-  Vec U_ = nullptr, U_n_ = nullptr, R_ = nullptr;
-  Vec U_older_ = nullptr;  // u_{n-1}, for the quasi-static predictor
+  PetscHandle<Vec> U_, U_n_, R_;
+  PetscHandle<Vec> U_older_;  // u_{n-1}, for the quasi-static predictor
   double dt_last_ = 0.0;
-  Vec V_ = nullptr, A_ = nullptr, V_n_ = nullptr, A_n_ = nullptr, A_hist_ = nullptr;  // inertia
+  PetscHandle<Vec> V_, A_, V_n_, A_n_, A_hist_;  // inertia
 };
 
 }  // namespace poroheart
