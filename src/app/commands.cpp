@@ -74,10 +74,10 @@ SceneArgs parse_scene_args(const std::vector<std::string>& args, bool allow_run_
   return a;
 }
 
-Scene load_scene(const SceneArgs& a, const Registries& reg) {
+Scene load_scene(const SceneArgs& a, const Registries& reg, const Registry<Probe>& probes) {
   Config cfg = Config::load(a.config);
   for (const auto& o : a.overrides) cfg.apply_override(o);
-  Scene scene = build_scene(cfg, reg);
+  Scene scene = build_scene(cfg, reg, probes);
   if (!a.output_dir.empty()) scene.output.directory = a.output_dir;
   return scene;
 }
@@ -119,11 +119,11 @@ void prepare_output_directory(const SceneArgs& a, const Scene& scene) {
 // Exit code of a run stopped early by a signal or the wall-time limit (it can be continued).
 constexpr int kExitInterrupted = 4;
 
-int run(const std::vector<std::string>& args, const Registries& reg) {
+int run(const std::vector<std::string>& args, const Registries& reg, const Registry<Probe>& probes) {
   install_stop_handlers();
   RunOptions options;  // the wall-time limit counts from the process's start
   const SceneArgs a = parse_scene_args(args, true);
-  const Scene scene = load_scene(a, reg);
+  const Scene scene = load_scene(a, reg, probes);
   if (a.overwrite && !a.restart_dir.empty()) throw InputError("--overwrite and --restart exclude each other");
   prepare_output_directory(a, scene);
   options.quiet = a.quiet;
@@ -148,9 +148,9 @@ int run(const std::vector<std::string>& args, const Registries& reg) {
   return 0;
 }
 
-int check(const std::vector<std::string>& args, const Registries& reg) {
+int check(const std::vector<std::string>& args, const Registries& reg, const Registry<Probe>& probes) {
   const SceneArgs a = parse_scene_args(args, false);
-  Scene scene = load_scene(a, reg);
+  Scene scene = load_scene(a, reg, probes);
   int ranks = 1;
   MPI_Comm_size(MPI_COMM_WORLD, &ranks);
   const Topology topo = build_topology(scene.mesh);
@@ -208,7 +208,8 @@ int check(const std::vector<std::string>& args, const Registries& reg) {
 template <class Base>
 void describe(const Registry<Base>& r, const typename Registry<Base>::Entry& e) {
   std::printf("%s (%s model): %s\n", e.name.c_str(), r.family().c_str(), e.doc.c_str());
-  std::printf("  %-10s %-8s %-12s %-14s %s\n", "parameter", "unit", "default", "range", "meaning");
+  if (!e.params.empty())
+    std::printf("  %-10s %-8s %-12s %-14s %s\n", "parameter", "unit", "default", "range", "meaning");
   for (const auto& p : e.params) {
     std::ostringstream def;
     if (p.required) def << "(required)";
@@ -238,13 +239,14 @@ bool describe_if_known(const Registry<Base>& r, const std::string& name) {
   return true;
 }
 
-int models(const std::vector<std::string>& args, const Registries& reg) {
+int models(const std::vector<std::string>& args, const Registries& reg, const Registry<Probe>& probes) {
   if (args.size() == 1) {
     if (!rank0()) return 0;
     list(reg.tissue);
     list(reg.porosity);
     list(reg.permeability);
     list(reg.activation);
+    list(probes);
     return 0;
   }
   if (args.size() == 3 && args[1] == "--describe") {
@@ -257,12 +259,14 @@ int models(const std::vector<std::string>& args, const Registries& reg) {
       found |= describe_if_known(reg.permeability, name);
     if (name.find('/') == std::string::npos || name.rfind("activation/", 0) == 0)
       found |= describe_if_known(reg.activation, name);
+    if (name.find('/') == std::string::npos || name.rfind("probe/", 0) == 0) found |= describe_if_known(probes, name);
     if (!found) {
       std::vector<std::string> all;
       for (const auto& n : reg.tissue.names()) all.push_back(n);
       for (const auto& n : reg.porosity.names()) all.push_back("porosity/" + n);
       for (const auto& n : reg.permeability.names()) all.push_back("permeability/" + n);
       for (const auto& n : reg.activation.names()) all.push_back("activation/" + n);
+      for (const auto& n : probes.names()) all.push_back("probe/" + n);
       throw InputError("unknown model '" + name + "'" + did_you_mean(name, all) + "; known models: " + join(all));
     }
     return 0;
@@ -326,10 +330,12 @@ int fibers(const std::vector<std::string>& args) {
 int dispatch(const std::vector<std::string>& args) {
   Registries reg;
   register_builtin(reg);
+  Registry<Probe> probes{"probe"};
+  register_probes(probes);
   const std::string& cmd = args[0];
-  if (cmd == "run") return run(args, reg);
-  if (cmd == "check") return check(args, reg);
-  if (cmd == "models") return models(args, reg);
+  if (cmd == "run") return run(args, reg, probes);
+  if (cmd == "check") return check(args, reg, probes);
+  if (cmd == "models") return models(args, reg, probes);
   if (cmd == "fibers") return fibers(args);
   if (cmd == "cell") return cell_command(args, reg);
   throw InputError("unknown command '" + cmd + "'" + did_you_mean(cmd, {"run", "check", "models", "fibers", "cell"}) +

@@ -9,9 +9,8 @@
 #include "core/petsc_handle.hpp"
 #include "output/field_output.hpp"
 #include "output/output_options.hpp"
-#include "output/probes.hpp"
-#include "time/activation_stage.hpp"
-#include "time/mechanics_stage.hpp"
+#include "output/probe.hpp"
+#include "output/probe_csv.hpp"
 #include "time/stage.hpp"
 #include "verification/analytic.hpp"
 
@@ -30,8 +29,8 @@ struct OutputSources {
 class OutputStage : public Stage {
  public:
   // resume_at >= 0: a restart at that time (probes.csv and the .pvd index are cut back to it and
-  // continued). Collective; InputError if a probe cannot be set up.
-  OutputStage(const std::string& name, const OutputOptions& options, std::vector<ProbeSpec> probes,
+  // continued). Collective; InputError if the output cannot be set up.
+  OutputStage(const std::string& name, const OutputOptions& options, std::vector<std::shared_ptr<Probe>> probes,
               const OutputSources& sources, double resume_at);
 
   std::string name() const override { return "output"; }
@@ -40,18 +39,16 @@ class OutputStage : public Stage {
   void state(CheckpointState& c) override;
   void report(RunSummary& s) const override;
 
-  const std::vector<ProbeSpec>& probes() const { return specs_; }
   const std::vector<int>& probe_widths() const { return widths_; }
 
  private:
   std::vector<double> probe_values(const AcceptedStep& step);
   std::vector<double> on_rank_zero(Vec v);  // the whole vector on rank 0 (collective)
+  ProbeInputs inputs(double t, double dt) const;
   OutputSources in_;
-  std::vector<ProbeSpec> specs_;
+  std::vector<std::shared_ptr<Probe>> probes_;
   std::vector<int> widths_;
   std::vector<std::string> columns_;
-  std::vector<int> tracked_;                 // per probe: its electrophysiology point, or -1
-  std::unique_ptr<Probes> probes_;           // rank 0, with mechanics
   std::unique_ptr<ProbeCsv> csv_;            // rank 0
   std::unique_ptr<FieldOutput> fields_;
   bool needs_reactions_ = false;

@@ -32,8 +32,9 @@ std::vector<BoundaryCondition> read_boundary_conditions(const ConfigNode& node, 
 void read_solver(const ConfigNode& node, Scene& scene);
 // output: {directory, every, vtu, compression, fields}; the fields default to all the scene has.
 OutputOptions read_output(const std::optional<ConfigNode>& node, const Scene& scene);
-// probes: [{name, type, point | surface | region}, ...]
-std::vector<ProbeSpec> read_probes(const ConfigNode& node, const Scene& scene);
+// probes: [{name, type, point | surface | region}, ...], each type from the probe registry.
+std::vector<std::shared_ptr<Probe>> read_probes(const ConfigNode& node, const Scene& scene,
+                                                const Registry<Probe>& types);
 // checkpoint: {every, max_wall_time, stop_grace}
 void read_checkpoint(const ConfigNode& node, Scene& scene);
 

@@ -86,7 +86,7 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
   s.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   s.peak_rss_mb = peak_rss_mb();
   s.cpu_time_s = cpu_seconds();
-  if (rank == 0) write_summary(scene.output.directory / "summary.json", scene, s, output.probes(), output.probe_widths());
+  if (rank == 0) write_summary(scene.output.directory / "summary.json", scene, s, output.probe_widths());
   if (s.status == "solve_failed") throw SolveError(s.message);
   return s;
 }

@@ -28,7 +28,7 @@ std::vector<std::string> stage_names(const Scene& scene) {
   return stages;
 }
 
-Scene build_scene(const Config& config, const Registries& registries) {
+Scene build_scene(const Config& config, const Registries& registries, const Registry<Probe>& probe_types) {
   Scene sc;
   const ConfigNode root = config.root();
   sc.config_file = config.file();
@@ -78,7 +78,7 @@ Scene build_scene(const Config& config, const Registries& registries) {
     sc.bcs = read_boundary_conditions(*bcs, mesh, sc, analytic);
   if (auto s = root.optional_child("solver")) read_solver(*s, sc);
   sc.output = read_output(root.optional_child("output"), sc);
-  if (auto probes = root.optional_child("probes")) sc.probes = read_probes(*probes, sc);
+  if (auto probes = root.optional_child("probes")) sc.probes = read_probes(*probes, sc, probe_types);
   if (auto c = root.optional_child("checkpoint")) read_checkpoint(*c, sc);
   config.reject_unknown_keys();
   return sc;

@@ -15,7 +15,7 @@
 #include "physics/solid_problem.hpp"
 #include "solve/newton.hpp"
 #include "output/output_options.hpp"
-#include "output/probes.hpp"
+#include "output/probe.hpp"
 #include "time/time_options.hpp"
 #include "verification/analytic.hpp"
 
@@ -34,7 +34,7 @@ struct Scene {
   LinearSolverOptions linear;
   TimeOptions time;
   OutputOptions output;
-  std::vector<ProbeSpec> probes;
+  std::vector<std::shared_ptr<Probe>> probes;  // in the order of the probes block
   std::optional<VerificationSpec> verification;
   std::optional<ElectrophysiologyOptions> electrophysiology;  // monodomain EP, if the config has it
   int checkpoint_every = 0;  // write a checkpoint every N accepted steps (0: never)
@@ -52,6 +52,6 @@ std::vector<std::string> stage_names(const Scene& scene);
 
 // Reads the config (and the mesh it names) into a Scene; InputError on anything wrong.
 // Unknown keys are rejected once the whole scene has been read.
-Scene build_scene(const Config& config, const Registries& registries);
+Scene build_scene(const Config& config, const Registries& registries, const Registry<Probe>& probe_types);
 
 }  // namespace poroheart

@@ -8,7 +8,8 @@
 namespace poroheart {
 
 void write_summary(const std::filesystem::path& file, const Scene& scene, const RunSummary& s,
-                   const std::vector<ProbeSpec>& probes, const std::vector<int>& widths) {
+                   const std::vector<int>& widths) {
+  const auto& probes = scene.probes;
   nlohmann::ordered_json j;
   j["name"] = scene.name;
   j["status"] = s.status;
@@ -64,9 +65,9 @@ void write_summary(const std::filesystem::path& file, const Scene& scene, const 
   std::size_t col = 0;
   for (std::size_t i = 0; i < probes.size() && col + widths[i] <= s.probe_values.size(); ++i) {
     if (widths[i] == 1) {
-      pj[probes[i].name] = s.probe_values[col];
+      pj[probes[i]->name()] = s.probe_values[col];
     } else {
-      pj[probes[i].name] =
+      pj[probes[i]->name()] =
           std::vector<double>(s.probe_values.begin() + col, s.probe_values.begin() + col + widths[i]);
     }
     col += widths[i];

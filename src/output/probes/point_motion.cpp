@@ -1,0 +1,48 @@
+// position / displacement: the current position x = X + u(X), or the displacement u(X), of a
+// material point X given in the reference configuration (mm), interpolated in its cell.
+#include "output/probe.hpp"
+#include "output/probes/register.hpp"
+
+namespace poroheart {
+namespace {
+
+class PointMotion : public Probe {
+ public:
+  explicit PointMotion(bool position) : position_(position) {}
+  void setup(const ConfigNode& block, const ProbeScene& scene) override {
+    require(scene.mechanics, block, "mechanics (a materials block)");
+    point_ = read_probe_point(block, scene, name());
+  }
+  int width(int dim) const override { return dim; }
+  std::vector<double> evaluate(const ProbeInputs& in, double) const override {
+    const auto c = in.mesh.cells.cell(point_.cell);
+    const DofLayout& d = in.problem->dofs();
+    Vec3 u = Vec3::Zero();
+    for (std::size_t a = 0; a < c.size(); ++a)
+      for (int k = 0; k < d.ncomp; ++k) u[k] += point_.N[a] * (*in.U)[d.u_dof[c[a]] + k];
+    const Vec3 v = position_ ? Vec3(point_.X + u) : u;
+    return std::vector<double>(v.data(), v.data() + in.mesh.dim);
+  }
+
+ private:
+  bool position_;
+  ProbePoint point_;
+};
+
+struct Position : PointMotion {
+  explicit Position(const Params&) : PointMotion(true) {}
+};
+struct Displacement : PointMotion {
+  explicit Displacement(const Params&) : PointMotion(false) {}
+};
+
+}  // namespace
+
+void register_point_motion(Registry<Probe>& r) {
+  const std::vector<KeySpec> keys = {{"point", "the material point [x, y, z] in the reference configuration (mm)"}};
+  r.add<Position>("position", "current position x = X + u of a material point (mm; columns NAME.x, .y, .z)", {},
+                  keys);
+  r.add<Displacement>("displacement", "displacement u of a material point (mm; columns NAME.x, .y, .z)", {}, keys);
+}
+
+}  // namespace poroheart
