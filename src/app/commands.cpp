@@ -74,10 +74,10 @@ SceneArgs parse_scene_args(const std::vector<std::string>& args, bool allow_run_
   return a;
 }
 
-Scene load_scene(const SceneArgs& a, const Registries& reg, const Registry<Probe>& probes) {
+Scene load_scene(const SceneArgs& a, const SceneRegistries& reg) {
   Config cfg = Config::load(a.config);
   for (const auto& o : a.overrides) cfg.apply_override(o);
-  Scene scene = build_scene(cfg, reg, probes);
+  Scene scene = build_scene(cfg, reg);
   if (!a.output_dir.empty()) scene.output.directory = a.output_dir;
   return scene;
 }
@@ -119,11 +119,11 @@ void prepare_output_directory(const SceneArgs& a, const Scene& scene) {
 // Exit code of a run stopped early by a signal or the wall-time limit (it can be continued).
 constexpr int kExitInterrupted = 4;
 
-int run(const std::vector<std::string>& args, const Registries& reg, const Registry<Probe>& probes) {
+int run(const std::vector<std::string>& args, const SceneRegistries& reg) {
   install_stop_handlers();
   RunOptions options;  // the wall-time limit counts from the process's start
   const SceneArgs a = parse_scene_args(args, true);
-  const Scene scene = load_scene(a, reg, probes);
+  const Scene scene = load_scene(a, reg);
   if (a.overwrite && !a.restart_dir.empty()) throw InputError("--overwrite and --restart exclude each other");
   prepare_output_directory(a, scene);
   options.quiet = a.quiet;
@@ -148,9 +148,9 @@ int run(const std::vector<std::string>& args, const Registries& reg, const Regis
   return 0;
 }
 
-int check(const std::vector<std::string>& args, const Registries& reg, const Registry<Probe>& probes) {
+int check(const std::vector<std::string>& args, const SceneRegistries& reg) {
   const SceneArgs a = parse_scene_args(args, false);
-  Scene scene = load_scene(a, reg, probes);
+  Scene scene = load_scene(a, reg);
   int ranks = 1;
   MPI_Comm_size(MPI_COMM_WORLD, &ranks);
   const Topology topo = build_topology(scene.mesh);
@@ -239,34 +239,30 @@ bool describe_if_known(const Registry<Base>& r, const std::string& name) {
   return true;
 }
 
-int models(const std::vector<std::string>& args, const Registries& reg, const Registry<Probe>& probes) {
+int models(const std::vector<std::string>& args, const SceneRegistries& reg) {
+  const Registries& m = reg.models;
+  auto each = [&](auto&& f) {
+    f(m.tissue);
+    f(m.porosity);
+    f(m.permeability);
+    f(m.activation);
+    f(reg.probes);
+    f(reg.fibers);
+  };
   if (args.size() == 1) {
     if (!rank0()) return 0;
-    list(reg.tissue);
-    list(reg.porosity);
-    list(reg.permeability);
-    list(reg.activation);
-    list(probes);
+    each([](const auto& r) { list(r); });
     return 0;
   }
   if (args.size() == 3 && args[1] == "--describe") {
     const std::string& name = args[2];
     bool found = false;
-    if (name.find('/') == std::string::npos || name.rfind("tissue/", 0) == 0) found |= describe_if_known(reg.tissue, name);
-    if (name.find('/') == std::string::npos || name.rfind("porosity/", 0) == 0)
-      found |= describe_if_known(reg.porosity, name);
-    if (name.find('/') == std::string::npos || name.rfind("permeability/", 0) == 0)
-      found |= describe_if_known(reg.permeability, name);
-    if (name.find('/') == std::string::npos || name.rfind("activation/", 0) == 0)
-      found |= describe_if_known(reg.activation, name);
-    if (name.find('/') == std::string::npos || name.rfind("probe/", 0) == 0) found |= describe_if_known(probes, name);
+    each([&](const auto& r) { found = describe_if_known(r, name) || found; });
     if (!found) {
       std::vector<std::string> all;
-      for (const auto& n : reg.tissue.names()) all.push_back(n);
-      for (const auto& n : reg.porosity.names()) all.push_back("porosity/" + n);
-      for (const auto& n : reg.permeability.names()) all.push_back("permeability/" + n);
-      for (const auto& n : reg.activation.names()) all.push_back("activation/" + n);
-      for (const auto& n : probes.names()) all.push_back("probe/" + n);
+      each([&](const auto& r) {
+        for (const auto& n : r.names()) all.push_back(r.family() == "tissue" ? n : r.family() + "/" + n);
+      });
       throw InputError("unknown model '" + name + "'" + did_you_mean(name, all) + "; known models: " + join(all));
     }
     return 0;
@@ -277,7 +273,7 @@ int models(const std::vector<std::string>& args, const Registries& reg, const Re
 // poroheart fibers MESH --from SOURCE [KEY=VALUE ...] -o OUT.vtu
 // SOURCE: ellipsoid | ldrb (rules), a .vtu or .lon file, or a NIfTI DTI image; KEY=VALUE are the
 // keys of a scene's fibers block (e.g. endo=[lv_endo,rv_endo] epi=epi base=base alpha_endo=60).
-int fibers(const std::vector<std::string>& args) {
+int fibers(const std::vector<std::string>& args, const SceneRegistries& reg) {
   std::string mesh_file, source, out;
   std::vector<std::string> keys;
   for (std::size_t i = 1; i < args.size(); ++i) {
@@ -314,7 +310,7 @@ int fibers(const std::vector<std::string>& args) {
   doc["fibers"] = block;
   Config cfg = Config::from_map(doc, "poroheart fibers", std::filesystem::current_path());
   for (const auto& k : keys) cfg.apply_override("fibers." + k);
-  const auto field = build_fiber_field(cfg.root().child("fibers"), mesh);
+  const auto field = build_fiber_field(cfg.root().child("fibers"), mesh, reg.fibers);
   cfg.reject_unknown_keys();
   if (rank0()) {
     write_fiber_field(out, mesh, *field);
@@ -328,16 +324,14 @@ int fibers(const std::vector<std::string>& args) {
 }  // namespace
 
 int dispatch(const std::vector<std::string>& args) {
-  Registries reg;
+  SceneRegistries reg;
   register_builtin(reg);
-  Registry<Probe> probes{"probe"};
-  register_probes(probes);
   const std::string& cmd = args[0];
-  if (cmd == "run") return run(args, reg, probes);
-  if (cmd == "check") return check(args, reg, probes);
-  if (cmd == "models") return models(args, reg, probes);
-  if (cmd == "fibers") return fibers(args);
-  if (cmd == "cell") return cell_command(args, reg);
+  if (cmd == "run") return run(args, reg);
+  if (cmd == "check") return check(args, reg);
+  if (cmd == "models") return models(args, reg);
+  if (cmd == "fibers") return fibers(args, reg);
+  if (cmd == "cell") return cell_command(args, reg.models);
   throw InputError("unknown command '" + cmd + "'" + did_you_mean(cmd, {"run", "check", "models", "fibers", "cell"}) +
                    "; see poroheart --help");
 }

@@ -43,7 +43,8 @@ void read_checkpoint(const ConfigNode& node, Scene& scene);
 FiberFrame read_frame(const ConfigNode& node);
 
 // The fiber field a `fibers` block describes (rule or file) on `mesh`; InputError on bad input.
-std::shared_ptr<const FiberField> build_fiber_field(const ConfigNode& node, const Mesh& mesh);
+std::shared_ptr<const FiberField> build_fiber_field(const ConfigNode& node, const Mesh& mesh,
+                                                    const Registry<FiberSource>& sources);
 
 // The `electrophysiology` block (monodomain, cell and tension models, conductivities, stimuli);
 // `fibers` is the scene's fiber field, if any. InputError on bad input.

@@ -28,7 +28,14 @@ std::vector<std::string> stage_names(const Scene& scene) {
   return stages;
 }
 
-Scene build_scene(const Config& config, const Registries& registries, const Registry<Probe>& probe_types) {
+void register_builtin(SceneRegistries& r) {
+  register_builtin(r.models);
+  register_probes(r.probes);
+  register_fiber_sources(r.fibers);
+}
+
+Scene build_scene(const Config& config, const SceneRegistries& registries) {
+  const Registries& models = registries.models;
   Scene sc;
   const ConfigNode root = config.root();
   sc.config_file = config.file();
@@ -48,15 +55,15 @@ Scene build_scene(const Config& config, const Registries& registries, const Regi
       if (root.has(key))
         root.child(key).fail(std::string("'") + key +
                              "' needs a materials block (without one the scene is electrophysiology only)");
-  if (sc.mechanics) sc.materials = read_materials(root.child("materials"), mesh, registries);
+  if (sc.mechanics) sc.materials = read_materials(root.child("materials"), mesh, models);
   if (auto f = root.optional_child("fibers")) {
     for (const auto& m : sc.mechanics ? root.child("materials").items() : std::vector<ConfigNode>{})
       if (m.has("fibers"))
         m.child("fibers").fail("the scene has a fibers block for the whole mesh; remove the region's own fibers");
-    sc.solid.fibers = build_fiber_field(*f, mesh);
+    sc.solid.fibers = build_fiber_field(*f, mesh, registries.fibers);
   }
   if (auto e = root.optional_child("electrophysiology")) {
-    sc.electrophysiology = read_electrophysiology(*e, mesh, registries, sc.solid.fibers);
+    sc.electrophysiology = read_electrophysiology(*e, mesh, models, sc.solid.fibers);
     sc.electrophysiology->integrator = sc.time.cell;
     if (sc.electrophysiology->dt > sc.time.dt) e->child("dt").fail("the electrophysiology step must not exceed time.dt");
   }
@@ -67,7 +74,7 @@ Scene build_scene(const Config& config, const Registries& registries, const Regi
     if (sc.solid.mixed)
       solid->child("formulation")
           .fail("perfusion brings its own pressure field (the pore pressure); use formulation: displacement");
-    sc.solid.perfusion = read_perfusion(*pf, mesh, sc.materials, registries);
+    sc.solid.perfusion = read_perfusion(*pf, mesh, sc.materials, models);
   }
   const int degree = default_quadrature_degree(mesh.cells.type, sc.solid.perfusion != nullptr);
   sc.solid.quadrature_degree = solid ? solid->integer("quadrature_degree", degree, Range::closed(1, 8)) : degree;
@@ -78,7 +85,7 @@ Scene build_scene(const Config& config, const Registries& registries, const Regi
     sc.bcs = read_boundary_conditions(*bcs, mesh, sc, analytic);
   if (auto s = root.optional_child("solver")) read_solver(*s, sc);
   sc.output = read_output(root.optional_child("output"), sc);
-  if (auto probes = root.optional_child("probes")) sc.probes = read_probes(*probes, sc, probe_types);
+  if (auto probes = root.optional_child("probes")) sc.probes = read_probes(*probes, sc, registries.probes);
   if (auto c = root.optional_child("checkpoint")) read_checkpoint(*c, sc);
   config.reject_unknown_keys();
   return sc;

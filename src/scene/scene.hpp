@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/config.hpp"
+#include "fibers/fiber_source.hpp"
 #include "models/registries.hpp"
 #include "mesh/mesh.hpp"
 #include "physics/monodomain.hpp"
@@ -52,6 +53,16 @@ std::vector<std::string> stage_names(const Scene& scene);
 
 // Reads the config (and the mesh it names) into a Scene; InputError on anything wrong.
 // Unknown keys are rejected once the whole scene has been read.
-Scene build_scene(const Config& config, const Registries& registries, const Registry<Probe>& probe_types);
+// Every registry a scene draws its objects from: owned by main (not a singleton), so tests build
+// their own.
+struct SceneRegistries {
+  Registries models;  // tissue, porosity, permeability, activation
+  Registry<Probe> probes{"probe"};
+  Registry<FiberSource> fibers{"fiber_source"};
+};
+// Registers every built-in model, probe type and fiber source.
+void register_builtin(SceneRegistries& r);
+
+Scene build_scene(const Config& config, const SceneRegistries& registries);
 
 }  // namespace poroheart

@@ -1,0 +1,41 @@
+// fibers: {file: F.vtu, fiber_array: fiber, sheet_array: sheet}: fiber and sheet vectors per cell
+// or per node of a VTU file on the same mesh (fibers/vector_import.hpp).
+#include "core/errors.hpp"
+#include "fibers/sources/register.hpp"
+#include "fibers/vector_import.hpp"
+
+namespace poroheart {
+namespace {
+
+class VtuVectors : public FiberSource {
+ public:
+  VtuVectors(const Params&, const ConfigNode* block)
+      : block_(*block),
+        file_(block->existing_file("file")),
+        fiber_(block->string("fiber_array", "fiber")),
+        sheet_(block->string("sheet_array", "sheet")) {}
+  FiberField build(const Mesh& mesh) const override {
+    try {
+      return fibers_from_vtu(mesh, file_, fiber_, sheet_);
+    } catch (const InputError& e) {  // the file's own error, at the block that named it
+      block_.fail(e.what());
+    }
+    return {};
+  }
+
+ private:
+  ConfigNode block_;
+  std::filesystem::path file_;
+  std::string fiber_, sheet_;
+};
+
+}  // namespace
+
+void register_vtu_vectors(Registry<FiberSource>& r) {
+  r.add<VtuVectors>("vtu", "fiber/sheet vectors per cell or node of a .vtu file (key: file)", {},
+                    {{"file", "the .vtu file"},
+                     {"fiber_array", "its fiber vector array (default fiber)"},
+                     {"sheet_array", "its sheet vector array (default sheet; optional in the file)"}});
+}
+
+}  // namespace poroheart
