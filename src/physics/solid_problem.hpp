@@ -59,7 +59,6 @@ class SolidProblem : public NonlinearProblem {
   // Inertia for the coming step: the acceleration is a = shift U + a_hist (one-step-theta,
   // endpoint form), so the residual gains M a and the Jacobian shift M.
   void set_inertia(double shift, Vec a_hist);
-  double inertia_shift() const { return inertia_shift_; }
   // The step size models with history see (rates are (x - x_n) / dt), and the commit of the
   // point history after an accepted step.
   void set_time_step(double dt, double theta = 1.0) {

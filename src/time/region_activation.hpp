@@ -1,9 +1,9 @@
 #pragma once
-// The activation of one region of the solid, the time manager's cell stage: the ODEs of the
-// region's activation model over each step from the committed state, and the tension they hand
-// to the solid problem. Integrated once for the whole region; or, when the model varies in space
-// (a space–time signal u(t, X)), at every quadrature point of the region with its reference
-// position, each point's tension reaching that point.
+// The activation of one region of the solid (time/activation_stage.hpp holds one per region):
+// the ODEs of the region's activation model over each step from the committed state, and the
+// tension they hand to the solid problem. Integrated once for the whole region; or, when the
+// model varies in space (a space–time signal u(t, X)), at every quadrature point of the region
+// with its reference position, each point's tension reaching that point.
 #include <memory>
 #include <string>
 #include <vector>
