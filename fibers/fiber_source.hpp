@@ -5,6 +5,7 @@
 // `poroheart models` lists them.
 //   fibers: {rule: ellipsoid, ...} | {rule: ldrb, ...}    a rule (the registry name)
 //   fibers: {file: F.vtu} | {lon: F.lon} | {dti: F.nii.gz}  a file (sources vtu, lon, dti)
+#include "core/errors.hpp"
 #include "core/registry.hpp"
 #include "fibers/fiber_field.hpp"
 
@@ -16,6 +17,18 @@ class FiberSource {
   // The field on `mesh` (cells, nodes or a rule); InputError at the source's block on bad input.
   virtual FiberField build(const Mesh& mesh) const = 0;
 };
+
+// Runs a file import; an InputError from inside the file (its lines, its values) is reported at
+// the config block that named the file.
+template <class Read>
+FiberField import_at(const ConfigNode& block, Read&& read) {
+  try {
+    return read();
+  } catch (const InputError& e) {
+    block.fail(e.what());
+  }
+  return {};
+}
 
 // The built-in fiber sources (fibers/sources/register.cpp).
 void register_fiber_sources(Registry<FiberSource>& r);

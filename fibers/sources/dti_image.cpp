@@ -1,6 +1,5 @@
 // fibers: {dti: F.nii.gz, kind: tensor | vector, fa: F_FA.nii.gz, fa_min, interpolation, components,
 // transform}: a NIfTI image of diffusion tensors or principal eigenvectors (fibers/dti_import.hpp).
-#include "core/errors.hpp"
 #include "fibers/dti_import.hpp"
 #include "fibers/sources/register.hpp"
 
@@ -29,12 +28,7 @@ class DtiImage : public FiberSource {
     }
   }
   FiberField build(const Mesh& mesh) const override {
-    try {
-      return fibers_from_dti(mesh, o_);
-    } catch (const InputError& e) {  // the image's own error, at the block that named it
-      block_.fail(e.what());
-    }
-    return {};
+    return import_at(block_, [&] { return fibers_from_dti(mesh, o_); });
   }
 
  private:

@@ -1,6 +1,5 @@
 // fibers: {lon: F.lon}: an openCARP .lon file, fiber (and sheet) vectors per cell
 // (fibers/vector_import.hpp).
-#include "core/errors.hpp"
 #include "fibers/sources/register.hpp"
 #include "fibers/vector_import.hpp"
 
@@ -11,12 +10,7 @@ class LonVectors : public FiberSource {
  public:
   LonVectors(const Params&, const ConfigNode* block) : block_(*block), file_(block->existing_file("lon")) {}
   FiberField build(const Mesh& mesh) const override {
-    try {
-      return fibers_from_lon(mesh, file_);
-    } catch (const InputError& e) {  // the file's own error, at the block that named it
-      block_.fail(e.what());
-    }
-    return {};
+    return import_at(block_, [&] { return fibers_from_lon(mesh, file_); });
   }
 
  private:

@@ -1,6 +1,5 @@
 // fibers: {file: F.vtu, fiber_array: fiber, sheet_array: sheet}: fiber and sheet vectors per cell
 // or per node of a VTU file on the same mesh (fibers/vector_import.hpp).
-#include "core/errors.hpp"
 #include "fibers/sources/register.hpp"
 #include "fibers/vector_import.hpp"
 
@@ -15,12 +14,7 @@ class VtuVectors : public FiberSource {
         fiber_(block->string("fiber_array", "fiber")),
         sheet_(block->string("sheet_array", "sheet")) {}
   FiberField build(const Mesh& mesh) const override {
-    try {
-      return fibers_from_vtu(mesh, file_, fiber_, sheet_);
-    } catch (const InputError& e) {  // the file's own error, at the block that named it
-      block_.fail(e.what());
-    }
-    return {};
+    return import_at(block_, [&] { return fibers_from_vtu(mesh, file_, fiber_, sheet_); });
   }
 
  private:
