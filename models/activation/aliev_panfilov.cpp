@@ -14,12 +14,13 @@
 // with I_stim in mV/ms (uA/uF), > 0 depolarising (i.e. I = t_scale I_stim/(V_peak - V_rest)).
 // v is not a gate: eps depends on v. The model is singular at u = -mu2 (V_m = -110 mV by default),
 // far below its physiological range.
+#include "models/activation/ionic_model.hpp"
 #include "models/activation/register.hpp"
 
 namespace poroheart {
 namespace {
 
-class AlievPanfilov : public ActivationModel {
+class AlievPanfilov : public IonicModel {
  public:
   explicit AlievPanfilov(const Params& p)
       : k_(p["k"]), a_(p["a"]), eps0_(p["eps0"]), mu1_(p["mu1"]), mu2_(p["mu2"]), V_rest_(p["V_rest"]),
@@ -53,14 +54,6 @@ class AlievPanfilov : public ActivationModel {
     J[2] = rate_ * dv_du / dV_;
     J[3] = rate_ * dv_dv;
     return true;
-  }
-
-  double tension(double, std::span<const double>) const override { return 0.0; }
-  int membrane_potential() const override { return 0; }
-  ActivationInputs outputs(std::span<const double> y, const ActivationInputs& in) const override {
-    ActivationInputs out = in;
-    out.Vm = y[0];
-    return out;
   }
 
  private:

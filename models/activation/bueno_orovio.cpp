@@ -30,12 +30,13 @@
 // tau_v^+ (tau_w^+); s to (1 + tanh(k_s (u - u_s)))/2 with tau_s; all of them functions of u alone.
 #include <cmath>
 
+#include "models/activation/ionic_model.hpp"
 #include "models/activation/register.hpp"
 
 namespace poroheart {
 namespace {
 
-class BuenoOrovio : public ActivationModel {
+class BuenoOrovio : public IonicModel {
  public:
   explicit BuenoOrovio(const Params& p)
       : u_o_(p["u_o"]), u_u_(p["u_u"]), theta_v_(p["theta_v"]), theta_w_(p["theta_w"]), theta_vm_(p["theta_v_minus"]),
@@ -104,14 +105,6 @@ class BuenoOrovio : public ActivationModel {
     tau[2] = k.tau_w / per_s;
     tau[3] = k.tau_s / per_s;
     return true;
-  }
-
-  double tension(double, std::span<const double>) const override { return 0.0; }
-  int membrane_potential() const override { return 0; }
-  ActivationInputs outputs(std::span<const double> y, const ActivationInputs& in) const override {
-    ActivationInputs out = in;
-    out.Vm = y[0];
-    return out;
   }
 
  private:

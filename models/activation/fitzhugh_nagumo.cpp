@@ -15,12 +15,13 @@
 // Units: native ms and mV inside; rhs() returns d/dt per second (x 1000), gates() tau in s.
 // I_stim is in mV/ms (uA/uF), > 0 depolarises. s is a gate in the StateInfo sense:
 // ds/dt = (s_inf - s)/tau_s with s_inf = (v - v_rest)/c3 and tau_s = 1/(b c3), neither depending on s.
+#include "models/activation/ionic_model.hpp"
 #include "models/activation/register.hpp"
 
 namespace poroheart {
 namespace {
 
-class FitzHughNagumo : public ActivationModel {
+class FitzHughNagumo : public IonicModel {
  public:
   explicit FitzHughNagumo(const Params& p)
       : a_(p["a"]), b_(p["b"]), c1_(p["c1"]), c2_(p["c2"]), c3_(p["c3"]), v_rest_(p["v_rest"]), v_peak_(p["v_peak"]) {
@@ -57,14 +58,6 @@ class FitzHughNagumo : public ActivationModel {
     y_inf[1] = (y[0] - v_rest_) / c3_;
     tau[1] = 1.0 / (per_s * b_ * c3_);
     return true;
-  }
-
-  double tension(double, std::span<const double>) const override { return 0.0; }
-  int membrane_potential() const override { return 0; }
-  ActivationInputs outputs(std::span<const double> y, const ActivationInputs& in) const override {
-    ActivationInputs out = in;
-    out.Vm = y[0];
-    return out;
   }
 
  private:

@@ -13,12 +13,13 @@
 // s; J_stim = I_stim/(V_max - V_min) with I_stim in mV/ms (uA/uF), > 0 depolarising.
 // h is a gate in the StateInfo sense: dh/dt = (h_inf - h)/tau_h with h_inf = 1, tau_h = tau_open
 // below v_gate and h_inf = 0, tau_h = tau_close above it, neither depending on h.
+#include "models/activation/ionic_model.hpp"
 #include "models/activation/register.hpp"
 
 namespace poroheart {
 namespace {
 
-class MitchellSchaeffer : public ActivationModel {
+class MitchellSchaeffer : public IonicModel {
  public:
   explicit MitchellSchaeffer(const Params& p)
       : tau_in_(p["tau_in"]), tau_out_(p["tau_out"]), tau_open_(p["tau_open"]), tau_close_(p["tau_close"]),
@@ -51,14 +52,6 @@ class MitchellSchaeffer : public ActivationModel {
     y_inf[1] = open ? 1.0 : 0.0;
     tau[1] = (open ? tau_open_ : tau_close_) / per_s;
     return true;
-  }
-
-  double tension(double, std::span<const double>) const override { return 0.0; }
-  int membrane_potential() const override { return 0; }
-  ActivationInputs outputs(std::span<const double> y, const ActivationInputs& in) const override {
-    ActivationInputs out = in;
-    out.Vm = y[0];
-    return out;
   }
 
  private:

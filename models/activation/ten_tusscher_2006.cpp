@@ -47,6 +47,7 @@
 #include <array>
 #include <cmath>
 
+#include "models/activation/ionic_model.hpp"
 #include "models/activation/register.hpp"
 
 namespace poroheart {
@@ -102,12 +103,12 @@ constexpr State endo_initial = {-86.709, 0.00013, 3.715, 0.00036, 10.355, 138.4,
 constexpr State mid_initial = {-85.423, 0.000153, 4.272, 0.00042, 10.132, 138.52, 0.00165, 0.749, 0.6788, 0.0165,
                                0.473, 0.0174, 2.347e-8, 0.999998, 3.288e-5, 0.7026, 0.9526, 0.9942, 0.8978};
 
-class TenTusscher2006 : public ActivationModel {
+class TenTusscher2006 : public IonicModel {
  public:
   TenTusscher2006(const Params& p, CellType cell)
-      : cell_(cell), g_Na_(p["g_Na"]), g_to_(p["g_to"]), g_Ks_(p["g_Ks"]), g_CaL_(p["g_CaL"]), P_NaK_(p["P_NaK"]),
-        g_pCa_(p["g_pCa"]), g_pK_(p["g_pK"]), g_bNa_(p["g_bNa"]), g_bCa_(p["g_bCa"]), K_o_(p["Ko"]), Na_o_(p["Nao"]),
-        Ca_o_(p["Cao"]) {
+      : IonicModel(ix::V), cell_(cell), g_Na_(p["g_Na"]), g_to_(p["g_to"]), g_Ks_(p["g_Ks"]), g_CaL_(p["g_CaL"]),
+        P_NaK_(p["P_NaK"]), g_pCa_(p["g_pCa"]), g_pK_(p["g_pK"]), g_bNa_(p["g_bNa"]), g_bCa_(p["g_bCa"]),
+        K_o_(p["Ko"]), Na_o_(p["Nao"]), Ca_o_(p["Cao"]) {
     const double K_scale = std::sqrt(K_o_ / 5.4);
     g_K1_ = p["g_K1"] * K_scale;
     g_Kr_ = p["g_Kr"] * K_scale;
@@ -201,8 +202,7 @@ class TenTusscher2006 : public ActivationModel {
     return true;
   }
 
-  double tension(double, std::span<const double>) const override { return 0.0; }
-  int membrane_potential() const override { return ix::V; }
+  // V_m, and Ca_i in uM for a tension model (y holds mM).
   ActivationInputs outputs(std::span<const double> y, const ActivationInputs& in) const override {
     return {y[ix::V], 1000.0 * y[ix::Ca_i], in.I_stim};
   }

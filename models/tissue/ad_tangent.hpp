@@ -77,4 +77,18 @@ inline Mat3 frame_rotation(const FiberFrame& fr) {
   return R;
 }
 
+// The base of a hyperelastic summand written as its law and nothing else: the stress S(E) as a
+// template over the scalar type (AD gives the tangent) and the stored energy psi(E), both of the
+// Green strain E = (F^T F - I)/2 and the point (its fiber frame). evaluate() does the rest.
+template <class Law>
+class HyperelasticModel : public TissueModel {
+ public:
+  void evaluate(const TissuePoint& pt, TissueResponse& out) const override {
+    const Law& law = static_cast<const Law&>(*this);
+    const Mat3 E = 0.5 * (pt.F.transpose() * pt.F - Mat3::Identity());
+    stress_and_tangent(E, pt.tangent, [&](const auto& e) { return law.stress(e, pt); }, out);
+    if (pt.energy) out.psi = law.energy(E, pt);
+  }
+};
+
 }  // namespace poroheart

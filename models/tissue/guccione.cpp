@@ -23,18 +23,23 @@ const std::vector<ParamSpec> kGuccioneParams = {
     {"bfs", "-", 4.0, Range::non_negative(), "fiber-transverse shear exponent"},
 };
 
-class Guccione : public TissueModel {
+template <class Law>
+class Guccione : public HyperelasticModel<Law> {
  public:
   Guccione(const Params& p, bool isochoric)
       : C_(p["C"]), bf_(p["bf"]), bt_(p["bt"]), bfs_(p["bfs"]), isochoric_(isochoric) {}
 
-  void evaluate(const TissuePoint& pt, TissueResponse& out) const override {
+  template <class T>
+  Mat3T<T> stress(const Mat3T<T>& E, const TissuePoint& pt) const {
     const Mat3 R = frame_rotation(pt.frame);
-    const Mat3 E = 0.5 * (pt.F.transpose() * pt.F - Mat3::Identity());
-    stress_and_tangent(E, pt.tangent, [&](const auto& e) { return stress(e, R); }, out);
-    if (!pt.energy) return;
+    if (!isochoric_) return frame_stress(E, R);
+    const Kinematics<T> k(E);
+    return isochoric_projection(k, frame_stress<T>(isochoric_green_strain(k), R));
+  }
+  double energy(const Mat3& E, const TissuePoint& pt) const {
+    const Mat3 R = frame_rotation(pt.frame);
     const Mat3 Ef = R.transpose() * (isochoric_ ? isochoric_green_strain(Kinematics<double>(E)) : E) * R;
-    out.psi = 0.5 * C_ * (std::exp(exponent(Ef)) - 1.0);
+    return 0.5 * C_ * (std::exp(exponent(Ef)) - 1.0);
   }
 
  private:
@@ -63,20 +68,13 @@ class Guccione : public TissueModel {
     Sf(0, 2) = Sf(2, 0) = bfs_ * Ef(0, 2);
     return R.cast<T>() * (scale * Sf) * R.transpose().cast<T>();
   }
-
-  template <class T>
-  Mat3T<T> stress(const Mat3T<T>& E, const Mat3& R) const {
-    if (!isochoric_) return frame_stress(E, R);
-    const Kinematics<T> k(E);
-    return isochoric_projection(k, frame_stress<T>(isochoric_green_strain(k), R));
-  }
 };
 
-class GuccioneFull : public Guccione {
+class GuccioneFull : public Guccione<GuccioneFull> {
  public:
   explicit GuccioneFull(const Params& p) : Guccione(p, false) {}
 };
-class GuccioneIsochoric : public Guccione {
+class GuccioneIsochoric : public Guccione<GuccioneIsochoric> {
  public:
   explicit GuccioneIsochoric(const Params& p) : Guccione(p, true) {}
 };

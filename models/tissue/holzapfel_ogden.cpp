@@ -15,24 +15,35 @@
 namespace poroheart {
 namespace {
 
-class HolzapfelOgden : public TissueModel {
+class HolzapfelOgden : public HyperelasticModel<HolzapfelOgden> {
  public:
   explicit HolzapfelOgden(const Params& p)
       : a_(p["a"]), b_(p["b"]), af_(p["af"]), bf_(p["bf"]), as_(p["as"]), bs_(p["bs"]), afs_(p["afs"]),
         bfs_(p["bfs"]) {}
 
-  void evaluate(const TissuePoint& pt, TissueResponse& out) const override {
-    const Mat3 E = 0.5 * (pt.F.transpose() * pt.F - Mat3::Identity());
+  double energy(const Mat3& E, const TissuePoint& pt) const {
     const Vec3 f = pt.frame.f, s = pt.frame.s;
-    stress_and_tangent(E, pt.tangent, [&](const auto& e) { return stress(e, f, s); }, out);
-    if (!pt.energy) return;
     const Kinematics<double> k(E);
     const double I1 = k.Jm23 * k.C.trace();
     const double I4f = f.dot(k.C * f), I4s = s.dot(k.C * s), I8 = f.dot(k.C * s);
-    out.psi = a_ / (2.0 * b_) * std::exp(b_ * (I1 - 3.0)) +
-              fiber_energy(af_, bf_, I4f) + fiber_energy(as_, bs_, I4s) +
-              afs_ / (2.0 * bfs_) * (std::exp(bfs_ * I8 * I8) - 1.0);
-    out.psi -= a_ / (2.0 * b_);  // so that psi(I) = 0
+    double psi = a_ / (2.0 * b_) * std::exp(b_ * (I1 - 3.0)) +
+                 fiber_energy(af_, bf_, I4f) + fiber_energy(as_, bs_, I4s) +
+                 afs_ / (2.0 * bfs_) * (std::exp(bfs_ * I8 * I8) - 1.0);
+    return psi - a_ / (2.0 * b_);  // so that psi(I) = 0
+  }
+
+  template <class T>
+  Mat3T<T> stress(const Mat3T<T>& E, const TissuePoint& pt) const {
+    using std::exp;
+    const Vec3 f = pt.frame.f, s = pt.frame.s;
+    const Kinematics<T> k(E);
+    const T I1 = k.Jm23 * k.C.trace();
+    const Mat3T<T> S_iso = isochoric_projection(k, Mat3T<T>((a_ * exp(b_ * (I1 - 3.0))) * Mat3T<T>::Identity()));
+    const Eigen::Matrix<T, 3, 1> fv = f.cast<T>(), sv = s.cast<T>();
+    const T I8 = fv.dot(k.C * sv);
+    const Mat3T<T> fs = fv * sv.transpose() + sv * fv.transpose();
+    return S_iso + fiber_stress(af_, bf_, k.C, f) + fiber_stress(as_, bs_, k.C, s) +
+           (afs_ * I8 * exp(bfs_ * I8 * I8)) * fs;
   }
 
  private:
@@ -50,19 +61,6 @@ class HolzapfelOgden : public TissueModel {
     const T I4 = dv.dot(C * dv);
     if (!(I4 > 1.0)) return Mat3T<T>::Zero();
     return (2.0 * a * (I4 - 1.0) * exp(b * (I4 - 1.0) * (I4 - 1.0))) * (dv * dv.transpose());
-  }
-
-  template <class T>
-  Mat3T<T> stress(const Mat3T<T>& E, const Vec3& f, const Vec3& s) const {
-    using std::exp;
-    const Kinematics<T> k(E);
-    const T I1 = k.Jm23 * k.C.trace();
-    const Mat3T<T> S_iso = isochoric_projection(k, Mat3T<T>((a_ * exp(b_ * (I1 - 3.0))) * Mat3T<T>::Identity()));
-    const Eigen::Matrix<T, 3, 1> fv = f.cast<T>(), sv = s.cast<T>();
-    const T I8 = fv.dot(k.C * sv);
-    const Mat3T<T> fs = fv * sv.transpose() + sv * fv.transpose();
-    return S_iso + fiber_stress(af_, bf_, k.C, f) + fiber_stress(as_, bs_, k.C, s) +
-           (afs_ * I8 * exp(bfs_ * I8 * I8)) * fs;
   }
 };
 

@@ -11,30 +11,28 @@
 namespace poroheart {
 namespace {
 
-class MooneyRivlinIsochoric : public TissueModel {
+class MooneyRivlinIsochoric : public HyperelasticModel<MooneyRivlinIsochoric> {
  public:
   explicit MooneyRivlinIsochoric(const Params& p) : c1_(p["c1"]), c2_(p["c2"]) {}
 
-  void evaluate(const TissuePoint& pt, TissueResponse& out) const override {
-    const Mat3 E = 0.5 * (pt.F.transpose() * pt.F - Mat3::Identity());
-    stress_and_tangent(E, pt.tangent, [&](const auto& e) { return stress(e); }, out);
-    if (!pt.energy) return;
+  double energy(const Mat3& E, const TissuePoint&) const {
     const Kinematics<double> k(E);
     const Mat3 Cbar = k.Jm23 * k.C;
     const double I1 = Cbar.trace(), I2 = 0.5 * (I1 * I1 - (Cbar * Cbar).trace());
-    out.psi = c1_ * (I1 - 3.0) + c2_ * (I2 - 3.0);
+    return c1_ * (I1 - 3.0) + c2_ * (I2 - 3.0);
   }
 
- private:
-  double c1_, c2_;
   template <class T>
-  Mat3T<T> stress(const Mat3T<T>& E) const {
+  Mat3T<T> stress(const Mat3T<T>& E, const TissuePoint&) const {
     const Kinematics<T> k(E);
     const Mat3T<T> Cbar = k.Jm23 * k.C;
     const T I1 = Cbar.trace();
     const Mat3T<T> S_bar = (2.0 * c1_ + 2.0 * c2_ * I1) * Mat3T<T>::Identity() - 2.0 * c2_ * Cbar;
     return isochoric_projection(k, S_bar);
   }
+
+ private:
+  double c1_, c2_;
 };
 
 }  // namespace

@@ -16,71 +16,65 @@
 namespace poroheart {
 namespace {
 
-class NeoHooke : public TissueModel {
+class NeoHooke : public HyperelasticModel<NeoHooke> {
  public:
   explicit NeoHooke(const Params& p) : mu_(p["mu"]), lambda_(p["lambda"]) {}
 
-  void evaluate(const TissuePoint& pt, TissueResponse& out) const override {
-    const Mat3 E = 0.5 * (pt.F.transpose() * pt.F - Mat3::Identity());
-    stress_and_tangent(E, pt.tangent, [&](const auto& e) { return stress(e); }, out);
-    if (!pt.energy) return;
+  double energy(const Mat3& E, const TissuePoint&) const {
     const Kinematics<double> k(E);
     const double lnJ = std::log(k.J);
-    out.psi = 0.5 * mu_ * (k.C.trace() - 3.0) - mu_ * lnJ + 0.5 * lambda_ * lnJ * lnJ;
+    return 0.5 * mu_ * (k.C.trace() - 3.0) - mu_ * lnJ + 0.5 * lambda_ * lnJ * lnJ;
   }
 
- private:
-  double mu_, lambda_;
   template <class T>
-  Mat3T<T> stress(const Mat3T<T>& E) const {
+  Mat3T<T> stress(const Mat3T<T>& E, const TissuePoint&) const {
     using std::log;
     const Kinematics<T> k(E);
     return mu_ * (Mat3T<T>::Identity() - k.Cinv) + lambda_ * log(k.J) * k.Cinv;
   }
+
+ private:
+  double mu_, lambda_;
 };
 
-class NeoHookeIsochoric : public TissueModel {
+class NeoHookeIsochoric : public HyperelasticModel<NeoHookeIsochoric> {
  public:
   explicit NeoHookeIsochoric(const Params& p) : mu_(p["mu"]) {}
 
-  void evaluate(const TissuePoint& pt, TissueResponse& out) const override {
-    const Mat3 E = 0.5 * (pt.F.transpose() * pt.F - Mat3::Identity());
-    stress_and_tangent(E, pt.tangent, [&](const auto& e) { return stress(e); }, out);
-    if (!pt.energy) return;
+  double energy(const Mat3& E, const TissuePoint&) const {
     const Kinematics<double> k(E);
-    out.psi = 0.5 * mu_ * (k.Jm23 * k.C.trace() - 3.0);
+    return 0.5 * mu_ * (k.Jm23 * k.C.trace() - 3.0);
+  }
+
+  template <class T>
+  Mat3T<T> stress(const Mat3T<T>& E, const TissuePoint&) const {
+    const Kinematics<T> k(E);
+    return isochoric_projection(k, Mat3T<T>(mu_ * Mat3T<T>::Identity()));
   }
 
  private:
   double mu_;
-  template <class T>
-  Mat3T<T> stress(const Mat3T<T>& E) const {
-    const Kinematics<T> k(E);
-    return isochoric_projection(k, Mat3T<T>(mu_ * Mat3T<T>::Identity()));
-  }
 };
 
-class NeoHookeBeta : public TissueModel {
+class NeoHookeBeta : public HyperelasticModel<NeoHookeBeta> {
  public:
   explicit NeoHookeBeta(const Params& p)
       : c_(p["E"] / (4.0 * (1.0 + p["nu"]))), beta_(p["nu"] / (1.0 - 2.0 * p["nu"])) {}
 
-  void evaluate(const TissuePoint& pt, TissueResponse& out) const override {
-    const Mat3 E = 0.5 * (pt.F.transpose() * pt.F - Mat3::Identity());
-    stress_and_tangent(E, pt.tangent, [&](const auto& e) { return stress(e); }, out);
-    if (!pt.energy) return;
+  double energy(const Mat3& E, const TissuePoint&) const {
     const Kinematics<double> k(E);
-    out.psi = c_ * (k.C.trace() - 3.0) + c_ / beta_ * (std::pow(k.J, -2.0 * beta_) - 1.0);
+    return c_ * (k.C.trace() - 3.0) + c_ / beta_ * (std::pow(k.J, -2.0 * beta_) - 1.0);
   }
 
- private:
-  double c_, beta_;
   template <class T>
-  Mat3T<T> stress(const Mat3T<T>& E) const {
+  Mat3T<T> stress(const Mat3T<T>& E, const TissuePoint&) const {
     using std::pow;
     const Kinematics<T> k(E);
     return 2.0 * c_ * (Mat3T<T>::Identity() - pow(k.J, -2.0 * beta_) * k.Cinv);
   }
+
+ private:
+  double c_, beta_;
 };
 
 }  // namespace

@@ -9,26 +9,24 @@
 namespace poroheart {
 namespace {
 
-class VolumetricST91 : public TissueModel {
+class VolumetricST91 : public HyperelasticModel<VolumetricST91> {
  public:
   explicit VolumetricST91(const Params& p) : kappa_(p["kappa"]) {}
 
-  void evaluate(const TissuePoint& pt, TissueResponse& out) const override {
-    const Mat3 E = 0.5 * (pt.F.transpose() * pt.F - Mat3::Identity());
-    stress_and_tangent(E, pt.tangent, [&](const auto& e) { return stress(e); }, out);
-    if (!pt.energy) return;
-    const double J = pt.F.determinant();
-    out.psi = 0.25 * kappa_ * (J * J - 1.0 - 2.0 * std::log(J));
-  }
   bool volumetric() const override { return true; }
 
- private:
-  double kappa_;
   template <class T>
-  Mat3T<T> stress(const Mat3T<T>& E) const {
+  Mat3T<T> stress(const Mat3T<T>& E, const TissuePoint&) const {
     const Kinematics<T> k(E);
     return (0.5 * kappa_ * (k.J * k.J - 1.0)) * k.Cinv;
   }
+  double energy(const Mat3&, const TissuePoint& pt) const {
+    const double J = pt.F.determinant();
+    return 0.25 * kappa_ * (J * J - 1.0 - 2.0 * std::log(J));
+  }
+
+ private:
+  double kappa_;
 };
 
 }  // namespace
