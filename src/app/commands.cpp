@@ -77,14 +77,14 @@ SceneArgs parse_scene_args(const std::vector<std::string>& args, bool allow_run_
 Scene load_scene(const SceneArgs& a, const SceneRegistries& reg) {
   Config cfg = Config::load(a.config);
   for (const auto& o : a.overrides) cfg.apply_override(o);
-  Scene scene = build_scene(cfg, reg);
+  Scene scene = build_scene(cfg, reg, PETSC_COMM_WORLD);
   if (!a.output_dir.empty()) scene.output.directory = a.output_dir;
   return scene;
 }
 
 int rank0() {
   int r = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &r);
+  MPI_Comm_rank(PETSC_COMM_WORLD, &r);
   return r == 0;
 }
 
@@ -105,7 +105,7 @@ void prepare_output_directory(const SceneArgs& a, const Scene& scene) {
     for (const auto& e : std::filesystem::directory_iterator(dir, ec))
       if (e.is_regular_file() && is_run_output(e.path())) previous.push_back(e.path());
   // Every rank decides on the same listing: nothing is removed before all of them have looked.
-  MPI_Barrier(MPI_COMM_WORLD);
+  MPI_Barrier(PETSC_COMM_WORLD);
   if (previous.empty() || !a.restart_dir.empty()) return;
   if (!a.overwrite)
     throw InputError("the output directory " + dir.string() + " holds a previous run (" +
@@ -113,7 +113,7 @@ void prepare_output_directory(const SceneArgs& a, const Scene& scene) {
                      dir.string() + " to continue it, or -o DIR for another directory");
   if (rank0())
     for (const auto& p : previous) std::filesystem::remove(p, ec);
-  MPI_Barrier(MPI_COMM_WORLD);
+  MPI_Barrier(PETSC_COMM_WORLD);
 }
 
 // Exit code of a run stopped early by a signal or the wall-time limit (it can be continued).
@@ -129,7 +129,7 @@ int run(const std::vector<std::string>& args, const SceneRegistries& reg) {
   options.quiet = a.quiet;
   options.restart = a.restart_dir;
   options.max_wall_time_s = a.max_wall_time_s ? a.max_wall_time_s : scene.max_wall_time_s;
-  const RunSummary s = run_scene(scene, options);
+  const RunSummary s = run_scene(scene, options, PETSC_COMM_WORLD);
   if (s.status == "interrupted") {
     if (rank0())
       std::fprintf(stderr,
@@ -151,11 +151,9 @@ int run(const std::vector<std::string>& args, const SceneRegistries& reg) {
 int check(const std::vector<std::string>& args, const SceneRegistries& reg) {
   const SceneArgs a = parse_scene_args(args, false);
   Scene scene = load_scene(a, reg);
-  int ranks = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
   const Topology topo = build_topology(scene.mesh);
-  const DofLayout d = scene.mechanics ? build_dof_layout(scene.mesh, topo, scene.solid.has_pressure(), 0, ranks)
-                                      : build_scalar_layout(scene.mesh, topo, 0, ranks);
+  const DofLayout d = scene.mechanics ? build_dof_layout(scene.mesh, topo, scene.solid.has_pressure(), PETSC_COMM_WORLD)
+                                      : build_scalar_layout(scene.mesh, topo, PETSC_COMM_WORLD);
   if (!rank0()) return 0;
   std::printf("config %s: valid\n", a.config.c_str());
   std::printf("mesh: %s, %zu %s cells, %zu nodes, %zu boundary facets\n", scene.mesh_file.c_str(),

@@ -9,8 +9,12 @@ namespace poroheart {
 
 namespace {
 
-DofLayout build_layout(const Mesh& mesh, const Topology& topo, int ncomp, bool with_pressure, int rank, int ranks) {
+DofLayout build_layout(const Mesh& mesh, const Topology& topo, int ncomp, bool with_pressure, MPI_Comm comm) {
+  int rank = 0, ranks = 1;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm_size(comm, &ranks);
   DofLayout d;
+  d.comm = comm;
   d.rank = rank;
   d.ranks = ranks;
   d.ncomp = ncomp;
@@ -77,12 +81,12 @@ DofLayout build_layout(const Mesh& mesh, const Topology& topo, int ncomp, bool w
 
 }  // namespace
 
-DofLayout build_dof_layout(const Mesh& mesh, const Topology& topo, bool with_pressure, int rank, int ranks) {
-  return build_layout(mesh, topo, mesh.dim, with_pressure, rank, ranks);
+DofLayout build_dof_layout(const Mesh& mesh, const Topology& topo, bool with_pressure, MPI_Comm comm) {
+  return build_layout(mesh, topo, mesh.dim, with_pressure, comm);
 }
 
-DofLayout build_scalar_layout(const Mesh& mesh, const Topology& topo, int rank, int ranks) {
-  return build_layout(mesh, topo, 0, true, rank, ranks);
+DofLayout build_scalar_layout(const Mesh& mesh, const Topology& topo, MPI_Comm comm) {
+  return build_layout(mesh, topo, 0, true, comm);
 }
 
 void count_nonzeros(const Mesh& mesh, const Topology& topo, const DofLayout& d, std::vector<PetscInt>& d_nnz,

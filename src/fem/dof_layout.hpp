@@ -14,6 +14,7 @@
 namespace poroheart {
 
 struct DofLayout {
+  MPI_Comm comm = MPI_COMM_NULL;          // the ranks the layout is distributed over
   int rank = 0, ranks = 1;
   int ncomp = 3;                          // displacement components (mesh dimension)
   bool has_pressure = false;              // a pressure field on the corner nodes
@@ -32,12 +33,12 @@ struct DofLayout {
   PetscInt local(PetscInt global) const { return local_of_global[global]; }
 };
 
-DofLayout build_dof_layout(const Mesh& mesh, const Topology& topo, bool with_pressure, int rank, int ranks);
+DofLayout build_dof_layout(const Mesh& mesh, const Topology& topo, bool with_pressure, MPI_Comm comm);
 
 // One scalar unknown per corner node (the P1 field of electrophysiology), numbered like the
 // pressure of build_dof_layout (p_dof) with no displacement components (ncomp = 0). Same
 // partition, so a node has the same owner in both layouts.
-DofLayout build_scalar_layout(const Mesh& mesh, const Topology& topo, int rank, int ranks);
+DofLayout build_scalar_layout(const Mesh& mesh, const Topology& topo, MPI_Comm comm);
 
 // Preallocation for an MPIAIJ matrix over this layout: nonzeros per owned row in the
 // diagonal (owned columns) and off-diagonal blocks.

@@ -18,26 +18,21 @@ void check(PetscErrorCode ierr, const std::filesystem::path& file) {
   if (ierr) throw InputError(file.string() + ": HDF5 checkpoint error: " + petsc_message(ierr));
 }
 
-int ranks() {
-  int n = 1;
-  MPI_Comm_size(PETSC_COMM_WORLD, &n);
-  return n;
-}
-
 }  // namespace
 
-CheckpointFile::CheckpointFile(std::filesystem::path file, Mode mode)
-    : file_(std::move(file)), tmp_(file_.string() + ".tmp"), mode_(mode) {
+CheckpointFile::CheckpointFile(std::filesystem::path file, Mode mode, MPI_Comm comm)
+    : file_(std::move(file)), tmp_(file_.string() + ".tmp"), mode_(mode), comm_(comm) {
+  MPI_Comm_size(comm, &ranks_);
   if (mode == Mode::Read && !std::filesystem::exists(file_))
     throw InputError(file_.string() + ": no such checkpoint file");
-  PetscErrorCode ierr = PetscViewerHDF5Open(PETSC_COMM_WORLD, (mode == Mode::Write ? tmp_ : file_).c_str(),
+  PetscErrorCode ierr = PetscViewerHDF5Open(comm_, (mode == Mode::Write ? tmp_ : file_).c_str(),
                                             mode == Mode::Write ? FILE_MODE_WRITE : FILE_MODE_READ, &viewer_);
   if (ierr) throw InputError((mode == Mode::Write ? tmp_ : file_).string() + ": cannot open the checkpoint file");
   if (mode == Mode::Write) {
-    write("mpi_ranks", static_cast<double>(ranks()));
-  } else if (static_cast<int>(read_scalar("mpi_ranks")) != ranks()) {
+    write("mpi_ranks", static_cast<double>(ranks_));
+  } else if (static_cast<int>(read_scalar("mpi_ranks")) != ranks_) {
     throw InputError(file_.string() + ": written by " + std::to_string(static_cast<int>(read_scalar("mpi_ranks"))) +
-                     " MPI ranks; restart it with the same number (this run has " + std::to_string(ranks()) + ")");
+                     " MPI ranks; restart it with the same number (this run has " + std::to_string(ranks_) + ")");
   }
 }
 
@@ -54,7 +49,7 @@ void CheckpointFile::write(const std::string& name, Vec v) {
 
 void CheckpointFile::write(const std::string& name, const std::vector<double>& local) {
   Vec v;
-  check(VecCreateMPIWithArray(PETSC_COMM_WORLD, 1, static_cast<PetscInt>(local.size()), PETSC_DECIDE, local.data(), &v),
+  check(VecCreateMPIWithArray(comm_, 1, static_cast<PetscInt>(local.size()), PETSC_DECIDE, local.data(), &v),
         tmp_);
   write(name, v);
   VecDestroy(&v);
@@ -92,7 +87,7 @@ void CheckpointFile::read(const std::string& name, Vec v) {
 void CheckpointFile::read(const std::string& name, std::vector<double>& local) {
   // VecLoad may swap a vector's storage, so load into a vector of its own and copy out.
   Vec v;
-  check(VecCreateMPI(PETSC_COMM_WORLD, static_cast<PetscInt>(local.size()), PETSC_DETERMINE, &v), file_);
+  check(VecCreateMPI(comm_, static_cast<PetscInt>(local.size()), PETSC_DETERMINE, &v), file_);
   read(name, v);
   const PetscScalar* a;
   check(VecGetArrayRead(v, &a), file_);
@@ -104,8 +99,8 @@ void CheckpointFile::read(const std::string& name, std::vector<double>& local) {
 void CheckpointFile::commit() {
   check(PetscViewerDestroy(&viewer_), tmp_);
   int rank = 0;
-  MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
-  collectively([&] {  // rank 0 renames
+  MPI_Comm_rank(comm_, &rank);
+  collectively(comm_, [&] {  // rank 0 renames
     std::error_code ec;
     if (rank == 0) std::filesystem::rename(tmp_, file_, ec);
     if (ec) throw InputError(file_.string() + ": cannot rename the checkpoint into place (" + ec.message() + ")");
@@ -171,9 +166,9 @@ std::filesystem::path latest_checkpoint(const std::filesystem::path& directory) 
   return found.empty() ? std::filesystem::path() : found.back().second;
 }
 
-void prune_checkpoints(const std::filesystem::path& directory, int keep) {
+void prune_checkpoints(const std::filesystem::path& directory, int keep, MPI_Comm comm) {
   int rank = 0;
-  MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
+  MPI_Comm_rank(comm, &rank);
   if (rank != 0) return;
   const auto found = checkpoints(directory);
   for (std::size_t i = 0; i + static_cast<std::size_t>(keep) < found.size(); ++i) {

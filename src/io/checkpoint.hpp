@@ -17,9 +17,9 @@ namespace poroheart {
 class CheckpointFile {
  public:
   enum class Mode { Write, Read };
-  // Collective. Read: InputError if the file cannot be opened or was written by another number
-  // of ranks.
-  CheckpointFile(std::filesystem::path file, Mode mode);
+  // Collective over comm. Read: InputError if the file cannot be opened or was written by another
+  // number of ranks.
+  CheckpointFile(std::filesystem::path file, Mode mode, MPI_Comm comm);
   ~CheckpointFile();
   CheckpointFile(const CheckpointFile&) = delete;
   CheckpointFile& operator=(const CheckpointFile&) = delete;
@@ -38,6 +38,8 @@ class CheckpointFile {
  private:
   std::filesystem::path file_, tmp_;
   Mode mode_;
+  MPI_Comm comm_;
+  int ranks_ = 1;
   PetscViewer viewer_ = nullptr;
 };
 
@@ -70,7 +72,7 @@ std::filesystem::path latest_checkpoint(const std::filesystem::path& directory);
 // checkpoint_<step>.h5 in `directory`.
 std::filesystem::path checkpoint_path(const std::filesystem::path& directory, int step);
 // Removes all but the newest `keep` checkpoints of `directory` (rank 0 removes; call it on every
-// rank after a checkpoint's commit).
-void prune_checkpoints(const std::filesystem::path& directory, int keep);
+// rank of comm after a checkpoint's commit).
+void prune_checkpoints(const std::filesystem::path& directory, int keep, MPI_Comm comm);
 
 }  // namespace poroheart

@@ -9,6 +9,7 @@
 #include "core/errors.hpp"
 #include "io/pvtu_writer.hpp"
 #include "io/vtu_writer.hpp"
+#include "output/solid_fields.hpp"
 
 namespace poroheart {
 
@@ -24,7 +25,7 @@ FieldOutput::FieldOutput(std::string name, const Mesh& mesh, const OutputOptions
   for (auto c : my_cells)
     for (auto n : mesh.cells.cell(c))
       connectivity_.push_back(std::lower_bound(nodes_.begin(), nodes_.end(), n) - nodes_.begin());
-  collectively([&] {  // rank 0 writes the index
+  collectively(dofs_.comm, [&] {  // rank 0 writes the index
     if (dofs_.rank != 0) return;
     const auto file = dir_ / (name_ + ".pvd");
     pvd_ = resume_at >= 0.0 ? std::make_unique<io::PvdSeries>(file, resume_at) : std::make_unique<io::PvdSeries>(file);
@@ -33,30 +34,28 @@ FieldOutput::FieldOutput(std::string name, const Mesh& mesh, const OutputOptions
 
 void FieldOutput::write_mechanics(double t, Vec U, io::VtuPiece& piece) {
   const auto& fields = options_.fields;
-  const DofLayout& d = dofs_;
   std::vector<double> u, p;
-  problem_->local_node_fields(U, nodes_, u, p);
+  node_fields(*problem_, U, nodes_, u, p);
   if (fields.count("displacement")) piece.point_data.push_back({"displacement [mm]", 3, u});
   if (fields.count("pressure") && !p.empty()) piece.point_data.push_back({"pressure [kPa]", 1, p});
   if (fields.count("J") || fields.count("cauchy_stress")) {
     std::vector<double> J, sigma;
-    problem_->local_cell_fields(U, t, J, sigma);
+    stress_fields(*problem_, U, t, J, sigma);
     if (fields.count("J")) piece.cell_data.push_back({"J", 1, J});
     if (fields.count("cauchy_stress")) piece.cell_data.push_back({"cauchy_stress [kPa]", 9, sigma});
   }
   if (fields.count("porosity") || fields.count("fluid_content") || fields.count("darcy_flux")) {
     std::vector<double> phi, content, flux;
-    problem_->local_perfusion_fields(U, phi, content, flux);
+    perfusion_fields(*problem_, U, phi, content, flux);
     if (fields.count("porosity")) piece.cell_data.push_back({"porosity", 1, phi});
     if (fields.count("fluid_content")) piece.cell_data.push_back({"fluid_content J*phi", 1, content});
     if (fields.count("darcy_flux")) piece.cell_data.push_back({"darcy_flux [mm/s]", 3, flux});
   }
   if (fields.count("active_tension") && !ep_)  // the materials' activation (per cell)
-    piece.cell_data.push_back({"active_tension [kPa]", 1, problem_->local_active_tensions()});
+    piece.cell_data.push_back({"active_tension [kPa]", 1, active_tensions(*problem_)});
   if (fields.count("fibers")) {  // per cell: the mean frame over its quadrature points
     io::DataArray f{"fiber", 3, {}}, s{"sheet", 3, {}}, n{"normal", 3, {}};
-    for (std::size_t i = 0; i < d.my_cells.size(); ++i) {
-      const FiberFrame fr = problem_->cell_frame(i);
+    for (const FiberFrame& fr : cell_frames(*problem_)) {
       f.values.insert(f.values.end(), {fr.f.x(), fr.f.y(), fr.f.z()});
       s.values.insert(s.values.end(), {fr.s.x(), fr.s.y(), fr.s.z()});
       n.values.insert(n.values.end(), {fr.n.x(), fr.n.y(), fr.n.z()});
@@ -99,7 +98,7 @@ void FieldOutput::write(int step, double t, Vec U) {
     error = e.what();
   }
   int failed = !error.empty(), any = 0;
-  MPI_Allreduce(&failed, &any, 1, MPI_INT, MPI_MAX, PETSC_COMM_WORLD);
+  MPI_Allreduce(&failed, &any, 1, MPI_INT, MPI_MAX, dofs_.comm);
   if (any) throw InputError(error.empty() ? "writing the output of another rank failed" : error);
   if (d.rank != 0) return;
   if (d.ranks == 1) {

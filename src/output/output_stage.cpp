@@ -6,6 +6,7 @@
 
 #include "core/collectively.hpp"
 #include "core/petsc_error.hpp"
+#include "output/solid_fields.hpp"
 
 namespace poroheart {
 namespace {
@@ -18,10 +19,10 @@ double seconds(Clock::time_point a) { return std::chrono::duration<double>(Clock
 OutputStage::OutputStage(const std::string& name, const OutputOptions& options,
                          std::vector<std::shared_ptr<Probe>> probes, const OutputSources& sources, double resume_at)
     : in_(sources), probes_(std::move(probes)) {
-  MPI_Comm_rank(PETSC_COMM_WORLD, &rank_);
+  MPI_Comm_rank(in_.comm, &rank_);
   std::error_code ec;
   if (rank_ == 0) std::filesystem::create_directories(options.directory, ec);
-  MPI_Barrier(PETSC_COMM_WORLD);
+  MPI_Barrier(in_.comm);
   const ProbeInputs at_start = inputs(0.0, 0.0);
   const char* comp[] = {"x", "y", "z"};
   for (const auto& p : probes_) {
@@ -31,7 +32,7 @@ OutputStage::OutputStage(const std::string& name, const OutputOptions& options,
     for (int k = 0; k < w; ++k) columns_.push_back(w == 1 ? p->name() : p->name() + "." + comp[k]);
     needs_reactions_ = needs_reactions_ || p->needs_reactions();
   }
-  collectively([&] {  // probes.csv lives on rank 0
+  collectively(in_.comm, [&] {  // probes.csv lives on rank 0
     if (rank_ != 0 || probes_.empty()) return;
     const auto file = options.directory / "probes.csv";
     csv_ = resume_at >= 0.0 ? std::make_unique<ProbeCsv>(file, columns_, resume_at) : std::make_unique<ProbeCsv>(file, columns_);
@@ -84,7 +85,7 @@ std::vector<double> OutputStage::probe_values(const AcceptedStep& step) {
   in.U = &U;
   in.R = &R;
   std::vector<double> values;
-  collectively([&] {
+  collectively(in_.comm, [&] {
     if (rank_ != 0) return;
     for (std::size_t i = 0; i < probes_.size(); ++i) {
       const std::vector<double> v = probes_[i]->evaluate(in, collective[i]);
@@ -99,7 +100,7 @@ void OutputStage::accept(const AcceptedStep& step) {
   if (in_.analytic && step.step > 0) {  // timed apart: the work-precision benchmarks report the run without it
     const auto t0 = Clock::now();
     double e2 = 0.0, r2 = 0.0;
-    in_.problem->pressure_error(in_.mechanics->displacement(), step.t,
+    pressure_error(*in_.problem, in_.mechanics->displacement(), step.t,
                                 [&](const Vec3& X, double time) { return in_.analytic->pressure(X, time); }, e2, r2);
     error2_ += step.dt * e2;
     reference2_ += step.dt * r2;

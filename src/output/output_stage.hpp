@@ -18,6 +18,7 @@ namespace poroheart {
 
 // What the output reads; the solid parts are null without mechanics, ep without electrophysiology.
 struct OutputSources {
+  MPI_Comm comm = MPI_COMM_NULL;  // the ranks of the run
   const Mesh* mesh = nullptr;
   SolidProblem* problem = nullptr;
   const MechanicsStage* mechanics = nullptr;

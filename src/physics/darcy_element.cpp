@@ -2,7 +2,7 @@
 
 namespace poroheart {
 
-bool mass_balance_point(const SolidCellInput& in, const MassBalancePoint& pt, const DofVector* dJ_du,
+bool mass_balance_point(const DarcyCellInput& in, const MassBalancePoint& pt, const DofVector* dJ_du,
                         SolidCellOutput& out) {
   const Perfusion& perf = *in.perfusion;
   Porosity now, before;
@@ -38,20 +38,6 @@ bool mass_balance_point(const SolidCellInput& in, const MassBalancePoint& pt, co
   const Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxNodes, 1> row = dm_dJ * N + now.dphi_dJ * G_dflux;
   out.K.bottomLeftCorner(np, nu).noalias() -= pt.w * row * dJ_du->transpose();
   return true;
-}
-
-void fluid_inflow(const FacetInput& in, double qbar_dt, bool want_tangent, SolidCellOutput& out) {
-  const Tabulation& tab = *in.space;
-  const int n = static_cast<int>(in.X.rows());
-  const bool line = cell_dimension(in.type) == 1;
-  out.R.setZero(n);
-  if (want_tangent) out.K.setZero(n, n);
-  for (std::size_t q = 0; q < tab.rule->weights.size(); ++q) {
-    const Eigen::Vector3d A1 = in.X.transpose() * tab.dN[q].col(0);
-    const Eigen::Vector3d A2 = line ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d(in.X.transpose() * tab.dN[q].col(1));
-    const double dA = A1.cross(A2).norm();
-    out.R += (tab.rule->weights[q] * dA * qbar_dt) * tab.N[q];
-  }
 }
 
 }  // namespace poroheart

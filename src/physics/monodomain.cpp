@@ -29,15 +29,13 @@ bool Stimulus::active(double t) const {
   return local < duration;
 }
 
-Monodomain::Monodomain(const Mesh& mesh, const Topology& topo, ElectrophysiologyOptions options)
+Monodomain::Monodomain(const Mesh& mesh, const Topology& topo, ElectrophysiologyOptions options, MPI_Comm comm)
     : mesh_(mesh), options_(std::move(options)) {
   if (!is_linear(mesh.cells.type))
     throw InputError("electrophysiology needs a mesh of linear cells (Tet4, Hex8, Tri3, Quad4); " + mesh.source +
                      " has " + std::string(cell_name(mesh.cells.type)) + " cells");
-  int rank = 0, ranks = 1;
-  MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
-  MPI_Comm_size(PETSC_COMM_WORLD, &ranks);
-  dofs_ = build_scalar_layout(mesh, topo, rank, ranks);
+  dofs_ = build_scalar_layout(mesh, topo, comm);
+  const int rank = dofs_.rank;
   vm_index_ = options_.cell_model->membrane_potential();
   n_cell_ = options_.cell_model->states().size();
   if (options_.tension_model) n_tension_ = options_.tension_model->states().size();
@@ -74,7 +72,7 @@ Monodomain::Monodomain(const Mesh& mesh, const Topology& topo, Electrophysiology
   std::vector<PetscInt> d_nnz, o_nnz;
   count_nonzeros(mesh, topo, dofs_, d_nnz, o_nnz);
   auto create = [&](PetscHandle<Mat>& handle) {
-    PH_PETSC(MatCreate(PETSC_COMM_WORLD, handle.out()));
+    PH_PETSC(MatCreate(dofs_.comm, handle.out()));
     Mat A = handle;
     PH_PETSC(MatSetSizes(A, dofs_.n_owned, dofs_.n_owned, dofs_.n_global, dofs_.n_global));
     PH_PETSC(MatSetType(A, MATAIJ));
@@ -120,10 +118,10 @@ Monodomain::Monodomain(const Mesh& mesh, const Topology& topo, Electrophysiology
     PH_PETSC(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY));
     PH_PETSC(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY));
   }
-  PH_PETSC(VecCreateGhost(PETSC_COMM_WORLD, dofs_.n_owned, PETSC_DECIDE, static_cast<PetscInt>(dofs_.ghosts.size()),
+  PH_PETSC(VecCreateGhost(dofs_.comm, dofs_.n_owned, PETSC_DECIDE, static_cast<PetscInt>(dofs_.ghosts.size()),
                        dofs_.ghosts.data(), V_.out()));
   PH_PETSC(VecDuplicate(V_, b_.out()));
-  PH_PETSC(KSPCreate(PETSC_COMM_WORLD, ksp_.out()));
+  PH_PETSC(KSPCreate(dofs_.comm, ksp_.out()));
   PH_PETSC(KSPSetType(ksp_, KSPCG));
   PC pc;
   PH_PETSC(KSPGetPC(ksp_, &pc));
@@ -197,7 +195,7 @@ void Monodomain::stimulus_weights(const Mesh& mesh) {
   for (std::size_t s = 0; s < ns; ++s) {
     const Stimulus& st = options_.stimuli[s];
     Vec f, m;
-    PH_PETSC(VecCreateMPI(PETSC_COMM_WORLD, dofs_.n_owned, dofs_.n_global, &f));
+    PH_PETSC(VecCreateMPI(dofs_.comm, dofs_.n_owned, dofs_.n_global, &f));
     PH_PETSC(VecDuplicate(f, &m));
     for (auto c : dofs_.my_cells) {
       const auto cell = mesh.cells.cell(c);
@@ -250,7 +248,7 @@ void Monodomain::step(double t, double h) {
   std::vector<double>& V_old = V_old_;
   // 1. Cell stage: each node's ODEs over [t, t + h], then the chained tension model (an error at
   // one rank's node stops every rank, none is left waiting in the diffusion solve).
-  collectively([&] {
+  collectively(dofs_.comm, [&] {
     for (std::size_t k = 0; k < owned_nodes_.size(); ++k) {
       double* y = states_.data() + k * stride;
       V_old[k] = y[vm_index_];
@@ -312,7 +310,7 @@ void Monodomain::step(double t, double h) {
   }
   PH_PETSC(VecRestoreArrayRead(loc, &lv));
   PH_PETSC(VecGhostRestoreLocalForm(V_, &loc));
-  MPI_Allreduce(values.data(), all.data(), static_cast<int>(values.size()), MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD);
+  MPI_Allreduce(values.data(), all.data(), static_cast<int>(values.size()), MPI_DOUBLE, MPI_SUM, dofs_.comm);
   for (std::size_t i = 0; i < points_.size(); ++i) {
     Tracked& p = points_[i];
     if (p.activation < 0.0 && p.value < options_.threshold && all[i] >= options_.threshold)

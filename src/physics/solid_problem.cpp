@@ -8,7 +8,7 @@
 
 #include "core/errors.hpp"
 #include "core/petsc_error.hpp"
-#include "physics/darcy_element.hpp"
+#include "physics/facet_terms.hpp"
 #include "physics/solid_element.hpp"
 
 namespace poroheart {
@@ -101,7 +101,7 @@ SolidProblem::SolidProblem(const Mesh& mesh, const Topology& topo, const DofLayo
     dirichlet_value_.push_back(v.first);
     dirichlet_bc_.push_back(v.second);
   }
-  PH_PETSC(VecCreateGhost(PETSC_COMM_WORLD, dofs.n_owned, PETSC_DECIDE, static_cast<PetscInt>(dofs.ghosts.size()),
+  PH_PETSC(VecCreateGhost(dofs_.comm, dofs.n_owned, PETSC_DECIDE, static_cast<PetscInt>(dofs.ghosts.size()),
                        dofs.ghosts.data(), local_u_.out()));
   if (options.perfusion) {
     PH_PETSC(VecDuplicate(local_u_, local_u_n_.out()));
@@ -110,9 +110,13 @@ SolidProblem::SolidProblem(const Mesh& mesh, const Topology& topo, const DofLayo
   if (options.inertia) assemble_mass();
 }
 
-void SolidProblem::set_previous_state(Vec U_n) {
-  if (!local_u_n_) return;
-  PH_PETSC(VecCopy(U_n, local_u_n_));
+void SolidProblem::begin_step(const ThetaStep& step) {
+  dt_ = step.dt;
+  theta_ = step.theta;
+  inertia_shift_ = step.shift;
+  inertia_history_ = step.a_hist;
+  if (!local_u_n_) return;  // the fluid mass balance starts from U_n
+  PH_PETSC(VecCopy(step.U_n, local_u_n_));
   PH_PETSC(VecGhostUpdateBegin(local_u_n_, INSERT_VALUES, SCATTER_FORWARD));
   PH_PETSC(VecGhostUpdateEnd(local_u_n_, INSERT_VALUES, SCATTER_FORWARD));
 }
@@ -130,12 +134,16 @@ SolidCellInput SolidProblem::cell_input(double t) const {
   in.X.resize(nodes_per_cell(in.type), 3);
   in.u.resize(nodes_per_cell(in.type), 3);
   if (options_.has_pressure()) in.p.resize(corner_count(in.type));
-  if (options_.perfusion) {
-    in.perfusion = options_.perfusion.get();
-    in.theta = theta_;
-    in.u_n.resize(nodes_per_cell(in.type), 3);
-    in.p_n.resize(corner_count(in.type));
-  }
+  return in;
+}
+
+DarcyCellInput SolidProblem::darcy_input() const {
+  DarcyCellInput in;
+  in.perfusion = options_.perfusion.get();
+  in.dt = dt_;
+  in.theta = theta_;
+  in.u_n.resize(nodes_per_cell(mesh_.cells.type), 3);
+  in.p_n.resize(corner_count(mesh_.cells.type));
   return in;
 }
 
@@ -182,40 +190,8 @@ std::vector<SolidProblem::QuadraturePoint> SolidProblem::region_points(int tag) 
   return points;
 }
 
-std::vector<double> SolidProblem::local_active_tensions() const {
-  SolidCellInput in = cell_input(0.0);
-  std::vector<double> Ta;
-  Ta.reserve(dofs_.my_cells.size());
-  for (auto cell : dofs_.my_cells) {
-    gather_cell(cell, [](PetscInt) { return 0.0; }, in);
-    if (in.point_Ta.empty()) {
-      Ta.push_back(in.Ta);
-    } else {
-      const auto& w = u_space_->rule->weights;
-      double sum = 0.0, weight = 0.0;
-      for (std::size_t q = 0; q < w.size(); ++q) sum += w[q] * in.point_Ta[q], weight += w[q];
-      Ta.push_back(sum / weight);
-    }
-  }
-  return Ta;
-}
-
-FiberFrame SolidProblem::cell_frame(std::size_t i) const {
-  const std::size_t cell = dofs_.my_cells[i];
-  if (point_frames_.empty()) return material_of_cell(cell).frame;
-  const std::size_t nq = u_space_->rule->weights.size();
-  const FiberFrame& first = point_frames_[i * nq];
-  Vec3 f = Vec3::Zero(), s = Vec3::Zero();
-  for (std::size_t q = 0; q < nq; ++q) {  // axial: align with the first point before averaging
-    const FiberFrame& fr = point_frames_[i * nq + q];
-    f += fr.f.dot(first.f) < 0.0 ? Vec3(-fr.f) : fr.f;
-    s += fr.s.dot(first.s) < 0.0 ? Vec3(-fr.s) : fr.s;
-  }
-  return orthonormal_frame(f.norm() > 1e-12 ? f : first.f, s);
-}
-
 template <class Value>
-void SolidProblem::gather_previous(std::size_t cell, Value&& value, SolidCellInput& in) const {
+void SolidProblem::gather_previous(std::size_t cell, Value&& value, DarcyCellInput& in) const {
   const auto c = mesh_.cells.cell(cell);
   in.u_n.setZero();
   for (std::size_t a = 0; a < c.size(); ++a)
@@ -229,10 +205,11 @@ void SolidProblem::assemble_mass() {
   SolidCellInput in = cell_input(0.0);
   const int nn = nodes_per_cell(mesh_.cells.type);
   ElementMatrix M;
+  std::vector<PetscInt> idx;
   for (auto cell : dofs_.my_cells) {
     gather_cell(cell, [](PetscInt) { return 0.0; }, in);
     mass_cell(in, material_of_cell(cell).density, M);
-    const std::vector<PetscInt> idx = cell_dofs(cell);
+    cell_dofs(cell, idx);
     const PetscInt n = nn * dofs_.ncomp;  // displacement dofs come first
     PH_PETSC(MatSetValues(mass_, n, idx.data(), n, idx.data(), M.data(), ADD_VALUES));
   }
@@ -262,7 +239,7 @@ void SolidProblem::initial_acceleration(Vec U, double t, Vec A) {
   PH_PETSC(VecAssemblyBegin(rhs));
   PH_PETSC(VecAssemblyEnd(rhs));
   KSP ksp;
-  PH_PETSC(KSPCreate(PETSC_COMM_WORLD, &ksp));
+  PH_PETSC(KSPCreate(dofs_.comm, &ksp));
   PH_PETSC(KSPSetOperators(ksp, M, M));
   PH_PETSC(KSPSetType(ksp, KSPCG));
   PH_PETSC(KSPSetTolerances(ksp, 1e-12, 1e-30, PETSC_DEFAULT, 10000));
@@ -275,14 +252,9 @@ void SolidProblem::initial_acceleration(Vec U, double t, Vec A) {
   PH_PETSC(VecDestroy(&rhs));
 }
 
-void SolidProblem::set_inertia(double shift, Vec a_hist) {
-  inertia_shift_ = shift;
-  inertia_history_ = a_hist;
-}
-
 Vec SolidProblem::create_vector() const {
   Vec v;
-  PH_PETSC(VecCreateMPI(PETSC_COMM_WORLD, dofs_.n_owned, dofs_.n_global, &v));
+  PH_PETSC(VecCreateMPI(dofs_.comm, dofs_.n_owned, dofs_.n_global, &v));
   return v;
 }
 
@@ -290,7 +262,7 @@ Mat SolidProblem::create_matrix() const {
   std::vector<PetscInt> d_nnz, o_nnz;
   count_nonzeros(mesh_, topo_, dofs_, d_nnz, o_nnz);
   Mat A;
-  PH_PETSC(MatCreate(PETSC_COMM_WORLD, &A));
+  PH_PETSC(MatCreate(dofs_.comm, &A));
   PH_PETSC(MatSetSizes(A, dofs_.n_owned, dofs_.n_owned, dofs_.n_global, dofs_.n_global));
   PH_PETSC(MatSetType(A, MATAIJ));
   PH_PETSC(MatSeqAIJSetPreallocation(A, 0, d_nnz.data()));
@@ -303,22 +275,19 @@ const Material& SolidProblem::material_of_cell(std::size_t cell) const {
   return *material_of_tag_[mesh_.cells.tags[cell]];
 }
 
-std::vector<PetscInt> SolidProblem::cell_dofs(std::size_t cell) const {
+void SolidProblem::cell_dofs(std::size_t cell, std::vector<PetscInt>& idx) const {
   const auto c = mesh_.cells.cell(cell);
-  std::vector<PetscInt> idx;
-  idx.reserve(c.size() * dofs_.ncomp + 8);
+  idx.clear();
   for (auto n : c)
     for (int k = 0; k < dofs_.ncomp; ++k) idx.push_back(dofs_.u_dof[n] + k);
   if (options_.has_pressure())
     for (int a = 0; a < corner_count(mesh_.cells.type); ++a) idx.push_back(dofs_.p_dof[c[a]]);
-  return idx;
 }
 
-std::vector<PetscInt> SolidProblem::facet_dofs(std::size_t facet) const {
-  std::vector<PetscInt> idx;
+void SolidProblem::facet_dofs(std::size_t facet, std::vector<PetscInt>& idx) const {
+  idx.clear();
   for (auto n : mesh_.facets.cell(facet))
     for (int k = 0; k < dofs_.ncomp; ++k) idx.push_back(dofs_.u_dof[n] + k);
-  return idx;
 }
 
 const double* SolidProblem::read_local_u(Vec U, Vec& loc) {
@@ -381,21 +350,25 @@ void SolidProblem::assemble(Vec U, double t, bool want_tangent, Sink&& sink) {
   worst_cell_ = -1;
   porosity_failed_ = false;
   SolidCellInput in = cell_input(t);
+  DarcyCellInput darcy;
+  if (lu_n) darcy = darcy_input();
   SolidCellOutput out;
+  std::vector<PetscInt> idx;
   const std::size_t stride = cell_state_size();
   for (std::size_t i = 0; i < dofs_.my_cells.size(); ++i) {
     const std::size_t cell = dofs_.my_cells[i];
     gather_cell(cell, value, in);
     if (lu_n) {
-      gather_previous(cell, value_n, in);
-      in.tau = tau_[i];
+      gather_previous(cell, value_n, darcy);
+      darcy.tau = tau_[i];
     }
     in.state_n = std::span<const double>(state_n_).subspan(i * stride, stride);
     in.state = std::span<double>(state_).subspan(i * stride, stride);
-    solid_cell(in, want_tangent, out);
+    solid_cell(in, lu_n ? &darcy : nullptr, want_tangent, out);
     if (out.min_J < worst_J_) worst_J_ = out.min_J, worst_cell_ = static_cast<std::int64_t>(cell);
     if (!out.porosity_ok) porosity_failed_ = true;
-    sink(cell_dofs(cell), out);
+    cell_dofs(cell, idx);
+    sink(idx, out);
   }
   if (lu_n) {
     PH_PETSC(VecRestoreArrayRead(loc_n, &lu_n));
@@ -430,7 +403,8 @@ void SolidProblem::assemble(Vec U, double t, bool want_tangent, Sink&& sink) {
         case BcKind::Spring: spring(fin, s * bc.magnitude, bc.normal_only, want_tangent, out); break;
         default: break;
       }
-      sink(facet_dofs(k), out);
+      facet_dofs(k, idx);
+      sink(idx, out);
     }
   }
   release_local_u(loc, lu);
@@ -462,7 +436,7 @@ bool SolidProblem::assemble_residual(Vec U, double t, Vec R, bool raw) {
   }
   // Every rank must agree on whether the state is admissible.
   double local_min = porosity_failed_ ? -1.0 : worst_J_, global_min = 0.0;
-  MPI_Allreduce(&local_min, &global_min, 1, MPI_DOUBLE, MPI_MIN, PETSC_COMM_WORLD);
+  MPI_Allreduce(&local_min, &global_min, 1, MPI_DOUBLE, MPI_MIN, dofs_.comm);
   timings_.residual_s += seconds_since(t0);
   ++timings_.residuals;
   return global_min > options_.min_jacobian;
@@ -515,7 +489,7 @@ MatNullSpace SolidProblem::near_null_space() const {
     if (d.node_owner[n] == d.rank)
       for (int k = 0; k < d.ncomp; ++k) u_rows.push_back(d.u_dof[n] + k);
   Vec coords;
-  PH_PETSC(VecCreateMPI(PETSC_COMM_WORLD, static_cast<PetscInt>(u_rows.size()), PETSC_DETERMINE, &coords));
+  PH_PETSC(VecCreateMPI(dofs_.comm, static_cast<PetscInt>(u_rows.size()), PETSC_DETERMINE, &coords));
   PH_PETSC(VecSetBlockSize(coords, d.ncomp));
   PetscScalar* c;
   PH_PETSC(VecGetArray(coords, &c));
@@ -530,158 +504,19 @@ MatNullSpace SolidProblem::near_null_space() const {
   return nsp;
 }
 
-void SolidProblem::local_cell_fields(Vec U, double t, std::vector<double>& J, std::vector<double>& sigma) {
-  Vec loc;
-  const double* lu = read_local_u(U, loc);
+void SolidProblem::visit_cells(Vec U, double t, const CellVisitor& visit) {
+  Vec loc = nullptr;
+  const double* lu = U ? read_local_u(U, loc) : nullptr;
+  auto value = [&](PetscInt g) { return lu ? lu[dofs_.local(g)] : 0.0; };
   SolidCellInput in = cell_input(t);
   const std::size_t stride = cell_state_size();
-  J.assign(dofs_.my_cells.size(), 1.0);
-  sigma.assign(9 * dofs_.my_cells.size(), 0.0);
   for (std::size_t i = 0; i < dofs_.my_cells.size(); ++i) {
-    gather_cell(dofs_.my_cells[i], [&](PetscInt g) { return lu[dofs_.local(g)]; }, in);
+    gather_cell(dofs_.my_cells[i], value, in);
     in.state_n = std::span<const double>(state_n_).subspan(i * stride, stride);
     in.state = std::span<double>(state_).subspan(i * stride, stride);
-    Mat3 s;
-    solid_cell_stress(in, s, J[i]);
-    for (int r = 0; r < 3; ++r)
-      for (int q = 0; q < 3; ++q) sigma[9 * i + 3 * r + q] = s(r, q);
+    visit(i, in);
   }
-  release_local_u(loc, lu);
-}
-
-void SolidProblem::local_node_fields(Vec U, const std::vector<std::int64_t>& nodes, std::vector<double>& u,
-                                     std::vector<double>& p) {
-  Vec loc;
-  const double* lu = read_local_u(U, loc);
-  auto value = [&](PetscInt g) { return lu[dofs_.local(g)]; };
-  u.assign(3 * nodes.size(), 0.0);
-  for (std::size_t i = 0; i < nodes.size(); ++i)
-    for (int k = 0; k < dofs_.ncomp; ++k) u[3 * i + k] = value(dofs_.u_dof[nodes[i]] + k);
-  p.clear();
-  if (options_.has_pressure()) {
-    // Corner nodes carry the pressure; a mid-edge node takes the mean of its edge's ends.
-    std::vector<double> node_p(mesh_.X.size(), 0.0);
-    const auto edges = mid_edge_corners(mesh_.cells.type);
-    const int corners = corner_count(mesh_.cells.type);
-    for (auto cell : dofs_.my_cells) {
-      const auto c = mesh_.cells.cell(cell);
-      for (int a = 0; a < corners; ++a) node_p[c[a]] = value(dofs_.p_dof[c[a]]);
-      for (std::size_t e = 0; e < edges.size(); ++e)
-        node_p[c[static_cast<std::size_t>(corners) + e]] =
-            0.5 * (value(dofs_.p_dof[c[edges[e][0]]]) + value(dofs_.p_dof[c[edges[e][1]]]));
-    }
-    for (auto n : nodes) p.push_back(node_p[n]);
-  }
-  release_local_u(loc, lu);
-}
-
-void SolidProblem::local_perfusion_fields(Vec U, std::vector<double>& phi, std::vector<double>& content,
-                                          std::vector<double>& flux) {
-  Vec loc;
-  const double* lu = read_local_u(U, loc);
-  SolidCellInput in = cell_input(0.0);
-  const std::size_t n = dofs_.my_cells.size();
-  phi.assign(n, 0.0);
-  content.assign(n, 0.0);
-  flux.assign(3 * n, 0.0);
-  PerfusionCellFields f;
-  for (std::size_t i = 0; i < n; ++i) {
-    gather_cell(dofs_.my_cells[i], [&](PetscInt g) { return lu[dofs_.local(g)]; }, in);
-    perfusion_cell_fields(in, f);
-    phi[i] = f.porosity;
-    content[i] = f.fluid_content;
-    for (int k = 0; k < 3; ++k) flux[3 * i + k] = f.flux[k];
-  }
-  release_local_u(loc, lu);
-}
-
-double SolidProblem::strain_energy(Vec U, double t) {
-  Vec loc;
-  const double* lu = read_local_u(U, loc);
-  SolidCellInput in = cell_input(t);
-  const std::size_t stride = cell_state_size();
-  double local = 0.0, global = 0.0;
-  for (std::size_t i = 0; i < dofs_.my_cells.size(); ++i) {
-    gather_cell(dofs_.my_cells[i], [&](PetscInt g) { return lu[dofs_.local(g)]; }, in);
-    in.state_n = std::span<const double>(state_n_).subspan(i * stride, stride);
-    in.state = std::span<double>(state_).subspan(i * stride, stride);
-    Mat3 sigma;
-    double J = 1.0, energy = 0.0;
-    solid_cell_stress(in, sigma, J, &energy);
-    local += energy;
-  }
-  release_local_u(loc, lu);
-  MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD);
-  return global;
-}
-
-double SolidProblem::kinetic_energy(Vec V) {
-  if (!mass_) throw std::logic_error("kinetic_energy needs inertia (the mass matrix)");
-  Vec MV;
-  PH_PETSC(VecDuplicate(V, &MV));
-  PH_PETSC(MatMult(mass_, V, MV));
-  PetscScalar vMv = 0.0;
-  PH_PETSC(VecDot(V, MV, &vMv));
-  VecDestroy(&MV);
-  return 0.5 * vMv;
-}
-
-double SolidProblem::fluid_volume(Vec U) {
-  Vec loc;
-  const double* lu = read_local_u(U, loc);
-  SolidCellInput in = cell_input(0.0);
-  PerfusionCellFields f;
-  double local = 0.0, global = 0.0;
-  for (auto cell : dofs_.my_cells) {
-    gather_cell(cell, [&](PetscInt g) { return lu[dofs_.local(g)]; }, in);
-    perfusion_cell_fields(in, f);
-    local += f.content;
-  }
-  release_local_u(loc, lu);
-  MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD);
-  return global;
-}
-
-double SolidProblem::prescribed_inflow(int tag, double t) {
-  double local = 0.0, global = 0.0;
-  for (const auto& bc : bcs_) {
-    if (bc.kind != BcKind::FluidInflow || bc.tag != tag) continue;
-    double volume = 0.0;  // dt * rate, as assembled
-    auto sink = [&](const std::vector<PetscInt>&, const SolidCellOutput& out) { volume += out.R.sum(); };
-    const double saved = dt_;
-    dt_ = saved > 0.0 ? saved : 1.0;
-    assemble_inflow(bc, t, false, sink);
-    local += volume / dt_;
-    dt_ = saved;
-  }
-  MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD);
-  return global;
-}
-
-void SolidProblem::pressure_error(Vec U, double t, const std::function<double(const Vec3&, double)>& exact,
-                                  double& error2, double& reference2) {
-  Vec loc;
-  const double* lu = read_local_u(U, loc);
-  SolidCellInput in = cell_input(t);
-  GradientMatrix grad;
-  double local[2] = {0.0, 0.0}, global[2] = {0.0, 0.0};
-  const Tabulation& tab = *u_space_;
-  for (auto cell : dofs_.my_cells) {
-    gather_cell(cell, [&](PetscInt g) { return lu[dofs_.local(g)]; }, in);
-    for (std::size_t q = 0; q < tab.rule->weights.size(); ++q) {
-      double detJ0 = 0.0;
-      reference_gradients(tab.dN[q], in.X, grad, detJ0);
-      const double w = tab.rule->weights[q] * detJ0;
-      const Vec3 X = in.X.transpose() * tab.N[q];
-      const double pe = exact(X, t), ph = in.p.dot(p_space_->N[q]);
-      local[0] += w * (ph - pe) * (ph - pe);
-      local[1] += w * pe * pe;
-    }
-  }
-  release_local_u(loc, lu);
-  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD);
-  error2 = global[0];
-  reference2 = global[1];
+  if (lu) release_local_u(loc, lu);
 }
 
 }  // namespace poroheart

@@ -16,7 +16,7 @@
 #include "physics/perfusion.hpp"
 #include "fibers/fiber_field.hpp"
 #include "physics/solid_element.hpp"
-#include "solve/nonlinear_problem.hpp"
+#include "solve/implicit_problem.hpp"
 
 namespace poroheart {
 
@@ -36,13 +36,14 @@ struct AssemblyTimings {
   long long residuals = 0, jacobians = 0;  // how many of each were assembled
 };
 
-class SolidProblem : public NonlinearProblem {
+class SolidProblem : public ImplicitProblem {
  public:
   SolidProblem(const Mesh& mesh, const Topology& topo, const DofLayout& dofs, std::vector<Material> materials,
                std::vector<BoundaryCondition> bcs, SolidOptions options);
   SolidProblem(const SolidProblem&) = delete;
   SolidProblem& operator=(const SolidProblem&) = delete;
 
+  MPI_Comm comm() const override { return dofs_.comm; }
   Vec create_vector() const override;   // distributed, this layout
   Mat create_matrix() const override;   // preallocated MPIAIJ
 
@@ -56,15 +57,12 @@ class SolidProblem : public NonlinearProblem {
   std::vector<FieldRows> fields() const override;  // "u", and "p" with a pressure field
   MatNullSpace near_null_space() const override;   // rigid-body modes of the displacement dofs
   double assembly_seconds() const override { return timings_.residual_s + timings_.jacobian_s; }
-  // Inertia for the coming step: the acceleration is a = shift U + a_hist (one-step-theta,
-  // endpoint form), so the residual gains M a and the Jacobian shift M.
-  void set_inertia(double shift, Vec a_hist);
-  // The step size models with history see (rates are (x - x_n) / dt), and the commit of the
-  // point history after an accepted step.
-  void set_time_step(double dt, double theta = 1.0) {
-    dt_ = dt;
-    theta_ = theta;
-  }
+  bool second_order() const override { return options_.inertia; }
+  // The step of the coming evaluations: dt for the models with history (rates (x - x_n) / dt),
+  // U_n and theta for the fluid mass balance, and with inertia the acceleration a = shift U +
+  // a_hist, so that the residual gains M a and the Jacobian shift M.
+  void begin_step(const ThetaStep& step) override;
+  // After an accepted step: its point history becomes the committed one.
   void commit_history() { state_n_ = state_; }
   // The committed point history of this rank's cells (viscous state, ...), for checkpoints.
   const std::vector<double>& history() const { return state_n_; }
@@ -84,50 +82,27 @@ class SolidProblem : public NonlinearProblem {
   };
   std::vector<QuadraturePoint> region_points(int tag) const;
   void set_point_tension(std::size_t index, double Ta) { tension_of_point_.at(index) = Ta; }
-  // Perfusion: the last accepted state U_n, which the fluid mass balance of the step starts from.
-  void set_previous_state(Vec U_n);
-  // The acceleration in equilibrium with the loads at t: M a = -(f_int - f_ext)(U), a = 0 on
-  // prescribed and pressure dofs (a consistent start for the theta scheme).
-  void initial_acceleration(Vec U, double t, Vec A);
-  // Writes g_i(t) into the Dirichlet entries of U.
-  void apply_dirichlet(Vec U, double t) const;
+  // M a = -(f_int - f_ext)(U), a = 0 on prescribed and pressure dofs.
+  void initial_acceleration(Vec U, double t, Vec A) override;
+  void apply_dirichlet(Vec U, double t) const override;
 
   // Where the last residual found the worst element: cell index and its min det F.
   std::int64_t worst_cell() const { return worst_cell_; }
   double worst_jacobian() const { return worst_J_; }
 
-  // Output fields of the cells assembled here (dofs().my_cells, in that order): cell-averaged
-  // J and Cauchy stress (9 components, row-major), with the committed point history.
-  void local_cell_fields(Vec U, double t, std::vector<double>& J, std::vector<double>& sigma);
-  // Displacement (3 per node) and pressure (1 per node, empty without a pressure field; mid-edge
-  // nodes interpolate their edge) at `nodes`, which must be nodes of this rank's cells.
-  void local_node_fields(Vec U, const std::vector<std::int64_t>& nodes, std::vector<double>& u,
-                         std::vector<double>& p);
-
-  // The active tension (kPa) of my cells (dofs().my_cells order) as the assembly sees it: the
-  // region's, electrophysiology's per cell, or the mean over the cell's quadrature points.
-  std::vector<double> local_active_tensions() const;
-  // The fiber frame of my cell i (dofs().my_cells order) at its first quadrature point... its mean
-  // over the points (for output), orthonormalised.
-  FiberFrame cell_frame(std::size_t i) const;
-  // Perfusion output of my cells (dofs().my_cells order): porosity, fluid content J phi, and the
-  // relative Darcy flux w (3 per cell, current configuration, mm/s).
-  void local_perfusion_fields(Vec U, std::vector<double>& phi, std::vector<double>& content,
-                              std::vector<double>& flux);
-  // Collective: the stored energy int psi dV (kPa mm^3 = uJ) of the whole body at U, time t.
-  double strain_energy(Vec U, double t);
-  // Collective: the kinetic energy V^T M V / 2 (kg mm^2/s^2 = uJ) at velocity V (inertia only).
-  double kinetic_energy(Vec V);
-  // Collective: the fluid volume int J phi dV (mm^3) in the whole domain.
-  double fluid_volume(Vec U);
-  // Collective: the prescribed inflow (mm^3/s) through surface `tag` over the last step
-  // (theta-weighted, as the mass balance sees it), 0 where the surface has no inflow condition.
-  double prescribed_inflow(int tag, double t);
-  // Collective: int (p_h - p_exact)^2 dV and int p_exact^2 dV at time t (verification).
-  void pressure_error(Vec U, double t, const std::function<double(const Vec3&, double)>& exact, double& error2,
-                      double& reference2);
+  // Visits the cells assembled here (dofs().my_cells order: my cell i) with their input at state
+  // U (null: the reference state, u = 0, p = 0) and time t, the committed point history
+  // included: what post-processing (output/solid_fields.hpp) evaluates.
+  using CellVisitor = std::function<void(std::size_t i, const SolidCellInput&)>;
+  void visit_cells(Vec U, double t, const CellVisitor& visit);
+  // The consistent mass matrix (inertia only, else null).
+  Mat mass() const { return mass_; }
+  // The prescribed inflow rate (mm/s) of a fluid-inflow condition over the last step,
+  // theta-weighted as the mass balance sees it.
+  double inflow_rate(const BoundaryCondition& bc, double t) const;
   bool porosity_failed() const { return porosity_failed_; }
 
+  const Mesh& mesh() const { return mesh_; }
   const DofLayout& dofs() const { return dofs_; }
   const std::vector<Material>& materials() const { return materials_; }
   const std::vector<BoundaryCondition>& bcs() const { return bcs_; }
@@ -179,15 +154,16 @@ class SolidProblem : public NonlinearProblem {
   void assemble(Vec U, double t, bool want_tangent, Sink&& sink);
   template <class Sink>
   void assemble_inflow(const BoundaryCondition& bc, double t, bool want_tangent, Sink&& sink);
-  double inflow_rate(const BoundaryCondition& bc, double t) const;  // theta-weighted qbar (mm/s)
   SolidCellInput cell_input(double t) const;  // sized for this mesh, no cell yet
+  DarcyCellInput darcy_input() const;         // the same, for the Darcy term (perfusion only)
   // Reads cell's coordinates, displacement and pressure; value(g) is the value of global dof g.
   template <class Value>
   void gather_cell(std::size_t cell, Value&& value, SolidCellInput& in) const;
   template <class Value>
-  void gather_previous(std::size_t cell, Value&& value, SolidCellInput& in) const;
-  std::vector<PetscInt> cell_dofs(std::size_t cell) const;
-  std::vector<PetscInt> facet_dofs(std::size_t facet) const;
+  void gather_previous(std::size_t cell, Value&& value, DarcyCellInput& in) const;
+  // The global dofs of a cell / facet, into idx (its capacity kept: no allocation per cell).
+  void cell_dofs(std::size_t cell, std::vector<PetscInt>& idx) const;
+  void facet_dofs(std::size_t facet, std::vector<PetscInt>& idx) const;
 };
 
 }  // namespace poroheart

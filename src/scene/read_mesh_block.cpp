@@ -14,7 +14,7 @@ namespace poroheart {
 
 // mesh: {file: PATH} or {geo: PATH, parameters: {N: 40}, order: 2}, optionally perturb: 0.2
 // (interior nodes moved by up to 0.2 h, for the stress tests) and seed: N
-Mesh read_scene_mesh(const ConfigNode& node, std::string& mesh_file) {
+Mesh read_scene_mesh(const ConfigNode& node, std::string& mesh_file, MPI_Comm comm) {
   std::filesystem::path file;
   const bool has_geo = node.has("geo"), has_file = node.has("file");
   if (has_geo == has_file)
@@ -37,9 +37,9 @@ Mesh read_scene_mesh(const ConfigNode& node, std::string& mesh_file) {
     file = geo.parent_path() / "generated" / (geo.stem().string() + suffix + "_o" + std::to_string(order) + ".msh");
     // One rank meshes, the others wait and read the same file.
     int rank = 0;
-    MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
+    MPI_Comm_rank(comm, &rank);
     try {
-      collectively([&] {
+      collectively(comm, [&] {
         if (rank == 0) generate_mesh(geo, params, order, file);
       });
     } catch (const InputError& e) {

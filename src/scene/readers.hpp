@@ -12,7 +12,7 @@ namespace poroheart {
 
 // mesh: {file: PATH} or {geo: PATH, parameters: {N: 40}, order: 2}, optionally perturb: 0.2
 // (interior nodes moved by up to 0.2 h, for the stress tests) and seed: N. mesh_file: the mesh read.
-Mesh read_scene_mesh(const ConfigNode& node, std::string& mesh_file);
+Mesh read_scene_mesh(const ConfigNode& node, std::string& mesh_file, MPI_Comm comm);
 // time: {t_end, dt, dt_initial, dt_min, cut_factor, growth, theta, cell_integrator, ...}
 TimeOptions read_time(const ConfigNode& node);
 // solid: {formulation: displacement | mixed, dynamics: quasi_static | inertia}

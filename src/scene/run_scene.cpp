@@ -15,11 +15,11 @@
 
 namespace poroheart {
 
-RunSummary run_scene(const Scene& scene, const RunOptions& options) {
+RunSummary run_scene(const Scene& scene, const RunOptions& options, MPI_Comm comm) {
   const auto t_start = std::chrono::steady_clock::now();
   int rank = 0, ranks = 1;
-  MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
-  MPI_Comm_size(PETSC_COMM_WORLD, &ranks);
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm_size(comm, &ranks);
   RunSummary s;
   s.mpi_ranks = ranks;
 
@@ -32,7 +32,7 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
   std::unique_ptr<ActivationStage> activation;
   std::unique_ptr<MechanicsStage> mechanics;
   if (scene.mechanics) {
-    dofs = std::make_unique<DofLayout>(build_dof_layout(mesh, topo, scene.solid.has_pressure(), rank, ranks));
+    dofs = std::make_unique<DofLayout>(build_dof_layout(mesh, topo, scene.solid.has_pressure(), comm));
     problem = std::make_unique<SolidProblem>(mesh, topo, *dofs, scene.materials, scene.bcs, scene.solid);
     newton = std::make_unique<NewtonSolver>(*problem, scene.newton, scene.linear);
     activation = std::make_unique<ActivationStage>(*problem, scene.time.cell);
@@ -46,7 +46,7 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
   std::unique_ptr<Monodomain> ep;
   std::unique_ptr<MonodomainStage> electrophysiology;
   if (scene.electrophysiology) {
-    ep = std::make_unique<Monodomain>(mesh, topo, *scene.electrophysiology);
+    ep = std::make_unique<Monodomain>(mesh, topo, *scene.electrophysiology, comm);
     electrophysiology = std::make_unique<MonodomainStage>(*ep, problem.get());
     s.dofs_potential = ep->dofs().n_global;
     s.dofs_total += s.dofs_potential;
@@ -62,11 +62,11 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
   if (!options.restart.empty()) {
     const auto file = latest_checkpoint(options.restart);
     if (file.empty()) throw InputError(options.restart.string() + ": no checkpoint_<step>.h5 to restart from");
-    restart = std::make_unique<CheckpointFile>(file, CheckpointFile::Mode::Read);
+    restart = std::make_unique<CheckpointFile>(file, CheckpointFile::Mode::Read, comm);
     resume_at = restart->read_scalar("t");
   }
   OutputStage output(scene.name, scene.output, scene.probes,
-                     {&mesh, problem.get(), mechanics.get(), activation.get(), ep.get(), analytic.get()}, resume_at);
+                     {comm, &mesh, problem.get(), mechanics.get(), activation.get(), ep.get(), analytic.get()}, resume_at);
 
   // Operator splitting, in this order: activation, electrophysiology, mechanics; then the output.
   std::vector<Stage*> stages;
@@ -76,7 +76,7 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
   stages.push_back(&output);
   for (const Stage* stage : stages) s.stages.push_back(stage->name());
 
-  TimeLoop loop(PETSC_COMM_WORLD, scene.time, {scene.output.directory, scene.checkpoint_every, scene.output.every},
+  TimeLoop loop(comm, scene.time, {scene.output.directory, scene.checkpoint_every, scene.output.every},
                 stages);
   if (restart) {
     loop.resume(*restart, s);
@@ -84,8 +84,8 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
   }
   loop.run(options, s);
   s.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-  s.peak_rss_mb = peak_rss_mb();
-  s.cpu_time_s = cpu_seconds();
+  s.peak_rss_mb = peak_rss_mb(comm);
+  s.cpu_time_s = cpu_seconds(comm);
   if (rank == 0) write_summary(scene.output.directory / "summary.json", scene, s, output.probe_widths());
   if (s.status == "solve_failed") throw SolveError(s.message);
   return s;

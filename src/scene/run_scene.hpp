@@ -9,6 +9,7 @@ namespace poroheart {
 // Runs the scene; throws SolveError (after writing summary.json with status "solve_failed")
 // when a step cannot be completed even after cutting it down to dt_min. A run stopped by a
 // signal or the wall-time limit returns with status "interrupted" after writing a checkpoint.
-RunSummary run_scene(const Scene& scene, const RunOptions& options);
+// All ranks of comm run it together.
+RunSummary run_scene(const Scene& scene, const RunOptions& options, MPI_Comm comm);
 
 }  // namespace poroheart

@@ -34,13 +34,13 @@ void register_builtin(SceneRegistries& r) {
   register_fiber_sources(r.fibers);
 }
 
-Scene build_scene(const Config& config, const SceneRegistries& registries) {
+Scene build_scene(const Config& config, const SceneRegistries& registries, MPI_Comm comm) {
   const Registries& models = registries.models;
   Scene sc;
   const ConfigNode root = config.root();
   sc.config_file = config.file();
   sc.name = root.string("name", std::filesystem::path(config.file()).stem().string());
-  sc.mesh = read_scene_mesh(root.child("mesh"), sc.mesh_file);
+  sc.mesh = read_scene_mesh(root.child("mesh"), sc.mesh_file, comm);
   Mesh& mesh = sc.mesh;
   sc.time = read_time(root.child("time"));  // first: ramps refer to t_end
   const auto solid = root.optional_child("solid");

@@ -63,6 +63,6 @@ struct SceneRegistries {
 // Registers every built-in model, probe type and fiber source.
 void register_builtin(SceneRegistries& r);
 
-Scene build_scene(const Config& config, const SceneRegistries& registries);
+Scene build_scene(const Config& config, const SceneRegistries& registries, MPI_Comm comm);
 
 }  // namespace poroheart

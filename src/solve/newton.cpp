@@ -24,7 +24,7 @@ NewtonSolver::NewtonSolver(NonlinearProblem& problem, NewtonOptions newton, Line
   last_state_.reset(problem.create_vector());
   start_.reset(problem.create_vector());
   jacobian_.reset(problem.create_matrix());
-  PH_PETSC(SNESCreate(PETSC_COMM_WORLD, snes_.out()));
+  PH_PETSC(SNESCreate(problem_.comm(), snes_.out()));
   PH_PETSC(SNESSetType(snes_, SNESNEWTONLS));
   PH_PETSC(SNESSetFunction(snes_, residual_, form_residual, this));
   PH_PETSC(SNESSetJacobian(snes_, jacobian_, jacobian_, form_jacobian, this));
@@ -71,8 +71,8 @@ void NewtonSolver::configure_linear_solver(const LinearSolverOptions& linear) {
     std::vector<PetscInt> p_rows;
     for (std::size_t f = 1; f < fields.size(); ++f) p_rows.insert(p_rows.end(), fields[f].rows.begin(), fields[f].rows.end());
     IS is_u, is_p;
-    PH_PETSC(ISCreateGeneral(PETSC_COMM_WORLD, static_cast<PetscInt>(u_rows.size()), u_rows.data(), PETSC_COPY_VALUES, &is_u));
-    PH_PETSC(ISCreateGeneral(PETSC_COMM_WORLD, static_cast<PetscInt>(p_rows.size()), p_rows.data(), PETSC_COPY_VALUES, &is_p));
+    PH_PETSC(ISCreateGeneral(problem_.comm(), static_cast<PetscInt>(u_rows.size()), u_rows.data(), PETSC_COPY_VALUES, &is_u));
+    PH_PETSC(ISCreateGeneral(problem_.comm(), static_cast<PetscInt>(p_rows.size()), p_rows.data(), PETSC_COPY_VALUES, &is_p));
     // GAMG on the displacement block needs the rigid-body modes (composed on its index set).
     MatNullSpace nsp = problem_.near_null_space();
     PH_PETSC(PetscObjectCompose(reinterpret_cast<PetscObject>(is_u), "nearnullspace", reinterpret_cast<PetscObject>(nsp)));

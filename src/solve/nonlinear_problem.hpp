@@ -20,6 +20,7 @@ struct FieldRows {
 class NonlinearProblem {
  public:
   virtual ~NonlinearProblem() = default;
+  virtual MPI_Comm comm() const = 0;      // the ranks its vectors and matrices live on
   virtual Vec create_vector() const = 0;  // distributed, in the problem's layout
   virtual Mat create_matrix() const = 0;  // preallocated for the Jacobian
   // R(U) at time t. false: U is not admissible (an inverted element), the line search shortens the step.

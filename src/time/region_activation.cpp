@@ -31,7 +31,7 @@ void RegionActivation::step(double t, double dt) {
     problem_.set_active_tension(material_.tag, Ta_);
     return;
   }
-  collectively([&] {
+  collectively(problem_.comm(), [&] {
     ActivationInputs in;
     for (std::size_t k = 0; k < points_.size(); ++k) {
       in.X = points_[k].X;
@@ -49,7 +49,7 @@ double RegionActivation::apply_point_tensions(double t) {
     local[0] += Ta * points_[k].volume;
     local[1] += points_[k].volume;
   }
-  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD);
+  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_SUM, problem_.comm());
   return global[1] > 0.0 ? global[0] / global[1] : 0.0;
 }
 

@@ -12,20 +12,20 @@
 
 namespace poroheart {
 
-double cpu_seconds() {  // user + system time of this process, summed over ranks
+double cpu_seconds(MPI_Comm comm) {  // user + system time of this process, summed over ranks
   rusage ru{};
   getrusage(RUSAGE_SELF, &ru);
   double local = ru.ru_utime.tv_sec + 1e-6 * ru.ru_utime.tv_usec + ru.ru_stime.tv_sec + 1e-6 * ru.ru_stime.tv_usec;
   double global = 0.0;
-  MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD);
+  MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_SUM, comm);
   return global;
 }
 
-double peak_rss_mb() {
+double peak_rss_mb(MPI_Comm comm) {
   rusage ru{};
   getrusage(RUSAGE_SELF, &ru);
   double local = ru.ru_maxrss / 1024.0, global = 0.0;
-  MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_MAX, PETSC_COMM_WORLD);
+  MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_MAX, comm);
   return global;
 }
 

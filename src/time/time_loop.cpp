@@ -34,11 +34,11 @@ void TimeLoop::state(CheckpointState& c, RunSummary& s) {
 // uninterrupted run would.
 std::filesystem::path TimeLoop::write_checkpoint(bool at_stop, RunSummary& s) {
   const auto path = checkpoint_path(loop_.directory, step_);
-  CheckpointFile f(path, CheckpointFile::Mode::Write);
+  CheckpointFile f(path, CheckpointFile::Mode::Write, comm_);
   CheckpointState c(f, false, t_, at_stop);
   state(c, s);
   f.commit();
-  prune_checkpoints(loop_.directory, 2);  // this one and the one before it
+  prune_checkpoints(loop_.directory, 2, comm_);  // this one and the one before it
   return path;
 }
 

@@ -23,7 +23,7 @@ TEST_F(Checkpoint, RoundTripIsExact) {
   const std::vector<double> local = {1.0 / 3.0, -2.5e-300, 7.0, M_PI};
   const auto file = checkpoint_path(dir_, 12);
   {
-    CheckpointFile f(file, CheckpointFile::Mode::Write);
+    CheckpointFile f(file, CheckpointFile::Mode::Write, PETSC_COMM_WORLD);
     f.write("U", v);
     f.write("history", local);
     f.write("history_empty", std::vector<double>{});
@@ -37,7 +37,7 @@ TEST_F(Checkpoint, RoundTripIsExact) {
   Vec w;
   VecDuplicate(v, &w);
   std::vector<double> back(local.size(), 0.0), empty;
-  CheckpointFile f(file, CheckpointFile::Mode::Read);
+  CheckpointFile f(file, CheckpointFile::Mode::Read, PETSC_COMM_WORLD);
   f.read("U", w);
   f.read("history", back);
   f.read("history_empty", empty);
@@ -58,7 +58,7 @@ TEST_F(Checkpoint, RoundTripIsExact) {
 }
 
 TEST_F(Checkpoint, MissingFileIsInputError) {
-  EXPECT_THROW(CheckpointFile(dir_ / "checkpoint_000001.h5", CheckpointFile::Mode::Read), InputError);
+  EXPECT_THROW(CheckpointFile(dir_ / "checkpoint_000001.h5", CheckpointFile::Mode::Read, PETSC_COMM_WORLD), InputError);
   EXPECT_TRUE(latest_checkpoint(dir_).empty());
 }
 
@@ -67,7 +67,7 @@ TEST_F(Checkpoint, MissingFileIsInputError) {
 TEST_F(Checkpoint, PruneKeepsTheNewest) {
   for (int step : {25, 50, 63, 75, 100}) std::ofstream(checkpoint_path(dir_, step)) << "x";
   std::ofstream(dir_ / "probes.csv") << "time\n";
-  prune_checkpoints(dir_, 2);
+  prune_checkpoints(dir_, 2, PETSC_COMM_WORLD);
   EXPECT_FALSE(std::filesystem::exists(checkpoint_path(dir_, 63)));
   EXPECT_TRUE(std::filesystem::exists(checkpoint_path(dir_, 75)));
   EXPECT_TRUE(std::filesystem::exists(checkpoint_path(dir_, 100)));

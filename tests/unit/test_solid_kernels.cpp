@@ -18,6 +18,7 @@
 #include "fem/reference_element.hpp"
 #include "mesh/mesh.hpp"
 #include "physics/material.hpp"
+#include "physics/facet_terms.hpp"
 #include "physics/solid_element.hpp"
 
 #include "builtin_registries.hpp"
@@ -177,12 +178,13 @@ Eigen::VectorXd cell_dofs(const SolidCellInput& in) {
   return x;
 }
 
-SolidCellOutput run_cell(SolidCellInput in, const Eigen::VectorXd& x, bool tangent) {
+SolidCellOutput run_cell(SolidCellInput in, const Eigen::VectorXd& x, bool tangent,
+                         const DarcyCellInput* darcy = nullptr) {
   const Eigen::Index n = in.X.rows(), nu = n * in.ncomp;
   in.u = unflatten(x.head(nu), n, in.ncomp);
   in.p = x.tail(x.size() - nu);
   SolidCellOutput out;
-  solid_cell(in, tangent, out);
+  solid_cell(in, darcy, tangent, out);
   return out;
 }
 
@@ -275,7 +277,7 @@ TEST(SolidKernels, ZeroStateHasZeroResidual) {
     c.in.u.setZero();
     c.in.p.setZero();
     SolidCellOutput out;
-    solid_cell(c.in, true, out);
+    solid_cell(c.in, nullptr, true, out);
     EXPECT_LT(out.R.norm(), 1e-14) << out.R.transpose();
     EXPECT_NEAR(out.min_J, 1.0, 1e-14);
     EXPECT_GT(out.K.norm(), 0.0);  // the reference state is not tangent-free
@@ -294,7 +296,7 @@ TEST(SolidKernels, RigidMotionHasZeroResidual) {
     c.in.u = NodeMatrix::Zero(c.in.X.rows(), 3);
     for (Eigen::Index a = 0; a < c.in.X.rows(); ++a) c.in.u.row(a).head(c.in.ncomp) = t.head(c.in.ncomp).transpose();
     SolidCellOutput out;
-    solid_cell(c.in, false, out);
+    solid_cell(c.in, nullptr, false, out);
     EXPECT_LT(out.R.norm(), 1e-13) << out.R.transpose();
     // Finite rotation (about z in 2D): u = (Q - I) X + t.
     Mat3 Q = random_rotation(rng);
@@ -304,12 +306,12 @@ TEST(SolidKernels, RigidMotionHasZeroResidual) {
       c.in.u.row(a) = ((Q - Mat3::Identity()) * X + t).transpose();
       if (c.in.ncomp == 2) c.in.u(a, 2) = 0.0;
     }
-    solid_cell(c.in, false, out);
+    solid_cell(c.in, nullptr, false, out);
     EXPECT_NEAR(out.min_J, 1.0, 1e-12);
     EXPECT_LT(out.R.norm(), 1e-11) << out.R.transpose();
     // A deformation that is not rigid is not stress free (the check above can fail).
     c.in.u.col(0) += 0.05 * c.in.X.col(0);
-    solid_cell(c.in, false, out);
+    solid_cell(c.in, nullptr, false, out);
     EXPECT_GT(out.R.norm(), 1e-4);
   }
 }
@@ -323,7 +325,7 @@ TEST(SolidKernels, InternalForcesAndMomentsBalance) {
     SCOPED_TRACE(c.name);
     c.in.material = &c.material;
     SolidCellOutput out;
-    solid_cell(c.in, false, out);
+    solid_cell(c.in, nullptr, false, out);
     const int nc = c.in.ncomp;
     Vec3 force = Vec3::Zero(), moment = Vec3::Zero();
     double scale = 0.0;
@@ -351,9 +353,9 @@ TEST(SolidKernels, MixedFormulationSkipsVolumetricParts) {
   with_vol.parts.emplace_back(builtin().tissue.create_default("volumetric_st91"));
   SolidCellOutput a, b;
   c.in.material = &c.material;
-  solid_cell(c.in, true, a);
+  solid_cell(c.in, nullptr, true, a);
   c.in.material = &with_vol;
-  solid_cell(c.in, true, b);
+  solid_cell(c.in, nullptr, true, b);
   EXPECT_LT((a.R - b.R).norm(), 1e-14 * a.R.norm());
   EXPECT_LT((a.K - b.K).norm(), 1e-14 * a.K.norm());
   // Without the pressure space the same part does contribute.
@@ -362,9 +364,9 @@ TEST(SolidKernels, MixedFormulationSkipsVolumetricParts) {
   disp.p.resize(0);
   SolidCellOutput d1, d2;
   disp.material = &c.material;
-  solid_cell(disp, false, d1);
+  solid_cell(disp, nullptr, false, d1);
   disp.material = &with_vol;
-  solid_cell(disp, false, d2);
+  solid_cell(disp, nullptr, false, d2);
   EXPECT_GT((d1.R - d2.R).norm(), 1e-3 * d1.R.norm());
 }
 
@@ -379,7 +381,7 @@ TEST(SolidKernels, MixedUniformPressureAtReference) {
   const double p0 = 1.3;
   c.in.p.setConstant(p0);
   SolidCellOutput out;
-  solid_cell(c.in, false, out);
+  solid_cell(c.in, nullptr, false, out);
   const Eigen::Index nu = c.in.X.rows() * 3;
   EXPECT_LT(out.R.tail(4).norm(), 1e-14);
   // Expected R_u = -p0 int grad N_a dV, computed independently from the tabulation.
@@ -670,6 +672,7 @@ struct PoroCase {
   SolidCellInput in;
   Material material;
   Perfusion perfusion;
+  DarcyCellInput darcy;
   bool symmetric = false;  // incompressible constituents, constant K: the u/p tangent is symmetric
 };
 
@@ -695,13 +698,13 @@ std::vector<PoroCase> poro_cases(std::mt19937& rng) {
     c.in.p_space = &tabulate(p, 4);
     c.in.X = random_geometry(u, dim, 1.0, 0.03, rng);
     c.in.u = smooth_displacement(c.in.X, dim, rng);
-    c.in.u_n = 0.5 * smooth_displacement(c.in.X, dim, rng);
+    c.darcy.u_n = 0.5 * smooth_displacement(c.in.X, dim, rng);
     const int np = corner_count(u);
     c.in.p = Eigen::VectorXd::Random(np);  // kPa
-    c.in.p_n = Eigen::VectorXd::Random(np);
-    c.in.dt = 0.3;
-    c.in.theta = 0.66;
-    c.in.tau = tau;
+    c.darcy.p_n = Eigen::VectorXd::Random(np);
+    c.in.dt = c.darcy.dt = 0.3;
+    c.darcy.theta = 0.66;
+    c.darcy.tau = tau;
     c.symmetric = symmetric;
     cases.push_back(std::move(c));
   };
@@ -726,12 +729,12 @@ TEST(DarcyKernels, CellTangentMatchesFiniteDifferences) {
   for (auto& c : cases) {
     SCOPED_TRACE(c.name);
     c.in.material = &c.material;
-    c.in.perfusion = &c.perfusion;
+    c.darcy.perfusion = &c.perfusion;
     const Eigen::VectorXd x0 = cell_dofs(c.in);
-    const SolidCellOutput out = run_cell(c.in, x0, true);
+    const SolidCellOutput out = run_cell(c.in, x0, true, &c.darcy);
     ASSERT_TRUE(out.porosity_ok);
     ASSERT_GT(out.min_J, 0.7);
-    const Eigen::MatrixXd Kfd = fd_jacobian([&](const Eigen::VectorXd& x) { return run_cell(c.in, x, false).R; },
+    const Eigen::MatrixXd Kfd = fd_jacobian([&](const Eigen::VectorXd& x) { return run_cell(c.in, x, false, &c.darcy).R; },
                                             x0, 1e-5);
     const Eigen::Index np = c.in.p.size(), nu = x0.size() - np;
     // Each block against its own scale: the pressure rows are volumes, the others forces.
@@ -755,20 +758,20 @@ TEST(DarcyKernels, UniformPressureAtRestHasNoFlux) {
   for (auto& c : cases) {
     SCOPED_TRACE(c.name);
     c.in.material = &c.material;
-    c.in.perfusion = &c.perfusion;
+    c.darcy.perfusion = &c.perfusion;
     c.in.u.setZero();
-    c.in.u_n.setZero();
+    c.darcy.u_n.setZero();
     c.in.p.setConstant(0.7);
-    c.in.p_n = c.in.p;
+    c.darcy.p_n = c.in.p;
     SolidCellOutput out;
-    solid_cell(c.in, false, out);
+    solid_cell(c.in, &c.darcy, false, out);
     const Eigen::Index np = c.in.p.size();
     EXPECT_LT(out.R.tail(np).norm(), 1e-15);
     EXPECT_GT(out.R.head(out.R.size() - np).norm(), 1e-3);
     // A pressure gradient drives a flux: the rows no longer vanish (the check above can fail).
     c.in.p(0) += 1.0;
-    c.in.p_n(0) += 1.0;
-    solid_cell(c.in, false, out);
+    c.darcy.p_n(0) += 1.0;
+    solid_cell(c.in, &c.darcy, false, out);
     EXPECT_GT(out.R.tail(np).norm(), 1e-8);
   }
 }
@@ -779,14 +782,14 @@ TEST(DarcyKernels, UniformPressureAtRestHasNoFlux) {
 // tension and a history.
 TEST(SolidKernels, ResidualIsBitIdenticalWithoutTangent) {
   // Both evaluations start from the history state_n (empty: none) and write their own.
-  auto check = [](SolidCellInput in, const std::vector<double>& state_n) {
+  auto check = [](SolidCellInput in, const DarcyCellInput* darcy, const std::vector<double>& state_n) {
     std::vector<double> with(state_n.size()), without(state_n.size());
     in.state_n = state_n;
     SolidCellOutput a, b;
     in.state = with;
-    solid_cell(in, true, a);
+    solid_cell(in, darcy, true, a);
     in.state = without;
-    solid_cell(in, false, b);
+    solid_cell(in, darcy, false, b);
     ASSERT_GT(a.R.norm(), 0.0);
     EXPECT_TRUE(a.R == b.R) << "max |R - R_residual_only| = " << (a.R - b.R).cwiseAbs().maxCoeff();
     EXPECT_EQ(a.min_J, b.min_J);
@@ -798,14 +801,14 @@ TEST(SolidKernels, ResidualIsBitIdenticalWithoutTangent) {
   for (auto& c : cells) {
     SCOPED_TRACE(c.name);
     c.in.material = &c.material;
-    check(c.in, {});
+    check(c.in, nullptr, {});
   }
   auto poro = poro_cases(rng);
   for (auto& c : poro) {
     SCOPED_TRACE(c.name);
     c.in.material = &c.material;
-    c.in.perfusion = &c.perfusion;
-    check(c.in, {});
+    c.darcy.perfusion = &c.perfusion;
+    check(c.in, &c.darcy, {});
   }
   SCOPED_TRACE("porous heart tissue, Tet4 P1-P1");
   PoroCase& c = poro.front();
@@ -818,5 +821,5 @@ TEST(SolidKernels, ResidualIsBitIdenticalWithoutTangent) {
   std::vector<double> state_n(c.in.u_space->rule->weights.size() * stride);
   for (std::size_t k = 0; k < state_n.size(); k += stride)
     c.material.initial_state(std::span<double>(state_n).subspan(k, stride));
-  check(c.in, state_n);
+  check(c.in, &c.darcy, state_n);
 }

@@ -2,6 +2,7 @@
 // v^T M v / 2 (inertia only), of the whole body (kPa mm^3 = uJ).
 #include "output/probe.hpp"
 #include "output/probes/register.hpp"
+#include "output/solid_fields.hpp"
 
 namespace poroheart {
 namespace {
@@ -13,7 +14,7 @@ class StrainEnergy : public Probe {
     require(scene.mechanics, block, "mechanics (a materials block)");
   }
   double collective(const ProbeInputs& in) const override {
-    return in.problem->strain_energy(in.mechanics->displacement(), in.t);
+    return strain_energy(*in.problem, in.mechanics->displacement(), in.t);
   }
   std::vector<double> evaluate(const ProbeInputs&, double energy) const override { return {energy}; }
 };
@@ -25,7 +26,7 @@ class KineticEnergy : public Probe {
     require(scene.mechanics, block, "mechanics (a materials block)");
     if (!scene.inertia) block.child("type").fail("'kinetic_energy' needs solid.dynamics: inertia");
   }
-  double collective(const ProbeInputs& in) const override { return in.problem->kinetic_energy(in.mechanics->velocity()); }
+  double collective(const ProbeInputs& in) const override { return kinetic_energy(*in.problem, in.mechanics->velocity()); }
   std::vector<double> evaluate(const ProbeInputs&, double energy) const override { return {energy}; }
 };
 

@@ -1,6 +1,7 @@
 // fluid_mass: the fluid in the whole tissue, rho_f int J phi dV (kg).
 #include "output/probe.hpp"
 #include "output/probes/register.hpp"
+#include "output/solid_fields.hpp"
 
 namespace poroheart {
 namespace {
@@ -13,7 +14,7 @@ class FluidMass : public Probe {
     require(scene.perfusion, block, "a perfusion block");
   }
   double collective(const ProbeInputs& in) const override {
-    return in.problem->options().perfusion->density * in.problem->fluid_volume(in.mechanics->displacement());
+    return in.problem->options().perfusion->density * fluid_volume(*in.problem, in.mechanics->displacement());
   }
   std::vector<double> evaluate(const ProbeInputs&, double collective) const override { return {collective}; }
 };

@@ -5,6 +5,7 @@
 #include "mesh/topology.hpp"
 #include "output/probe.hpp"
 #include "output/probes/register.hpp"
+#include "output/solid_fields.hpp"
 
 namespace poroheart {
 namespace {
@@ -19,7 +20,7 @@ class FluidOutflow : public Probe {
     nodes_ = surface_nodes(scene.mesh, tag_);
   }
   bool needs_reactions() const override { return true; }
-  double collective(const ProbeInputs& in) const override { return in.problem->prescribed_inflow(tag_, in.t); }
+  double collective(const ProbeInputs& in) const override { return prescribed_inflow(*in.problem, tag_, in.t); }
   std::vector<double> evaluate(const ProbeInputs& in, double inflow) const override {
     const DofLayout& d = in.problem->dofs();
     double volume = 0.0;

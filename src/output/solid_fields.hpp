@@ -1,0 +1,40 @@
+#pragma once
+// Post-processing of the solid (and its pore fluid) at a state U: the fields a VTU piece shows
+// and the integrals the probes report. Fields are of the cells this rank assembles
+// (problem.dofs().my_cells, in that order); the integrals are collective (all ranks call them).
+#include <functional>
+#include <vector>
+
+#include "physics/solid_problem.hpp"
+
+namespace poroheart {
+
+// Displacement (3 per node) and pressure (1 per node, empty without a pressure field; mid-edge
+// nodes interpolate their edge) at `nodes`, which must be nodes of this rank's cells.
+void node_fields(SolidProblem& problem, Vec U, const std::vector<std::int64_t>& nodes, std::vector<double>& u,
+                 std::vector<double>& p);
+// Cell-averaged J and Cauchy stress (9 components per cell, row-major), with the committed history.
+void stress_fields(SolidProblem& problem, Vec U, double t, std::vector<double>& J, std::vector<double>& sigma);
+// Porosity, fluid content J phi, and the relative Darcy flux w (3 per cell, mm/s) of each cell.
+void perfusion_fields(SolidProblem& problem, Vec U, std::vector<double>& phi, std::vector<double>& content,
+                      std::vector<double>& flux);
+// The active tension (kPa) of each cell as the assembly sees it: the region's, electrophysiology's
+// per cell, or the mean over the cell's quadrature points.
+std::vector<double> active_tensions(SolidProblem& problem);
+// The fiber frame of each cell: the mean over its quadrature points, orthonormalised.
+std::vector<FiberFrame> cell_frames(SolidProblem& problem);
+
+// Collective: the stored energy int psi dV (kPa mm^3 = uJ) of the whole body at U, time t.
+double strain_energy(SolidProblem& problem, Vec U, double t);
+// Collective: the kinetic energy V^T M V / 2 (kg mm^2/s^2 = uJ) at velocity V (inertia only).
+double kinetic_energy(const SolidProblem& problem, Vec V);
+// Collective: the fluid volume int J phi dV (mm^3) in the whole domain.
+double fluid_volume(SolidProblem& problem, Vec U);
+// Collective: the prescribed inflow (mm^3/s) through surface `tag` over the last step
+// (theta-weighted, as the mass balance sees it), 0 where the surface has no inflow condition.
+double prescribed_inflow(const SolidProblem& problem, int tag, double t);
+// Collective: int (p_h - p_exact)^2 dV and int p_exact^2 dV at time t (verification).
+void pressure_error(SolidProblem& problem, Vec U, double t, const std::function<double(const Vec3&, double)>& exact,
+                    double& error2, double& reference2);
+
+}  // namespace poroheart

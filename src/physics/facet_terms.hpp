@@ -1,0 +1,26 @@
+#pragma once
+// The boundary terms of the solid and the fluid, on one facet (Bonet & Wood 2008, ch. 9.5):
+// kernels on the facet's nodes x (current positions) / X (reference). Dofs: ncomp per facet node
+// (the fluid inflow: one pressure per corner).
+#include "physics/solid_terms.hpp"
+
+namespace poroheart {
+
+struct FacetInput {
+  CellType type = CellType::Tri3;
+  int ncomp = 3;
+  const Tabulation* space = nullptr;
+  NodeMatrix X, u;
+};
+// Follower pressure p on the deformed facet: R_a += p int N_a n da (n outward).
+void follower_pressure(const FacetInput& in, double p, bool want_tangent, SolidCellOutput& out);
+// Dead traction t0 per reference area: R_a -= int N_a t0 dA (its tangent is zero).
+void dead_traction(const FacetInput& in, const Vec3& t0, bool want_tangent, SolidCellOutput& out);
+// Robin spring: R_a += k int N_a u dA (or k (u.N) N for normal_only).
+void spring(const FacetInput& in, double k, bool normal_only, bool want_tangent, SolidCellOutput& out);
+// Prescribed fluid inflow qbar (volume per reference area and time) over a step: R_a += dt int N_a
+// qbar dA on the facet's corner (pressure) nodes; `in` uses the linear facet. Its tangent is zero
+// (K set only when want_tangent).
+void fluid_inflow(const FacetInput& in, double qbar_dt, bool want_tangent, SolidCellOutput& out);
+
+}  // namespace poroheart

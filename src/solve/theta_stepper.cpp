@@ -1,0 +1,102 @@
+#include "solve/theta_stepper.hpp"
+
+#include <cmath>
+
+#include "core/petsc_error.hpp"
+
+namespace poroheart {
+namespace {
+
+bool all_finite(Vec v) {
+  PetscReal norm;
+  PH_PETSC(VecNorm(v, NORM_INFINITY, &norm));
+  return std::isfinite(norm);
+}
+
+}  // namespace
+
+ThetaStepper::ThetaStepper(ImplicitProblem& problem, NewtonSolver& newton, double theta)
+    : problem_(problem),
+      newton_(newton),
+      theta_(theta),
+      U_(problem.create_vector()),
+      U_n_(problem.create_vector()),
+      R_(problem.create_vector()) {
+  PH_PETSC(VecZeroEntries(U_));
+  if (!problem.second_order()) {
+    U_older_.reset(problem.create_vector());
+    return;
+  }
+  for (PetscHandle<Vec>* v : {&V_, &A_, &V_n_, &A_n_, &A_hist_}) {
+    v->reset(problem.create_vector());
+    PH_PETSC(VecZeroEntries(*v));
+  }
+  problem.apply_dirichlet(U_, 0.0);
+  problem.initial_acceleration(U_, 0.0, A_);
+  PH_PETSC(VecCopy(A_, A_n_));
+}
+
+NewtonResult ThetaStepper::step(double t, double dt) {
+  PH_PETSC(VecCopy(U_, U_n_));
+  ThetaStep s{.t = t + dt, .dt = dt, .theta = theta_, .U_n = U_n_};
+  if (A_hist_) {
+    shift_ = 1.0 / (theta_ * dt * theta_ * dt);
+    PH_PETSC(VecAXPBYPCZ(A_hist_, -shift_, -1.0 / (theta_ * theta_ * dt), 0.0, U_n_, V_n_));
+    PH_PETSC(VecAXPY(A_hist_, -(1.0 - theta_) / theta_, A_n_));
+    s.shift = shift_;
+    s.a_hist = A_hist_;
+  }
+  problem_.begin_step(s);
+  if (U_older_ && dt_last_ > 0.0) {
+    PH_PETSC(VecAXPBYPCZ(U_, dt / dt_last_, -dt / dt_last_, 1.0, U_n_, U_older_));
+    problem_.apply_dirichlet(U_, t + dt);
+    if (!problem_.residual(U_, t + dt, R_)) PH_PETSC(VecCopy(U_n_, U_));
+  }
+  problem_.apply_dirichlet(U_, t + dt);
+  NewtonResult res = newton_.solve(U_, t + dt);
+  if (res.abandoned || !res.converged) return res;
+  if (!all_finite(U_)) {
+    res.converged = false;
+    res.reason = "the solution has a non-finite entry";
+    return res;
+  }
+  if (A_hist_) {  // the step's velocity and acceleration
+    PH_PETSC(VecCopy(V_n_, V_));
+    PH_PETSC(VecAXPBYPCZ(V_, 1.0 / (theta_ * dt), -1.0 / (theta_ * dt), -(1.0 - theta_) / theta_, U_, U_n_));
+    PH_PETSC(VecWAXPY(A_, shift_, U_, A_hist_));
+  }
+  dt_last_ = dt;
+  return res;
+}
+
+void ThetaStepper::commit() {
+  if (U_older_) PH_PETSC(VecCopy(U_n_, U_older_));
+  if (A_hist_) {
+    PH_PETSC(VecCopy(V_, V_n_));
+    PH_PETSC(VecCopy(A_, A_n_));
+  }
+}
+
+void ThetaStepper::restore() {
+  PH_PETSC(VecCopy(U_n_, U_));
+  if (A_hist_) {
+    PH_PETSC(VecCopy(V_n_, V_));
+    PH_PETSC(VecCopy(A_n_, A_));
+  }
+}
+
+void ThetaStepper::state(CheckpointState& c) {
+  c.entry("U", U_);
+  c.entry("dt_last", dt_last_);
+  if (U_older_) c.entry("U_older", U_older_);
+  if (A_hist_) {
+    c.entry("V", V_n_);
+    c.entry("A", A_n_);
+  }
+  if (c.reading() && A_hist_) {
+    PH_PETSC(VecCopy(V_n_, V_));
+    PH_PETSC(VecCopy(A_n_, A_));
+  }
+}
+
+}  // namespace poroheart

@@ -1,0 +1,45 @@
+#pragma once
+// One-step-theta time stepping of an ImplicitProblem (solve/implicit_problem.hpp) with Newton:
+// first order (the problem's time terms take U_n, dt and theta from the step) and second order.
+//
+// Second order (endpoint form, DESIGN.md): with u_n, v_n, a_n of the last step,
+//   v = (u - u_n)/(theta dt) - (1-theta)/theta v_n,   a = (v - v_n)/(theta dt) - (1-theta)/theta a_n
+//     = shift u + a_hist,  shift = 1/(theta dt)^2,
+//   a_hist = -shift u_n - v_n/(theta^2 dt) - (1-theta)/theta a_n.
+// It starts from rest (v_0 = 0) with a_0 in equilibrium with the loads at t = 0.
+// Without inertia each step starts from the last accepted increment extrapolated (saves about
+// one Newton iteration per step), kept only if the extrapolated state is admissible.
+#include "core/petsc_handle.hpp"
+#include "io/checkpoint.hpp"
+#include "solve/implicit_problem.hpp"
+#include "solve/newton.hpp"
+
+namespace poroheart {
+
+class ThetaStepper {
+ public:
+  ThetaStepper(ImplicitProblem& problem, NewtonSolver& newton, double theta);
+
+  // Solves the step from the committed state at t to t + dt; the trial state is kept until
+  // commit() accepts or restore() drops it.
+  NewtonResult step(double t, double dt);
+  void commit();
+  void restore();
+  // The stepper's state in a checkpoint: U, and the predictor's or the second order's history.
+  void state(CheckpointState& c);
+
+  Vec solution() const { return U_; }  // the trial state after step, the committed one after commit
+  Vec velocity() const { return V_; }  // second order only (else null)
+
+ private:
+  ImplicitProblem& problem_;
+  NewtonSolver& newton_;
+  double theta_;
+  PetscHandle<Vec> U_, U_n_, R_;
+  PetscHandle<Vec> U_older_;  // u_{n-1}, for the first-order predictor
+  double dt_last_ = 0.0;
+  PetscHandle<Vec> V_, A_, V_n_, A_n_, A_hist_;  // second order
+  double shift_ = 0.0;
+};
+
+}  // namespace poroheart
