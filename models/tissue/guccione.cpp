@@ -23,8 +23,7 @@ const std::vector<ParamSpec> kGuccioneParams = {
     {"bfs", "-", 4.0, Range::non_negative(), "fiber-transverse shear exponent"},
 };
 
-template <class Law>
-class Guccione : public HyperelasticModel<Law> {
+class Guccione : public HyperelasticModel<Guccione> {
  public:
   Guccione(const Params& p, bool isochoric)
       : C_(p["C"]), bf_(p["bf"]), bt_(p["bt"]), bfs_(p["bfs"]), isochoric_(isochoric) {}
@@ -70,11 +69,11 @@ class Guccione : public HyperelasticModel<Law> {
   }
 };
 
-class GuccioneFull : public Guccione<GuccioneFull> {
+class GuccioneFull : public Guccione {
  public:
   explicit GuccioneFull(const Params& p) : Guccione(p, false) {}
 };
-class GuccioneIsochoric : public Guccione<GuccioneIsochoric> {
+class GuccioneIsochoric : public Guccione {
  public:
   explicit GuccioneIsochoric(const Params& p) : Guccione(p, true) {}
 };

@@ -40,13 +40,42 @@ void reference_gradients(const Eigen::MatrixXd& dN, const NodeMatrix& X, Gradien
 // Gradients of another space's shape functions on the same cell (the pressure's corners).
 void pressure_gradients(const Eigen::MatrixXd& dN, const Mat3& jac_inv, GradientMatrix& grad);
 
+namespace detail {
+
+// The columns of node a's components in B: dE_voigt = B(:, k) du_k (Bonet & Wood 9.4).
+inline void fill_B(const Mat3& F, const Eigen::Vector3d& g, Eigen::Matrix<double, 6, 3>& B) {
+  for (int k = 0; k < 3; ++k) {
+    B(0, k) = F(k, 0) * g(0);
+    B(1, k) = F(k, 1) * g(1);
+    B(2, k) = F(k, 2) * g(2);
+    B(3, k) = F(k, 0) * g(1) + F(k, 1) * g(0);
+    B(4, k) = F(k, 1) * g(2) + F(k, 2) * g(1);
+    B(5, k) = F(k, 0) * g(2) + F(k, 2) * g(0);
+  }
+}
+
+}  // namespace detail
+
 // The kinematics at point q of `tab` for a cell with nodes X and displacement u (ncomp
-// components per node).
-void point_kinematics(const Tabulation& tab, std::size_t q, const NodeMatrix& X, const NodeMatrix& u, int ncomp,
-                      KinematicsNeeds needs, PointKinematics& k);
+// components per node). Inline, as the terms of solid_terms.hpp are.
+inline void point_kinematics(const Tabulation& tab, std::size_t q, const NodeMatrix& X, const NodeMatrix& u, int ncomp,
+                      KinematicsNeeds needs, PointKinematics& k) {
+  reference_gradients(tab.dN[q], X, k.grad, k.detJ0, &k.jac_inv);
+  k.F = Mat3::Identity() + u.transpose() * k.grad;
+  k.J = k.F.determinant();
+  if (needs.inverse_C) k.C_inv = (k.F.transpose() * k.F).inverse();
+  if (!needs.strain_matrix) return;
+  const int n = static_cast<int>(X.rows());
+  k.B.resize(6, n * ncomp);
+  Eigen::Matrix<double, 6, 3> Ba;
+  for (int a = 0; a < n; ++a) {
+    detail::fill_B(k.F, k.grad.row(a).transpose(), Ba);
+    k.B.middleCols(a * ncomp, ncomp) = Ba.leftCols(ncomp);
+  }
+}
 
 // Linear simplices map affinely onto the reference cell: their shape-function gradients, and so
 // F and J, are the same at every quadrature point (computed at the first one only).
-bool affine(CellType t);
+inline bool affine(CellType t) { return t == CellType::Tet4 || t == CellType::Tri3 || t == CellType::Line2; }
 
 }  // namespace poroheart

@@ -44,6 +44,7 @@ void solid_cell(const SolidCellInput& in, const DarcyCellInput* darcy, bool want
   MassBalancePoint mb;
   TissueResponse stress;
   DofVector dJ_du;
+  CouplingBlock K_up;
   double J_n = 1.0;
   for (std::size_t q = 0; q < tab.rule->weights.size(); ++q) {
     if (q == 0 || !constant_geometry) {
@@ -67,10 +68,11 @@ void solid_cell(const SolidCellInput& in, const DarcyCellInput* darcy, bool want
 
     if (want_tangent) {
       volume_change_gradient(k, dJ_du);
-      pressure_coupling(dJ_du, in.p_space->N[q], w, out);
+      pressure_coupling(dJ_du, in.p_space->N[q], w, K_up);
+      add_pressure_coupling(K_up, out);
     }
     if (mixed) {
-      incompressibility(k.J, dJ_du, in.p_space->N[q], w, want_tangent, out);
+      incompressibility(k.J, in.p_space->N[q], w, want_tangent ? &K_up : nullptr, out);
       continue;
     }
     mb.w = w;

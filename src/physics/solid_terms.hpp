@@ -2,7 +2,8 @@
 // The terms of the solid's weak form at one quadrature point, one kernel per term, each adding
 // its part of the cell residual R and tangent K (element dofs: the nu displacement dofs, node by
 // node, then the np pressures). The cell loop (solid_element.cpp) computes the point's kinematics
-// once and calls the terms its formulation has.
+// once and calls the terms its formulation has. The kernels are inline, as libCEED's QFunctions
+// are headers: the cell loop compiles as one function.
 #include "physics/point_kinematics.hpp"
 
 namespace poroheart {
@@ -17,27 +18,75 @@ struct SolidCellOutput {
   bool porosity_ok = true;  // false: a point has no porosity in (0, 1)
 };
 
+namespace detail {
+
+inline Vec6 to_voigt(const Mat3& S) {
+  Vec6 v;
+  v << S(0, 0), S(1, 1), S(2, 2), S(0, 1), S(1, 2), S(0, 2);
+  return v;
+}
+
+}  // namespace detail
+
 // The stress of a pressure field p, S_p = -p J C^-1, and its tangent (Holzapfel 2000,
-// eq. 6.166): dS_p/dE = -p J (C^-1 (x) C^-1 - 2 I_{C^-1}). Added to `stress`.
-void add_pressure_stress(const PointKinematics& k, double p, bool tangent, TissueResponse& stress);
+// eq. 6.166): dS_p/dE = -p J (C^-1 (x) C^-1 - 2 I_{C^-1}), in the Voigt form with
+// engineering-shear columns D(ij, kl) = dS_p_ij/dE_kl, I_{C^-1}_ijkl = (C^-1_ik C^-1_jl +
+// C^-1_il C^-1_jk) / 2. Added to `stress`.
+inline void add_pressure_stress(const PointKinematics& k, double p, bool tangent, TissueResponse& stress) {
+  static const int index[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {1, 2}, {0, 2}};
+  const Mat3& Ci = k.C_inv;
+  stress.S += -p * k.J * Ci;
+  if (!tangent) return;
+  for (int I = 0; I < 6; ++I)
+    for (int K = 0; K < 6; ++K) {
+      const int i = index[I][0], j = index[I][1], m = index[K][0], l = index[K][1];
+      stress.dS_dE(I, K) += -p * k.J * (Ci(i, j) * Ci(m, l) - (Ci(i, m) * Ci(j, l) + Ci(i, l) * Ci(j, m)));
+    }
+}
 
 // Divergence of the stress (Bonet & Wood eqs. 9.15, 9.44): with the point weight w (quadrature
 // weight times reference volume),
 //   R_a += w B_a^T S,   K_ab += w [B_a^T D B_b + (Grad N_a . S Grad N_b) I].
-void stress_divergence(const PointKinematics& k, const TissueResponse& stress, double w, int ncomp, bool tangent,
-                       SolidCellOutput& out);
+inline void stress_divergence(const PointKinematics& k, const TissueResponse& stress, double w, int ncomp,
+                              bool tangent, SolidCellOutput& out) {
+  const int n = static_cast<int>(k.grad.rows()), nu = n * ncomp;
+  out.R.head(nu).noalias() += w * (k.B.transpose() * detail::to_voigt(stress.S));
+  if (!tangent) return;
+  StrainMatrix DB(6, nu);
+  DB.noalias() = stress.dS_dE * k.B;
+  out.K.topLeftCorner(nu, nu).noalias() += w * k.B.transpose().lazyProduct(DB);
+  // Geometric stiffness: (Grad N_a . S Grad N_b) I.
+  const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::ColMajor, kMaxNodes, 3> gS = k.grad * stress.S;
+  const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxNodes, kMaxNodes> GS =
+      gS.lazyProduct(k.grad.transpose());
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b < n; ++b)
+      for (int c = 0; c < ncomp; ++c) out.K(a * ncomp + c, b * ncomp + c) += w * GS(a, b);
+}
 
 // dJ/du = B^T (J C^-1) in Voigt form: how the volume change follows the displacement dofs.
-void volume_change_gradient(const PointKinematics& k, DofVector& dJ_du);
+inline void volume_change_gradient(const PointKinematics& k, DofVector& dJ_du) {
+  const Vec6 JCinv = k.J * detail::to_voigt(k.C_inv);
+  dJ_du.noalias() = k.B.transpose() * JCinv;
+}
 
-// The pressure's work in the displacement rows, -int p J C^-1 : dE, linearised in p:
-//   K_u,p -= w dJ/du N^T  (N: the pressure's shape functions at the point).
-void pressure_coupling(const DofVector& dJ_du, const Eigen::VectorXd& N, double w, SolidCellOutput& out);
+// The pressure's work in the displacement rows, -int p J C^-1 : dE, linearised in p, at one point:
+//   K_u,p = -w dJ/du N^T  (N: the pressure's shape functions at the point).
+using CouplingBlock = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, 3 * kMaxNodes, kMaxNodes>;
+inline void pressure_coupling(const DofVector& dJ_du, const Eigen::VectorXd& N, double w, CouplingBlock& K_up) {
+  K_up.noalias() = -w * dJ_du * N.transpose();
+}
+
+inline void add_pressure_coupling(const CouplingBlock& K_up, SolidCellOutput& out) {
+  out.K.topRightCorner(K_up.rows(), K_up.cols()) += K_up;
+}
 
 // The incompressibility constraint of the mixed formulation (Pi = W - p (J - 1)):
-//   R_p -= w (J - 1) N,   K_p,u -= w N dJ/du^T  (the transpose of pressure_coupling; dJ_du is
-// read only for the tangent).
-void incompressibility(double J, const DofVector& dJ_du, const Eigen::VectorXd& N, double w, bool tangent,
-                       SolidCellOutput& out);
+//   R_p -= w (J - 1) N,   and with the point's coupling block K_p,u = K_u,p^T (symmetric form).
+inline void incompressibility(double J, const Eigen::VectorXd& N, double w, const CouplingBlock* K_up,
+                              SolidCellOutput& out) {
+  out.R.tail(N.size()) -= w * (J - 1.0) * N;
+  if (K_up) out.K.bottomLeftCorner(K_up->cols(), K_up->rows()) += K_up->transpose();
+}
 
 }  // namespace poroheart
