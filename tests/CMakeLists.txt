@@ -82,9 +82,11 @@ add_test(NAME mandel_mpi COMMAND ${CHECK_RUN} parallel $<TARGET_FILE:poroheart> 
          ${VOUT}/mandel_mpi --set mesh.parameters.nx=16 --set mesh.parameters.ny=4 --set mesh.order=1 --np 2 --rtol 1e-8)
 set_tests_properties(terzaghi_mpi mandel_mpi PROPERTIES LABELS "mpi" TIMEOUT 900 PROCESSORS 2
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMP_NUM_THREADS=1")
-# 4C's poro_3D_hex8_stat regression value (one Hex8): u_x of node 1 to 4C's tolerance 1e-8.
+# 4C's poro_3D_hex8_stat regression values (one Hex8): u_x of its nodes 1 and 3, both free, to
+# 4C's tolerance 1e-8 (its pressures are at nodes where this formulation prescribes p).
 add_test(NAME poro_hex8_4c COMMAND ${CHECK_RUN} expect $<TARGET_FILE:poroheart> ${BENCH}/poro_hex8_4c.yaml
-         ${VOUT}/poro_hex8_4c --expect node1.x=-5.01403993951714320e-04:1e-8 --expect p_node5=0.4999990:1e-5)
+         ${VOUT}/poro_hex8_4c --expect node1.x=-5.01403993951714320e-04:1e-8
+         --expect node3.x=-5.014039939517109e-04:1e-8)
 set_tests_properties(poro_hex8_4c PROPERTIES LABELS "coarse" TIMEOUT 300)
 
 # The porous heart's default fibers: the synthetic DTI volume meshes/generated/heart_dti_*.nii.gz

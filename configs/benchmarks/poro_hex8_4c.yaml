@@ -4,8 +4,10 @@
 # Supports: u_z = 0 on z0, u_y = 0 on y0, u_x = 0 on x1. Fluid: p = 0 on x0 (4C: pressure
 # Dirichlet on that face) and the fluid traction -5t on x1, which in this displacement-pressure
 # formulation is the pressure p = 5t there. Ten steps of 0.01.
-# 4C reference at t = 0.1: u_x at its node 1 (-0.5, -0.5, 0.5), here (0, 0, 1):
-# -5.01403993951714320e-04 (tolerance 1e-8); p at nodes 5, 6 (x = +0.5): 0.4999990.
+# 4C reference at t = 0.1, at the nodes whose u_x is free: its node 1 (-0.5, -0.5, 0.5), here
+# (0, 0, 1): -5.014039939517143e-04, and its node 3 (-0.5, 0.5, -0.5), here (0, 1, 0):
+# -5.014039939517109e-04 (tolerance 1e-8). 4C's pressures at nodes 5, 6 (0.4999990) are where
+# this formulation prescribes p = 0.5, so they are not compared.
 name: poro_hex8_4c
 mesh:
   geo: ../../meshes/unit_box.geo
@@ -32,4 +34,4 @@ solver:
 output: {vtu: false}
 probes:
   - {name: node1, type: displacement, point: [0, 0, 1]}
-  - {name: p_node5, type: pressure, point: [1, 0, 1]}
+  - {name: node3, type: displacement, point: [0, 1, 0]}
