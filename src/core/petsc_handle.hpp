@@ -1,5 +1,6 @@
 #pragma once
-// An owning handle of a PETSc object (Vec, Mat, KSP, SNES, IS, VecScatter, MatNullSpace): the
+// An owning handle of a PETSc object (Vec, Mat, KSP, SNES, IS, VecScatter or PetscSF, MatNullSpace,
+// PetscSection, PetscPartitioner): the
 // object is destroyed when the handle goes out of scope or is reset; a handle moves, it does not
 // copy. It converts to the raw object, so it is passed to PETSc calls as it is:
 //   PetscHandle<Vec> u(problem.create_vector());
@@ -8,6 +9,7 @@
 #include <petscis.h>
 #include <petscksp.h>
 #include <petscmat.h>
+#include <petscpartitioner.h>
 #include <petscsnes.h>
 #include <petscvec.h>
 
@@ -23,6 +25,8 @@ inline PetscErrorCode destroy(SNES* s) { return SNESDestroy(s); }
 inline PetscErrorCode destroy(IS* i) { return ISDestroy(i); }
 inline PetscErrorCode destroy(VecScatter* s) { return VecScatterDestroy(s); }
 inline PetscErrorCode destroy(MatNullSpace* n) { return MatNullSpaceDestroy(n); }
+inline PetscErrorCode destroy(PetscSection* s) { return PetscSectionDestroy(s); }
+inline PetscErrorCode destroy(PetscPartitioner* p) { return PetscPartitionerDestroy(p); }
 }  // namespace petsc_detail
 
 template <class T>

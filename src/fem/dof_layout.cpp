@@ -2,8 +2,7 @@
 
 #include <algorithm>
 #include <set>
-
-#include "mesh/partition.hpp"
+#include <stdexcept>
 
 namespace poroheart {
 
@@ -19,11 +18,10 @@ DofLayout build_layout(const Mesh& mesh, const Topology& topo, int ncomp, bool w
   d.ranks = ranks;
   d.ncomp = ncomp;
   d.has_pressure = with_pressure;
-  d.cell_rank = partition_cells(mesh, ranks);
+  if (mesh.cell_rank.size() != mesh.cells.size())
+    throw std::logic_error("build_dof_layout: the mesh is not partitioned (partition_mesh)");
   const std::size_t n_nodes = mesh.X.size();
-  d.node_owner.assign(n_nodes, ranks);
-  for (std::size_t i = 0; i < mesh.cells.size(); ++i)
-    for (auto n : mesh.cells.cell(i)) d.node_owner[n] = std::min(d.node_owner[n], d.cell_rank[i]);
+  d.node_owner = mesh.node_owner;
 
   std::vector<char> is_p_node(n_nodes, 0);
   if (with_pressure) {
@@ -60,9 +58,9 @@ DofLayout build_layout(const Mesh& mesh, const Topology& topo, int ncomp, bool w
   d.n_owned = d.rank_start[rank + 1] - d.first_owned;
 
   for (std::size_t i = 0; i < mesh.cells.size(); ++i)
-    if (d.cell_rank[i] == rank) d.my_cells.push_back(i);
+    if (mesh.cell_rank[i] == rank) d.my_cells.push_back(i);
   for (std::size_t k = 0; k < mesh.facets.size(); ++k)
-    if (d.cell_rank[topo.facet_cell[k]] == rank) d.my_facets.push_back(k);
+    if (mesh.cell_rank[topo.facet_cell[k]] == rank) d.my_facets.push_back(k);
 
   std::set<PetscInt> ghost_set;
   for (auto i : d.my_cells)

@@ -18,7 +18,6 @@ struct DofLayout {
   int rank = 0, ranks = 1;
   int ncomp = 3;                          // displacement components (mesh dimension)
   bool has_pressure = false;              // a pressure field on the corner nodes
-  std::vector<int> cell_rank;             // partition of the cells
   std::vector<int> node_owner;            // rank owning each node
   std::vector<PetscInt> u_dof;            // first displacement dof of each node (global)
   std::vector<PetscInt> p_dof;            // pressure dof of each node, -1 if none

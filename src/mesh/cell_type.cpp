@@ -17,6 +17,20 @@ std::span<const std::array<int, 2>> mid_edge_corners(CellType t) {
   }
 }
 
+const std::vector<std::vector<int>>& cell_faces(CellType t) {
+  static const std::vector<std::vector<int>> tet = {{0, 1, 3}, {1, 2, 3}, {0, 2, 3}, {0, 1, 2}};
+  static const std::vector<std::vector<int>> hex = {{0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6},
+                                                    {3, 0, 4, 7}, {0, 3, 2, 1}, {4, 5, 6, 7}};
+  static const std::vector<std::vector<int>> tri = {{0, 1}, {1, 2}, {2, 0}};
+  static const std::vector<std::vector<int>> quad = {{0, 1}, {1, 2}, {2, 3}, {3, 0}};
+  switch (t) {
+    case CellType::Tet4: case CellType::Tet10: return tet;
+    case CellType::Hex8: return hex;
+    case CellType::Tri3: case CellType::Tri6: return tri;
+    default: return quad;
+  }
+}
+
 int nodes_per_cell(CellType t) {
   switch (t) {
     case CellType::Line2: return 2;

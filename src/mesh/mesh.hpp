@@ -28,6 +28,8 @@ int vtk_cell_type(CellType type);          // VTK_TETRA = 10, VTK_QUADRATIC_TETR
 // The two corners of each mid-edge node of a quadratic cell, in the order above: node
 // corner_count(type) + e lies on edge e. Empty for linear cells. The one table of cell edges.
 std::span<const std::array<int, 2>> mid_edge_corners(CellType type);
+// Corner indices of the faces (3D cells) or edges (2D cells) of a domain cell, VTK ordering.
+const std::vector<std::vector<int>>& cell_faces(CellType type);
 
 struct CellBlock {
   CellType type = CellType::Tet4;
@@ -48,6 +50,10 @@ struct Mesh {
   std::map<std::string, int> region_names;     // physical name -> cell tag
   std::map<std::string, int> surface_names;    // physical name -> facet tag
   std::string source;                          // file it came from (for messages)
+  // How the mesh is split over the MPI ranks (mesh/partition.hpp): the rank that assembles each
+  // cell, and the rank that owns each node (the lowest rank among the cells around it).
+  std::vector<int> cell_rank;
+  std::vector<int> node_owner;
 };
 
 }  // namespace poroheart

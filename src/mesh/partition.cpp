@@ -1,50 +1,109 @@
 #include "mesh/partition.hpp"
 
-#include <algorithm>
-#include <numeric>
+#include <petscpartitioner.h>
 
-#include "mesh/topology.hpp"
+#include <algorithm>
+#include <array>
+#include <cstdlib>
+#include <limits>
+
+#include "core/collectively.hpp"
+#include "core/petsc_error.hpp"
+#include "core/petsc_handle.hpp"
 
 namespace poroheart {
-namespace {
 
-void bisect(const std::vector<Eigen::Vector3d>& centroid, std::vector<std::int64_t>::iterator begin,
-            std::vector<std::int64_t>::iterator end, int first_part, int parts, std::vector<int>& out) {
-  if (parts == 1) {
-    for (auto it = begin; it != end; ++it) out[*it] = first_part;
-    return;
+void cell_dual_graph(const Mesh& mesh, std::vector<std::int64_t>& offsets, std::vector<std::int64_t>& neighbours) {
+  // Every face of every cell as (its sorted corners, padded with a last id; the cell); after sorting,
+  // equal corners side by side are a face two cells share.
+  using Face = std::array<std::int64_t, 5>;
+  const auto& faces = cell_faces(mesh.cells.type);
+  std::vector<Face> all;
+  all.reserve(mesh.cells.size() * faces.size());
+  for (std::size_t i = 0; i < mesh.cells.size(); ++i) {
+    const auto c = mesh.cells.cell(i);
+    for (const auto& f : faces) {
+      constexpr std::int64_t pad = std::numeric_limits<std::int64_t>::max();
+      Face face{pad, pad, pad, pad, static_cast<std::int64_t>(i)};
+      for (std::size_t a = 0; a < f.size(); ++a) face[a] = c[f[a]];
+      std::sort(face.begin(), face.begin() + 4);
+      all.push_back(face);
+    }
   }
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
-  for (auto it = begin; it != end; ++it) {
-    lo = lo.cwiseMin(centroid[*it]);
-    hi = hi.cwiseMax(centroid[*it]);
+  std::sort(all.begin(), all.end());
+  auto same_face = [](const Face& a, const Face& b) { return std::equal(a.begin(), a.begin() + 4, b.begin()); };
+  std::vector<std::pair<std::int64_t, std::int64_t>> edges;
+  for (std::size_t k = 0; k + 1 < all.size(); ++k)
+    if (same_face(all[k], all[k + 1])) {
+      edges.emplace_back(all[k][4], all[k + 1][4]);
+      edges.emplace_back(all[k + 1][4], all[k][4]);
+    }
+  std::sort(edges.begin(), edges.end());
+  offsets.assign(mesh.cells.size() + 1, 0);
+  neighbours.resize(edges.size());
+  for (std::size_t k = 0; k < edges.size(); ++k) {
+    ++offsets[edges[k].first + 1];
+    neighbours[k] = edges[k].second;
   }
-  int axis = 0;
-  (hi - lo).maxCoeff(&axis);
-  const int left_parts = parts / 2;
-  const auto count = std::distance(begin, end);
-  const auto mid = begin + count * left_parts / parts;
-  // Ties broken by cell id, so every rank computes the same partition.
-  std::nth_element(begin, mid, end, [&](std::int64_t a, std::int64_t b) {
-    const double ca = centroid[a][axis], cb = centroid[b][axis];
-    return ca < cb || (ca == cb && a < b);
-  });
-  bisect(centroid, begin, mid, first_part, left_parts, out);
-  bisect(centroid, mid, end, first_part + left_parts, parts - left_parts, out);
+  for (std::size_t i = 0; i < mesh.cells.size(); ++i) offsets[i + 1] += offsets[i];
 }
 
-}  // namespace
-
-std::vector<int> partition_cells(const Mesh& mesh, int parts) {
-  const std::size_t n = mesh.cells.size();
-  std::vector<int> owner(n, 0);
-  if (parts <= 1 || n == 0) return owner;
-  std::vector<Eigen::Vector3d> centroid(n);
-  for (std::size_t i = 0; i < n; ++i) centroid[i] = cell_centroid(mesh, i);
-  std::vector<std::int64_t> ids(n);
-  std::iota(ids.begin(), ids.end(), 0);
-  bisect(centroid, ids.begin(), ids.end(), 0, parts, owner);
-  return owner;
+void partition_mesh(Mesh& mesh, MPI_Comm comm) {
+  int rank = 0, ranks = 1;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm_size(comm, &ranks);
+  const std::size_t n_cells = mesh.cells.size();
+  mesh.cell_rank.assign(n_cells, 0);
+  if (ranks > 1) {
+    std::vector<PetscInt> start, adjacency;
+    if (rank == 0) {  // the whole graph on rank 0, none elsewhere: the partitioner distributes it
+      std::vector<std::int64_t> offsets, neighbours;
+      cell_dual_graph(mesh, offsets, neighbours);
+      start.assign(offsets.begin(), offsets.end());
+      adjacency.assign(neighbours.begin(), neighbours.end());
+    } else {
+      start.assign(1, 0);
+    }
+    const PetscInt n_local = rank == 0 ? static_cast<PetscInt>(n_cells) : 0;
+    // Scotch maps the graph with threads, whose timing changes the split from run to run; one
+    // thread splits a mesh the same way every time (a restart needs the same partition).
+    setenv("SCOTCH_PTHREAD_NUMBER", "1", 1);
+    PetscHandle<PetscPartitioner> part;
+    PH_PETSC(PetscPartitionerCreate(comm, part.out()));
+    PH_PETSC(PetscPartitionerSetType(part, PETSCPARTITIONERPTSCOTCH));
+    PH_PETSC(PetscPartitionerSetFromOptions(part));
+    PetscHandle<PetscSection> parts;
+    PH_PETSC(PetscSectionCreate(comm, parts.out()));
+    PetscHandle<IS> cells;
+    PH_PETSC(PetscPartitionerPartition(part, ranks, n_local, start.data(), adjacency.data(), nullptr, nullptr, parts,
+                                       cells.out()));
+    std::vector<int> cell_rank(n_cells, 0);
+    int empty = -1;
+    if (rank == 0) {
+      const PetscInt* ids;
+      PH_PETSC(ISGetIndices(cells, &ids));
+      for (int r = 0; r < ranks; ++r) {
+        PetscInt count, offset;
+        PH_PETSC(PetscSectionGetDof(parts, r, &count));
+        PH_PETSC(PetscSectionGetOffset(parts, r, &offset));
+        if (count == 0 && empty < 0) empty = r;
+        for (PetscInt k = offset; k < offset + count; ++k) cell_rank[ids[k]] = r;
+      }
+      PH_PETSC(ISRestoreIndices(cells, &ids));
+    }
+    collectively(comm, [&] {
+      if (rank == 0 && empty >= 0)
+        throw InputError(mesh.source + ": the mesh has " + std::to_string(n_cells) +
+                         (n_cells == 1 ? " cell" : " cells") + ", too few to split over " + std::to_string(ranks) +
+                         " MPI ranks (rank " + std::to_string(empty) +
+                         " would get none); run on fewer ranks or use a finer mesh");
+    });
+    MPI_Bcast(cell_rank.data(), static_cast<int>(n_cells), MPI_INT, 0, comm);
+    mesh.cell_rank = std::move(cell_rank);
+  }
+  mesh.node_owner.assign(mesh.X.size(), ranks);
+  for (std::size_t i = 0; i < n_cells; ++i)
+    for (auto n : mesh.cells.cell(i)) mesh.node_owner[n] = std::min(mesh.node_owner[n], mesh.cell_rank[i]);
 }
 
 }  // namespace poroheart

@@ -12,21 +12,6 @@ namespace {
 
 using FaceKey = std::array<std::int64_t, 4>;
 
-// Corner indices of the faces (3D) or edges (2D) of each domain cell type, VTK ordering.
-const std::vector<std::vector<int>>& local_faces(CellType t) {
-  static const std::vector<std::vector<int>> tet = {{0, 1, 3}, {1, 2, 3}, {0, 2, 3}, {0, 1, 2}};
-  static const std::vector<std::vector<int>> hex = {{0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6},
-                                                    {3, 0, 4, 7}, {0, 3, 2, 1}, {4, 5, 6, 7}};
-  static const std::vector<std::vector<int>> tri = {{0, 1}, {1, 2}, {2, 0}};
-  static const std::vector<std::vector<int>> quad = {{0, 1}, {1, 2}, {2, 3}, {3, 0}};
-  switch (t) {
-    case CellType::Tet4: case CellType::Tet10: return tet;
-    case CellType::Hex8: return hex;
-    case CellType::Tri3: case CellType::Tri6: return tri;
-    default: return quad;
-  }
-}
-
 FaceKey make_key(std::vector<std::int64_t> corners) {
   std::sort(corners.begin(), corners.end());
   FaceKey k{-1, -1, -1, -1};
@@ -70,7 +55,7 @@ Topology build_topology(Mesh& mesh) {
 
   // Faces of every cell, keyed by sorted corners.
   std::map<FaceKey, std::int64_t> face_owner;
-  const auto& faces = local_faces(mesh.cells.type);
+  const auto& faces = cell_faces(mesh.cells.type);
   for (std::size_t i = 0; i < mesh.cells.size(); ++i) {
     const auto c = mesh.cells.cell(i);
     for (const auto& f : faces) {

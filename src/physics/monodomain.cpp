@@ -365,7 +365,7 @@ int Monodomain::track_point(const Vec3& X) {
     s << "the point (" << X.x() << ", " << X.y() << ", " << X.z() << ") is not inside the mesh " << mesh_.source;
     throw InputError(s.str());
   }
-  p.owner = dofs_.cell_rank[p.cell];
+  p.owner = mesh_.cell_rank[p.cell];
   const double V0 = options_.cell_model->states()[static_cast<std::size_t>(vm_index_)].initial;
   p.value = p.value_n = V0;
   points_.push_back(std::move(p));

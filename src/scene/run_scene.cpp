@@ -85,6 +85,10 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options, MPI_Comm com
   loop.run(options, s);
   s.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   s.peak_rss_mb = peak_rss_mb(comm);
+  const DofLayout& layout = dofs ? *dofs : ep->dofs();
+  s.partition = {on_each_rank(static_cast<double>(layout.my_cells.size()), comm),
+                 on_each_rank(static_cast<double>(layout.n_owned), comm),
+                 on_each_rank(static_cast<double>(layout.ghosts.size()), comm), on_each_rank(own_peak_rss_mb(), comm)};
   s.cpu_time_s = cpu_seconds(comm);
   if (rank == 0) write_summary(scene.output.directory / "summary.json", scene, s, output.probe_widths());
   if (s.status == "solve_failed") throw SolveError(s.message);

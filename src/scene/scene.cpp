@@ -4,6 +4,7 @@
 
 #include "fem/quadrature.hpp"
 #include "mesh/topology.hpp"
+#include "mesh/partition.hpp"
 #include "scene/readers.hpp"
 
 namespace poroheart {
@@ -41,6 +42,7 @@ Scene build_scene(const Config& config, const SceneRegistries& registries, MPI_C
   sc.config_file = config.file();
   sc.name = root.string("name", std::filesystem::path(config.file()).stem().string());
   sc.mesh = read_scene_mesh(root.child("mesh"), sc.mesh_file, comm);
+  partition_mesh(sc.mesh, comm);
   Mesh& mesh = sc.mesh;
   sc.time = read_time(root.child("time"));  // first: ramps refer to t_end
   const auto solid = root.optional_child("solid");

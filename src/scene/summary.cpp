@@ -35,6 +35,10 @@ void write_summary(const std::filesystem::path& file, const Scene& scene, const 
   j["stages"] = s.stages;
   j["mpi_ranks"] = s.mpi_ranks;
   j["peak_rss_mb"] = s.peak_rss_mb;
+  j["partition"] = {{"cells", s.partition.cells},
+                    {"owned_dofs", s.partition.owned_dofs},
+                    {"ghost_dofs", s.partition.ghost_dofs},
+                    {"peak_rss_mb", s.partition.peak_rss_mb}};
   j["timings"] = {{"assembly", s.assembly_s}, {"solve", s.solve_s}, {"output", s.output_s}};
   if (scene.mechanics) {
     j["timings"]["residual_assembly"] = s.residual_assembly_s;

@@ -21,10 +21,23 @@ double cpu_seconds(MPI_Comm comm) {  // user + system time of this process, summ
   return global;
 }
 
-double peak_rss_mb(MPI_Comm comm) {
+double own_peak_rss_mb() {
   rusage ru{};
   getrusage(RUSAGE_SELF, &ru);
-  double local = ru.ru_maxrss / 1024.0, global = 0.0;
+  return ru.ru_maxrss / 1024.0;
+}
+
+std::vector<double> on_each_rank(double local, MPI_Comm comm) {
+  int rank = 0, ranks = 1;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm_size(comm, &ranks);
+  std::vector<double> all(rank == 0 ? ranks : 0);
+  MPI_Gather(&local, 1, MPI_DOUBLE, all.data(), 1, MPI_DOUBLE, 0, comm);
+  return all;
+}
+
+double peak_rss_mb(MPI_Comm comm) {
+  double local = own_peak_rss_mb(), global = 0.0;
   MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_MAX, comm);
   return global;
 }

@@ -38,6 +38,12 @@ struct RunSummary {
   std::vector<std::string> fields, stages;
   int mpi_ranks = 1;
   double peak_rss_mb = 0.0;  // largest over ranks
+  // How the work is split (rank 0: one entry per rank): cells assembled, rows owned and the ghost
+  // values each rank receives from others (the unknowns its cells touch that others own), of the
+  // solid's layout (the potential's without mechanics); and each rank's peak memory.
+  struct RankShare {
+    std::vector<double> cells, owned_dofs, ghost_dofs, peak_rss_mb;
+  } partition;
   std::vector<std::string> probe_columns;
   std::vector<double> probe_values;
   std::map<std::string, double> errors;  // against the verification solution, if any

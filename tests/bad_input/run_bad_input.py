@@ -170,14 +170,14 @@ class Case:
     the case directory. err: fragments stderr must contain ("{cfg}", "{dir}" substituted), not_err:
     fragments it must not contain; at:
     (key path, regex[, n]) -> stderr must contain "CFG:LINE: key path" where LINE is the first (n-th)
-    line of the config text matching regex."""
+    line of the config text matching regex. ranks: run under `mpirun -np ranks`."""
 
     def __init__(self, name, config=None, cmd=("run", "{cfg}", "-o", "{out}", "--quiet"), rc=2,
-                 err=(), at=None, out=(), files=None, results=False, check=None, not_err=()):
+                 err=(), at=None, out=(), files=None, results=False, check=None, not_err=(), ranks=1):
         self.name, self.config, self.cmd, self.rc = name, config, list(cmd), rc
         self.err, self.at, self.out, self.files = list(err), at, list(out), files or {}
         self.not_err = list(not_err)
-        self.results, self.check = results, check
+        self.results, self.check, self.ranks = results, check, ranks
 
 
 CHECK = ("check", "{cfg}")
@@ -352,6 +352,11 @@ def make_cases(base, geo, order2_mesh):
              err=["file not found", "nosuch.surf"], at=("mesh.surfaces.top", r"top: nosuch.surf")))
     add(Case("carp_scale_negative", carp(scale=-1.0), files={"one.pts": pts, "one.elem": "1\nTt 0 1 2 3 1\n"},
              err=["scale", "> 0"], at=("mesh.scale", r"scale: -1")))
+    one_tet_scene = edited(B, ("mesh", {"file": "one_tet.msh"}),
+                           ("boundary_conditions", [{"surface": "bottom", "type": "dirichlet"}]), ("probes", DELETE))
+    add(Case("mesh_more_ranks_than_cells", one_tet_scene, files={"one_tet.msh": ONE_TET}, ranks=2,
+             err=["one_tet.msh: the mesh has 1 cell, too few to split over 2 MPI ranks", "would get none",
+                  "run on fewer ranks"]))
     add(Case("surfaces_with_a_msh_mesh", edited(B, ("mesh", {"file": "one_tet.msh", "surfaces": {"a": "a.surf"}})),
              files={"one_tet.msh": ONE_TET, "a.surf": "0\n"},
              err=["'surfaces' names the .surf files of an openCARP mesh"], at=("mesh.surfaces", r"a: a.surf")))
@@ -854,9 +859,14 @@ def run_case(exe, scratch, case, verbose):
         return s.replace("{cfg}", cfg).replace("{out}", out_dir).replace("{dir}", case_dir)
 
     argv = [exe] + [subst(a) for a in case.cmd]
+    env = None
+    if case.ranks > 1:
+        argv = ["mpirun", "-np", str(case.ranks)] + argv
+        env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+                   OMPI_MCA_rmaps_base_oversubscribe="1", OMP_NUM_THREADS="1")
     try:
         r = subprocess.run(argv, cwd=case_dir, capture_output=True, text=True, errors="replace",
-                           timeout=TIMEOUT_S, stdin=subprocess.DEVNULL)
+                           timeout=TIMEOUT_S, stdin=subprocess.DEVNULL, env=env)
     except subprocess.TimeoutExpired:
         return [f"did not finish within {TIMEOUT_S} s (hangs?)"], None
     problems = []
