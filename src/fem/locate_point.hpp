@@ -1,4 +1,7 @@
 #pragma once
+// Finding the cell that holds a reference point, on a mesh split over MPI ranks.
+#include <mpi.h>
+
 #include <Eigen/Dense>
 #include <cstddef>
 
@@ -6,8 +9,16 @@
 
 namespace poroheart {
 
-// The cell of `mesh` that contains the reference point x, and the shape function values there
-// (the best fit when x lies on faces shared by cells); false if x is outside the mesh.
-bool locate_point(const Mesh& mesh, const Eigen::Vector3d& x, std::size_t& cell, Eigen::VectorXd& N);
+struct LocatedPoint {
+  bool found = false;  // inside the mesh (on every rank)
+  int rank = -1;       // the rank whose cell holds it (the lowest of those whose cells fit best)
+  bool here = false;   // rank == this rank: cell and N are set
+  std::size_t cell = 0;
+  Eigen::VectorXd N;  // the cell's shape functions at the point
+};
+
+// Collective over comm: the cell among those the ranks assemble (mesh.cell_rank) that contains
+// the reference point x, the best fit when x lies on faces that cells share.
+LocatedPoint locate_point(const Mesh& mesh, const Eigen::Vector3d& x, MPI_Comm comm);
 
 }  // namespace poroheart

@@ -51,9 +51,11 @@ struct Mesh {
   std::map<std::string, int> surface_names;    // physical name -> facet tag
   std::string source;                          // file it came from (for messages)
   // How the mesh is split over the MPI ranks (mesh/partition.hpp): the rank that assembles each
-  // cell, and the rank that owns each node (the lowest rank among the cells around it).
+  // cell, the rank that owns each node (the lowest rank among the cells around it), and each
+  // node's id in the whole mesh (its number in the file).
   std::vector<int> cell_rank;
   std::vector<int> node_owner;
+  std::vector<std::int64_t> global_node;
 };
 
 }  // namespace poroheart

@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdlib>
 #include <limits>
+#include <numeric>
 
 #include "core/collectively.hpp"
 #include "core/petsc_error.hpp"
@@ -101,6 +102,8 @@ void partition_mesh(Mesh& mesh, MPI_Comm comm) {
     MPI_Bcast(cell_rank.data(), static_cast<int>(n_cells), MPI_INT, 0, comm);
     mesh.cell_rank = std::move(cell_rank);
   }
+  mesh.global_node.resize(mesh.X.size());
+  std::iota(mesh.global_node.begin(), mesh.global_node.end(), 0);
   mesh.node_owner.assign(mesh.X.size(), ranks);
   for (std::size_t i = 0; i < n_cells; ++i)
     for (auto n : mesh.cells.cell(i)) mesh.node_owner[n] = std::min(mesh.node_owner[n], mesh.cell_rank[i]);

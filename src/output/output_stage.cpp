@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 
 #include "core/collectively.hpp"
 #include "core/petsc_error.hpp"
@@ -38,13 +39,11 @@ OutputStage::OutputStage(const std::string& name, const OutputOptions& options,
     csv_ = resume_at >= 0.0 ? std::make_unique<ProbeCsv>(file, columns_, resume_at) : std::make_unique<ProbeCsv>(file, columns_);
   });
   if (options.vtu) fields_ = std::make_unique<FieldOutput>(name, *in_.mesh, options, in_.problem, in_.ep, resume_at);
-  if (!in_.problem || probes_.empty()) return;
-  R_raw_.reset(in_.problem->create_vector());
-  PH_PETSC(VecScatterCreateToZero(R_raw_, to_zero_.out(), full_.out()));
+  if (in_.problem && needs_reactions_) R_raw_.reset(in_.problem->create_vector());
 }
 
 ProbeInputs OutputStage::inputs(double t, double dt) const {
-  ProbeInputs in{*in_.mesh};
+  ProbeInputs in{in_.comm, *in_.mesh};
   in.problem = in_.problem;
   in.mechanics = in_.mechanics;
   in.activation = in_.activation;
@@ -54,44 +53,30 @@ ProbeInputs OutputStage::inputs(double t, double dt) const {
   return in;
 }
 
-std::vector<double> OutputStage::on_rank_zero(Vec v) {
-  PH_PETSC(VecScatterBegin(to_zero_, v, full_, INSERT_VALUES, SCATTER_FORWARD));
-  PH_PETSC(VecScatterEnd(to_zero_, v, full_, INSERT_VALUES, SCATTER_FORWARD));
-  if (rank_ != 0) return {};
-  PetscInt n;
-  const PetscScalar* a;
-  PH_PETSC(VecGetSize(full_, &n));
-  PH_PETSC(VecGetArrayRead(full_, &a));
-  std::vector<double> out(a, a + n);
-  PH_PETSC(VecRestoreArrayRead(full_, &a));
-  return out;
-}
-
-// The probes' values, flattened in column order (rank 0; empty elsewhere). Collective: an error
-// on rank 0 (a full disk) stops every rank.
+// The probes' values, flattened in column order. Each rank evaluates its part and the probes
+// reduce; nothing is gathered. Collective: an error on rank 0 (a full disk) stops every rank.
 std::vector<double> OutputStage::probe_values(const AcceptedStep& step) {
   ProbeInputs in = inputs(step.t, step.dt);
-  std::vector<double> collective;  // what all ranks compute together
-  for (const auto& p : probes_) collective.push_back(p->collective(in));
-  std::vector<double> U, R;
-  if (in_.problem) {  // the whole solid solution (and residual) on rank 0
-    const Vec u = in_.mechanics->displacement();
-    U = on_rank_zero(u);
-    if (needs_reactions_) {
-      in_.problem->raw_residual(u, step.t, R_raw_);
-      R = on_rank_zero(R_raw_);
+  const PetscScalar* r = nullptr;
+  std::optional<SolidProblem::LocalValues> u;
+  if (in_.problem) {
+    const Vec U = in_.mechanics->displacement();
+    if (needs_reactions_) {  // before the local values: the assembly reads U's ghosts itself
+      in_.problem->raw_residual(U, step.t, R_raw_);
+      PH_PETSC(VecGetArrayRead(R_raw_, &r));
+      in.r = r;
     }
+    u.emplace(*in_.problem, U);
+    in.u = &*u;
   }
-  in.U = &U;
-  in.R = &R;
   std::vector<double> values;
+  for (const auto& p : probes_) {
+    const std::vector<double> v = p->evaluate(in);
+    values.insert(values.end(), v.begin(), v.end());
+  }
+  if (r) PH_PETSC(VecRestoreArrayRead(R_raw_, &r));
   collectively(in_.comm, [&] {
-    if (rank_ != 0) return;
-    for (std::size_t i = 0; i < probes_.size(); ++i) {
-      const std::vector<double> v = probes_[i]->evaluate(in, collective[i]);
-      values.insert(values.end(), v.begin(), v.end());
-    }
-    csv_->add(step.t, values);
+    if (rank_ == 0) csv_->add(step.t, values);
   });
   return values;
 }

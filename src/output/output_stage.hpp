@@ -44,7 +44,6 @@ class OutputStage : public Stage {
 
  private:
   std::vector<double> probe_values(const AcceptedStep& step);
-  std::vector<double> on_rank_zero(Vec v);  // the whole vector on rank 0 (collective)
   ProbeInputs inputs(double t, double dt) const;
   OutputSources in_;
   std::vector<std::shared_ptr<Probe>> probes_;
@@ -53,9 +52,7 @@ class OutputStage : public Stage {
   std::unique_ptr<ProbeCsv> csv_;            // rank 0
   std::unique_ptr<FieldOutput> fields_;
   bool needs_reactions_ = false;
-  PetscHandle<Vec> R_raw_;
-  PetscHandle<VecScatter> to_zero_;          // the whole solid solution on rank 0, for the probes
-  PetscHandle<Vec> full_;
+  PetscHandle<Vec> R_raw_;                   // f_int - f_ext, for reaction probes
   int rank_ = 0;
   std::vector<double> last_values_;
   double error2_ = 0.0, reference2_ = 0.0;   // space–time integrals of the pressure error

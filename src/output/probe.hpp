@@ -19,6 +19,7 @@ namespace poroheart {
 
 // What a probe's block is checked against when the scene is read.
 struct ProbeScene {
+  MPI_Comm comm;  // the ranks the mesh is split over
   const Mesh& mesh;
   std::string mesh_file;
   bool mechanics = false;
@@ -29,16 +30,26 @@ struct ProbeScene {
   const std::vector<Material>& materials;
 };
 
-// What a probe reads at an accepted step; the solid parts are null without mechanics.
+// What a probe reads at an accepted step, on every rank: this rank's part of the mesh and of the
+// fields; the solid parts are null without mechanics.
 struct ProbeInputs {
+  MPI_Comm comm;
   const Mesh& mesh;
   SolidProblem* problem = nullptr;
   const MechanicsStage* mechanics = nullptr;
   const ActivationStage* activation = nullptr;
   Monodomain* ep = nullptr;
-  double t = 0.0, dt = 0.0;                // the step (dt = 0 at the initial state)
-  const std::vector<double>* U = nullptr;  // rank 0: the whole solid solution
-  const std::vector<double>* R = nullptr;  // rank 0: the raw residual f_int - f_ext (needs_reactions)
+  double t = 0.0, dt = 0.0;                         // the step (dt = 0 at the initial state)
+  const SolidProblem::LocalValues* u = nullptr;     // the solid solution at this rank's nodes
+  const double* r = nullptr;                        // the raw residual f_int - f_ext in the owned rows (needs_reactions)
+
+  double residual(PetscInt owned_dof) const { return r[owned_dof - problem->dofs().first_owned]; }
+  bool owns(std::int64_t node) const { return problem->dofs().node_owner[node] == problem->dofs().rank; }
+  // Over all ranks (collective).
+  double sum(double local) const;
+  Vec3 sum(const Vec3& local) const;
+  double max(double local) const;
+  double min(double local) const;
 };
 
 class Probe {
@@ -59,10 +70,9 @@ class Probe {
   virtual void bind(const ProbeInputs&) {}
   virtual int width(int /*dim*/) const { return 1; }  // components (a vector: the mesh's dimension)
   virtual bool needs_reactions() const { return false; }
-  // Collective (every rank calls it): what the ranks compute together; rank 0 hands it to evaluate.
-  virtual double collective(const ProbeInputs&) const { return 0.0; }
-  // Rank 0: the probe's values (width() of them).
-  virtual std::vector<double> evaluate(const ProbeInputs& in, double collective) const = 0;
+  // The probe's values (width() of them). Collective: every rank calls it with its part of the
+  // fields; the values are the same on every rank.
+  virtual std::vector<double> evaluate(const ProbeInputs& in) const = 0;
 
  protected:
   // InputError at the block's `type` unless the scene has what the probe needs.
@@ -74,12 +84,13 @@ class Probe {
   std::string name_, type_;
 };
 
-// A reference point of the block's `point` key, located in the mesh; InputError at `point` if it
-// is outside.
+// A reference point of the block's `point` key, located in the mesh (collective); InputError at
+// `point` if it is outside.
 struct ProbePoint {
   Vec3 X = Vec3::Zero();
-  std::size_t cell = 0;
-  Eigen::VectorXd N;  // the cell's shape functions at X
+  bool here = false;    // this rank assembles the cell that holds it
+  std::size_t cell = 0; // that cell (here only)
+  Eigen::VectorXd N;    // the cell's shape functions at X (here only)
 };
 ProbePoint read_probe_point(const ConfigNode& block, const ProbeScene& scene, const std::string& probe);
 // The tag of the block's `surface` key; InputError at `surface` if the mesh has no such surface.

@@ -359,13 +359,16 @@ void Monodomain::state(CheckpointState& c) {
 }
 
 int Monodomain::track_point(const Vec3& X) {
-  Tracked p;
-  if (!locate_point(mesh_, X, p.cell, p.N)) {
+  const LocatedPoint at = locate_point(mesh_, X, dofs_.comm);
+  if (!at.found) {
     std::ostringstream s;
     s << "the point (" << X.x() << ", " << X.y() << ", " << X.z() << ") is not inside the mesh " << mesh_.source;
     throw InputError(s.str());
   }
-  p.owner = mesh_.cell_rank[p.cell];
+  Tracked p;
+  p.owner = at.rank;
+  p.cell = at.cell;
+  p.N = at.N;
   const double V0 = options_.cell_model->states()[static_cast<std::size_t>(vm_index_)].initial;
   p.value = p.value_n = V0;
   points_.push_back(std::move(p));

@@ -104,6 +104,22 @@ class SolidProblem : public ImplicitProblem {
   double inflow_rate(const BoundaryCondition& bc, double t) const;
   bool porosity_failed() const { return porosity_failed_; }
 
+  // The values of U at the nodes of this rank's cells (owned and ghosts, updated on
+  // construction), for post-processing: values(g) of global dof g.
+  class LocalValues {
+   public:
+    LocalValues(SolidProblem& problem, Vec U) : problem_(problem), values_(problem.read_local_u(U, local_)) {}
+    ~LocalValues() { problem_.release_local_u(local_, values_); }
+    LocalValues(const LocalValues&) = delete;
+    LocalValues& operator=(const LocalValues&) = delete;
+    double operator()(PetscInt g) const { return values_[problem_.dofs().local(g)]; }
+
+   private:
+    SolidProblem& problem_;
+    Vec local_ = nullptr;
+    const double* values_;
+  };
+
   const Mesh& mesh() const { return mesh_; }
   const Topology& topology() const { return topo_; }
   const DofLayout& dofs() const { return dofs_; }

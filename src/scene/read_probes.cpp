@@ -7,8 +7,9 @@
 namespace poroheart {
 
 std::vector<std::shared_ptr<Probe>> read_probes(const ConfigNode& node, const Scene& scene,
-                                                const Registry<Probe>& types) {
-  const ProbeScene setup{scene.mesh,
+                                                const Registry<Probe>& types, MPI_Comm comm) {
+  const ProbeScene setup{comm,
+                         scene.mesh,
                          scene.mesh_file,
                          scene.mechanics,
                          scene.electrophysiology.has_value(),

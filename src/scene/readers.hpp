@@ -34,7 +34,7 @@ void read_solver(const ConfigNode& node, Scene& scene);
 OutputOptions read_output(const std::optional<ConfigNode>& node, const Scene& scene);
 // probes: [{name, type, point | surface | region}, ...], each type from the probe registry.
 std::vector<std::shared_ptr<Probe>> read_probes(const ConfigNode& node, const Scene& scene,
-                                                const Registry<Probe>& types);
+                                                const Registry<Probe>& types, MPI_Comm comm);
 // checkpoint: {every, max_wall_time, stop_grace}
 void read_checkpoint(const ConfigNode& node, Scene& scene);
 

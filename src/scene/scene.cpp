@@ -90,7 +90,7 @@ Scene build_scene(const Config& config, const SceneRegistries& registries, MPI_C
     sc.bcs = read_boundary_conditions(*bcs, mesh, sc, analytic);
   if (auto s = root.optional_child("solver")) read_solver(*s, sc);
   sc.output = read_output(root.optional_child("output"), sc);
-  if (auto probes = root.optional_child("probes")) sc.probes = read_probes(*probes, sc, registries.probes);
+  if (auto probes = root.optional_child("probes")) sc.probes = read_probes(*probes, sc, registries.probes, comm);
   if (auto c = root.optional_child("checkpoint")) read_checkpoint(*c, sc);
   config.reject_unknown_keys();
   return sc;

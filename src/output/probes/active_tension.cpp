@@ -20,8 +20,9 @@ class ActiveTension : public Probe {
     if (!it->activation) block.child("region").fail("region '" + region + "' has no activation model");
     tag_ = it->tag;
   }
-  double collective(const ProbeInputs& in) const override { return in.activation ? in.activation->tension(tag_) : 0.0; }
-  std::vector<double> evaluate(const ProbeInputs&, double tension) const override { return {tension}; }
+  std::vector<double> evaluate(const ProbeInputs& in) const override {
+    return {in.activation ? in.activation->tension(tag_) : 0.0};
+  }
 
  private:
   int tag_ = -1;

@@ -13,10 +13,9 @@ class StrainEnergy : public Probe {
   void setup(const ConfigNode& block, const ProbeScene& scene) override {
     require(scene.mechanics, block, "mechanics (a materials block)");
   }
-  double collective(const ProbeInputs& in) const override {
-    return strain_energy(*in.problem, in.mechanics->displacement(), in.t);
+  std::vector<double> evaluate(const ProbeInputs& in) const override {
+    return {strain_energy(*in.problem, in.mechanics->displacement(), in.t)};
   }
-  std::vector<double> evaluate(const ProbeInputs&, double energy) const override { return {energy}; }
 };
 
 class KineticEnergy : public Probe {
@@ -26,8 +25,9 @@ class KineticEnergy : public Probe {
     require(scene.mechanics, block, "mechanics (a materials block)");
     if (!scene.inertia) block.child("type").fail("'kinetic_energy' needs solid.dynamics: inertia");
   }
-  double collective(const ProbeInputs& in) const override { return kinetic_energy(*in.problem, in.mechanics->velocity()); }
-  std::vector<double> evaluate(const ProbeInputs&, double energy) const override { return {energy}; }
+  std::vector<double> evaluate(const ProbeInputs& in) const override {
+    return {kinetic_energy(*in.problem, in.mechanics->velocity())};
+  }
 };
 
 }  // namespace

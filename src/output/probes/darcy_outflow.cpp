@@ -19,10 +19,9 @@ class DarcyOutflow : public Probe {
     require(scene.perfusion, block, "a perfusion block");
     tag_ = read_probe_surface(block, scene.mesh);
   }
-  double collective(const ProbeInputs& in) const override {
-    return darcy_outflow(*in.problem, in.mechanics->displacement(), tag_);
+  std::vector<double> evaluate(const ProbeInputs& in) const override {
+    return {darcy_outflow(*in.problem, in.mechanics->displacement(), tag_)};
   }
-  std::vector<double> evaluate(const ProbeInputs&, double rate) const override { return {rate}; }
 
  private:
   int tag_ = -1;

@@ -14,10 +14,9 @@ class ElectrophysiologyPoint : public Probe {
     point_ = read_probe_point(block, scene, name());
   }
   void bind(const ProbeInputs& in) override { tracked_ = in.ep->track_point(point_.X); }
-  double collective(const ProbeInputs& in) const override {
-    return activation_time_ ? in.ep->point_activation_time(tracked_) : in.ep->point_potential(tracked_);
+  std::vector<double> evaluate(const ProbeInputs& in) const override {
+    return {activation_time_ ? in.ep->point_activation_time(tracked_) : in.ep->point_potential(tracked_)};
   }
-  std::vector<double> evaluate(const ProbeInputs&, double value) const override { return {value}; }
 
  private:
   bool activation_time_;

@@ -13,10 +13,9 @@ class FluidMass : public Probe {
     require(scene.mechanics, block, "mechanics (a materials block)");
     require(scene.perfusion, block, "a perfusion block");
   }
-  double collective(const ProbeInputs& in) const override {
-    return in.problem->options().perfusion->density * fluid_volume(*in.problem, in.mechanics->displacement());
+  std::vector<double> evaluate(const ProbeInputs& in) const override {
+    return {in.problem->options().perfusion->density * fluid_volume(*in.problem, in.mechanics->displacement())};
   }
-  std::vector<double> evaluate(const ProbeInputs&, double collective) const override { return {collective}; }
 };
 
 }  // namespace

@@ -22,12 +22,13 @@ class FluidOutflow : public Probe {
     nodes_ = surface_nodes(scene.mesh, tag_);
   }
   bool needs_reactions() const override { return true; }
-  double collective(const ProbeInputs& in) const override { return prescribed_inflow(*in.problem, tag_, in.t); }
-  std::vector<double> evaluate(const ProbeInputs& in, double inflow) const override {
+  std::vector<double> evaluate(const ProbeInputs& in) const override {
+    const double inflow = prescribed_inflow(*in.problem, tag_, in.t);
     const DofLayout& d = in.problem->dofs();
     double volume = 0.0;
     for (auto n : nodes_)
-      if (d.p_dof[n] >= 0) volume += (*in.R)[d.p_dof[n]];
+      if (in.owns(n) && d.p_dof[n] >= 0) volume += in.residual(d.p_dof[n]);
+    volume = in.sum(volume);
     return {in.dt > 0.0 ? volume / in.dt - inflow : 0.0};
   }
 

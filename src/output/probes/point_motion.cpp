@@ -14,12 +14,15 @@ class PointMotion : public Probe {
     point_ = read_probe_point(block, scene, name());
   }
   int width(int dim) const override { return dim; }
-  std::vector<double> evaluate(const ProbeInputs& in, double) const override {
-    const auto c = in.mesh.cells.cell(point_.cell);
+  std::vector<double> evaluate(const ProbeInputs& in) const override {
     const DofLayout& d = in.problem->dofs();
     Vec3 u = Vec3::Zero();
-    for (std::size_t a = 0; a < c.size(); ++a)
-      for (int k = 0; k < d.ncomp; ++k) u[k] += point_.N[a] * (*in.U)[d.u_dof[c[a]] + k];
+    if (point_.here) {
+      const auto c = in.mesh.cells.cell(point_.cell);
+      for (std::size_t a = 0; a < c.size(); ++a)
+        for (int k = 0; k < d.ncomp; ++k) u[k] += point_.N[a] * (*in.u)(d.u_dof[c[a]] + k);
+    }
+    u = in.sum(u);
     const Vec3 v = position_ ? Vec3(point_.X + u) : u;
     return std::vector<double>(v.data(), v.data() + in.mesh.dim);
   }

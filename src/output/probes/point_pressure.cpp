@@ -17,17 +17,20 @@ class PointPressure : public Probe {
     if (!scene.pressure_field)
       block.child("type").fail("this scene has no pressure field (no perfusion block, formulation is not 'mixed')");
     // The corner shape functions of the linear cell at the point's reference coordinates.
+    if (!point_.here) return;
     const Mesh& mesh = scene.mesh;
     Eigen::Vector3d xi;
     reference_coordinates(mesh.cells.type, cell_coordinates(mesh, point_.cell), point_.X, xi);
     corner_N_ = shape_functions(linear_type(mesh.cells.type), xi).N;
   }
-  std::vector<double> evaluate(const ProbeInputs& in, double) const override {
-    const auto c = in.mesh.cells.cell(point_.cell);
+  std::vector<double> evaluate(const ProbeInputs& in) const override {
     const DofLayout& d = in.problem->dofs();
     double p = 0.0;
-    for (int a = 0; a < corner_count(in.mesh.cells.type); ++a) p += corner_N_[a] * (*in.U)[d.p_dof[c[a]]];
-    return {p};
+    if (point_.here) {
+      const auto c = in.mesh.cells.cell(point_.cell);
+      for (int a = 0; a < corner_count(in.mesh.cells.type); ++a) p += corner_N_[a] * (*in.u)(d.p_dof[c[a]]);
+    }
+    return {in.sum(p)};
   }
 
  private:

@@ -32,17 +32,17 @@ class PressureExtremum : public Probe {
     region_nodes_.erase(std::unique(region_nodes_.begin(), region_nodes_.end()), region_nodes_.end());
     whole_mesh_ = false;
   }
-  std::vector<double> evaluate(const ProbeInputs& in, double) const override {
+  std::vector<double> evaluate(const ProbeInputs& in) const override {
     const DofLayout& d = in.problem->dofs();
     double v = max_ ? -1e300 : 1e300;
-    auto take = [&](PetscInt dof) {
-      if (dof >= 0) v = max_ ? std::max(v, (*in.U)[dof]) : std::min(v, (*in.U)[dof]);
+    auto take = [&](std::int64_t n) {
+      if (in.owns(n) && d.p_dof[n] >= 0) v = max_ ? std::max(v, (*in.u)(d.p_dof[n])) : std::min(v, (*in.u)(d.p_dof[n]));
     };
     if (whole_mesh_)
-      for (auto dof : d.p_dof) take(dof);
+      for (std::size_t n = 0; n < in.mesh.X.size(); ++n) take(static_cast<std::int64_t>(n));
     else
-      for (auto n : region_nodes_) take(d.p_dof[n]);
-    return {v};
+      for (auto n : region_nodes_) take(n);
+    return {max_ ? in.max(v) : in.min(v)};
   }
 
  private:

@@ -16,11 +16,13 @@ class ReactionForce : public Probe {
   }
   int width(int dim) const override { return dim; }
   bool needs_reactions() const override { return true; }
-  std::vector<double> evaluate(const ProbeInputs& in, double) const override {
+  std::vector<double> evaluate(const ProbeInputs& in) const override {
     const DofLayout& d = in.problem->dofs();
     Vec3 f = Vec3::Zero();
     for (auto n : nodes_)
-      for (int k = 0; k < d.ncomp; ++k) f[k] -= (*in.R)[d.u_dof[n] + k];
+      if (in.owns(n))
+        for (int k = 0; k < d.ncomp; ++k) f[k] -= in.residual(d.u_dof[n] + k);
+    f = in.sum(f);
     return std::vector<double>(f.data(), f.data() + in.mesh.dim);
   }
 
