@@ -3,8 +3,10 @@
 // or nearest) -> fill nodes without data from their neighbours -> make signs consistent.
 #include "fibers/dti_import.hpp"
 
+#include "core/collectively.hpp"
 #include "core/errors.hpp"
 #include "core/vtk_quiet.hpp"
+#include "mesh/node_exchange.hpp"
 
 #include <vtkDataArray.h>
 #include <vtkExecutive.h>
@@ -320,17 +322,44 @@ bool neighbour_mean(const NodeGraph& g, std::size_t i, const std::vector<FiberFr
   return true;
 }
 
+// The frames (and flags) of every copy of a node from its owner.
+void frames_to_copies(const NodeExchange& exchange, std::vector<FiberFrame>& frames) {
+  std::vector<double> v(9 * frames.size());
+  for (std::size_t i = 0; i < frames.size(); ++i)
+    for (int k = 0; k < 3; ++k) {
+      v[9 * i + k] = frames[i].f[k];
+      v[9 * i + 3 + k] = frames[i].s[k];
+      v[9 * i + 6 + k] = frames[i].n[k];
+    }
+  exchange.to_copies(v, 9);
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    frames[i].f = Vec3(v[9 * i], v[9 * i + 1], v[9 * i + 2]);
+    frames[i].s = Vec3(v[9 * i + 3], v[9 * i + 4], v[9 * i + 5]);
+    frames[i].n = Vec3(v[9 * i + 6], v[9 * i + 7], v[9 * i + 8]);
+  }
+}
+
+void flags_to_copies(const NodeExchange& exchange, std::vector<char>& flags) {
+  std::vector<double> v(flags.begin(), flags.end());
+  exchange.to_copies(v);
+  for (std::size_t i = 0; i < flags.size(); ++i) flags[i] = v[i] != 0.0;
+}
+
 // Fills nodes that are not `known` from their neighbours: a front grows from the valid nodes
 // (each new node the mean of its known neighbours), then a few Jacobi sweeps average the filled
-// nodes over all their neighbours (valid nodes stay fixed). Returns the nodes that could not be
-// reached (a part of the mesh without any valid node).
-std::vector<std::size_t> fill_from_neighbours(const NodeGraph& g, std::vector<FiberFrame>& frames,
-                                              std::vector<char> known) {
+// nodes over all their neighbours (valid nodes stay fixed). Each rank fills the nodes it owns
+// (all their neighbours are in its part) and the copies follow after every round, so the result
+// does not depend on the partition. Returns the owned nodes that could not be reached (a part of
+// the mesh without any valid node).
+std::vector<std::size_t> fill_from_neighbours(const NodeGraph& g, const Mesh& mesh, const NodeExchange& exchange,
+                                              MPI_Comm comm, std::vector<FiberFrame>& frames, std::vector<char> known) {
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
   std::vector<std::size_t> todo, filled;
   for (std::size_t i = 0; i < frames.size(); ++i)
-    if (!known[i]) todo.push_back(i);
+    if (!known[i] && mesh.node_owner[i] == rank) todo.push_back(i);
   std::vector<std::pair<std::size_t, FiberFrame>> ready;
-  while (!todo.empty()) {
+  for (;;) {
     ready.clear();
     std::vector<std::size_t> rest;
     for (std::size_t i : todo) {
@@ -340,16 +369,22 @@ std::vector<std::size_t> fill_from_neighbours(const NodeGraph& g, std::vector<Fi
       else
         rest.push_back(i);
     }
-    if (ready.empty()) break;
+    int any = !ready.empty();
+    MPI_Allreduce(MPI_IN_PLACE, &any, 1, MPI_INT, MPI_LOR, comm);
+    if (!any) break;
     for (const auto& [i, fr] : ready) {
       frames[i] = fr;
       known[i] = 1;
       filled.push_back(i);
     }
+    frames_to_copies(exchange, frames);
+    flags_to_copies(exchange, known);
     todo.swap(rest);
   }
+  int any_filled = !filled.empty();
+  MPI_Allreduce(MPI_IN_PLACE, &any_filled, 1, MPI_INT, MPI_LOR, comm);
   const std::vector<char> all(frames.size(), 1);
-  for (int sweep = 0; sweep < 50 && !filled.empty(); ++sweep) {
+  for (int sweep = 0; sweep < 50 && any_filled; ++sweep) {
     double change = 0.0;
     std::vector<FiberFrame> next(filled.size());
     for (std::size_t k = 0; k < filled.size(); ++k) {
@@ -359,13 +394,16 @@ std::vector<std::size_t> fill_from_neighbours(const NodeGraph& g, std::vector<Fi
       change = std::max(change, (f - cur.f).norm());
     }
     for (std::size_t k = 0; k < filled.size(); ++k) frames[filled[k]] = next[k];
+    frames_to_copies(exchange, frames);
+    MPI_Allreduce(MPI_IN_PLACE, &change, 1, MPI_DOUBLE, MPI_MAX, comm);
     if (change < 1e-4) break;
   }
   return todo;
 }
 
-// Breadth-first over the node graph: each node's f and s are flipped to point along those of
-// the node it was reached from.
+// Breadth-first over the node graph of this part: each node's f and s are flipped to point
+// along those of the node it was reached from (fibers are axial: only the look of the field
+// depends on it; copies take their owner's signs afterwards).
 void make_signs_consistent(const NodeGraph& g, std::vector<FiberFrame>& frames) {
   std::vector<char> seen(frames.size(), 0);
   std::deque<std::size_t> queue;
@@ -392,7 +430,9 @@ void make_signs_consistent(const NodeGraph& g, std::vector<FiberFrame>& frames) 
 
 }  // namespace
 
-FiberField fibers_from_dti(const Mesh& mesh, const DtiOptions& opt) {
+FiberField fibers_from_dti(const Mesh& mesh, const DtiOptions& opt, MPI_Comm comm) {
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
   const std::string path = opt.image.string();
   const bool tensor = opt.kind == DtiOptions::Tensor;
   const Volume img = read_volume(opt.image, tensor ? "DTI tensor image" : "DTI vector image");
@@ -449,27 +489,33 @@ FiberField fibers_from_dti(const Mesh& mesh, const DtiOptions& opt) {
   field.location = FiberField::Location::Node;
   field.frames.resize(nn);
   std::vector<char> valid(nn, 0);
-  std::size_t outside = 0, masked = 0;
+  unsigned long long outside = 0, masked = 0;
   for (std::size_t i = 0; i < nn; ++i) {
     const Vec3 c = (mesh_to_index * mesh.X[i].homogeneous()).head<3>();
+    const unsigned long long owned = mesh.node_owner[i] == rank;  // counted where owned
     Vec3 f, s;
     switch (sampler.sample(c, f, s)) {
-      case Sampler::Result::Outside: ++outside; continue;
-      case Sampler::Result::Masked: ++masked; continue;
+      case Sampler::Result::Outside: outside += owned; continue;
+      case Sampler::Result::Masked: masked += owned; continue;
       case Sampler::Result::Valid: break;
     }
     const Vec3 fm = to_mesh * f;
     if (!(fm.norm() > 0.0)) {
-      ++masked;
+      masked += owned;
       continue;
     }
     field.frames[i] = orthonormal_frame(fm, to_mesh * s);
     valid[i] = 1;
   }
 
-  if (outside + masked == nn) {
+  MPI_Allreduce(MPI_IN_PLACE, &outside, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm);
+  MPI_Allreduce(MPI_IN_PLACE, &masked, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm);
+  const auto global_nodes = static_cast<unsigned long long>(mesh.global_nodes);
+  if (outside + masked == global_nodes) {
     Eigen::AlignedBox3d mesh_box, image_box, image_in_mesh;
     for (const auto& x : mesh.X) mesh_box.extend(x);
+    MPI_Allreduce(MPI_IN_PLACE, mesh_box.min().data(), 3, MPI_DOUBLE, MPI_MIN, comm);
+    MPI_Allreduce(MPI_IN_PLACE, mesh_box.max().data(), 3, MPI_DOUBLE, MPI_MAX, comm);
     for (int corner = 0; corner < 8; ++corner) {
       Eigen::Vector4d idx(0, 0, 0, 1);
       for (int d = 0; d < 3; ++d) idx[d] = ((corner >> d) & 1) ? img.dims[d] - 0.5 : -0.5;
@@ -478,7 +524,7 @@ FiberField fibers_from_dti(const Mesh& mesh, const DtiOptions& opt) {
       image_in_mesh.extend((T * w).head<3>());
     }
     std::string msg = "the image does not cover the mesh: no mesh node has valid data (" + std::to_string(outside) +
-                      " of " + std::to_string(nn) + " nodes lie outside the image, " + std::to_string(masked) +
+                      " of " + std::to_string(global_nodes) + " nodes lie outside the image, " + std::to_string(masked) +
                       " in voxels that are masked (FA < " + std::to_string(opt.fa_min) +
                       ") or zero, NaN or not positive definite); mesh bounding box " + box_str(mesh_box) +
                       ", image world bounding box " + box_str(image_box);
@@ -488,18 +534,23 @@ FiberField fibers_from_dti(const Mesh& mesh, const DtiOptions& opt) {
   }
 
   const NodeGraph graph = node_graph(mesh);
+  const NodeExchange exchange(mesh, comm);
   field.filled = static_cast<int>(outside + masked);
-  const auto unreached = fill_from_neighbours(graph, field.frames, valid);
-  if (!unreached.empty()) {
+  const auto unreached = fill_from_neighbours(graph, mesh, exchange, comm, field.frames, valid);
+  unsigned long long lost = unreached.size();
+  MPI_Allreduce(MPI_IN_PLACE, &lost, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm);
+  collectively(comm, [&] {  // the example node from the lowest rank that has one
+    if (unreached.empty()) return;
     const Vec3& x = mesh.X[unreached.front()];
     std::ostringstream os;
     os.precision(6);
-    os << unreached.size() << " mesh nodes are in a part of the mesh that has no node with valid image data (e.g. node "
-       << unreached.front() << " at (" << x.x() << ", " << x.y() << ", " << x.z()
+    os << lost << " mesh nodes are in a part of the mesh that has no node with valid image data (e.g. node "
+       << mesh.global_node[unreached.front()] << " at (" << x.x() << ", " << x.y() << ", " << x.z()
        << ")); the image does not cover that part of the mesh";
     throw InputError(at_location(path, 0, os.str()));
-  }
+  });
   make_signs_consistent(graph, field.frames);
+  frames_to_copies(exchange, field.frames);
 
   field.source = path + " (DTI " + (tensor ? "tensor" : "vector") + " image, " +
                  (opt.interpolation == DtiOptions::Nearest ? "nearest voxel"

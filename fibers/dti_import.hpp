@@ -31,6 +31,8 @@
 // Every problem is an InputError naming the image file: missing file, not a NIfTI file, wrong
 // number of components, FA image on another grid, no node with valid data (the message gives
 // the mesh's and the image's bounding boxes).
+#include <mpi.h>
+
 #include <Eigen/Dense>
 #include <filesystem>
 
@@ -53,6 +55,8 @@ struct DtiOptions {
   enum Components { WorldAxes, VoxelAxes } components = WorldAxes;
 };
 
-FiberField fibers_from_dti(const Mesh& mesh, const DtiOptions& opt);
+// Frames at the nodes of this part of the mesh; nodes without valid data are filled from their
+// neighbours across ranks. Collective over comm (one rank: MPI_COMM_SELF).
+FiberField fibers_from_dti(const Mesh& mesh, const DtiOptions& opt, MPI_Comm comm = MPI_COMM_SELF);
 
 }  // namespace poroheart

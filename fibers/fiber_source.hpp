@@ -5,6 +5,8 @@
 // `poroheart models` lists them.
 //   fibers: {rule: ellipsoid, ...} | {rule: ldrb, ...}    a rule (the registry name)
 //   fibers: {file: F.vtu} | {lon: F.lon} | {dti: F.nii.gz}  a file (sources vtu, lon, dti)
+#include <mpi.h>
+
 #include "core/errors.hpp"
 #include "core/registry.hpp"
 #include "fibers/fiber_field.hpp"
@@ -14,8 +16,9 @@ namespace poroheart {
 class FiberSource {
  public:
   virtual ~FiberSource() = default;
-  // The field on `mesh` (cells, nodes or a rule); InputError at the source's block on bad input.
-  virtual FiberField build(const Mesh& mesh) const = 0;
+  // The field on this rank's part of the mesh (its cells, its nodes, or a rule); InputError at
+  // the source's block on bad input. Collective over comm.
+  virtual FiberField build(const Mesh& mesh, MPI_Comm comm) const = 0;
 };
 
 // Runs a file import; an InputError from inside the file (its lines, its values) is reported at

@@ -5,7 +5,10 @@
 #include <stdexcept>
 
 #include "core/petsc_error.hpp"
+#include "core/petsc_handle.hpp"
+#include "fem/dof_layout.hpp"
 #include "fem/reference_element.hpp"
+#include "mesh/node_exchange.hpp"
 
 namespace poroheart {
 namespace {
@@ -34,44 +37,43 @@ void corner_gradients(const Mesh& mesh, std::size_t cell, Eigen::MatrixXd& G, do
 
 }  // namespace
 
-std::vector<double> solve_laplace(const Mesh& mesh, const std::map<std::int64_t, double>& prescribed) {
-  const std::size_t n = mesh.X.size();
+std::vector<double> solve_laplace(const Mesh& mesh, const std::map<std::int64_t, double>& prescribed, MPI_Comm comm) {
+  // One unknown per corner node, distributed as the mesh is.
+  const DofLayout d = build_scalar_layout(mesh, comm);
   const int nc = corner_count(mesh.cells.type);
-  Mat A;
-  PH_PETSC(MatCreateSeqAIJ(PETSC_COMM_SELF, static_cast<PetscInt>(n), static_cast<PetscInt>(n), 27, nullptr, &A));
-  PH_PETSC(MatSetOption(A, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_FALSE));
+  std::vector<PetscInt> d_nnz, o_nnz;
+  count_nonzeros(mesh, d, d_nnz, o_nnz);
+  PetscHandle<Mat> A;
+  PH_PETSC(MatCreateAIJ(comm, d.n_owned, d.n_owned, PETSC_DETERMINE, PETSC_DETERMINE, 0, d_nnz.data(), 0,
+                        o_nnz.data(), A.out()));
   Eigen::MatrixXd G;
-  std::vector<char> is_corner(n, 0);
-  for (std::size_t k = 0; k < mesh.cells.size(); ++k) {
+  std::vector<PetscInt> idx(nc);
+  for (auto k : d.my_cells) {
     double vol;
     corner_gradients(mesh, k, G, vol);
     const auto c = mesh.cells.cell(k);
-    std::vector<PetscInt> idx(c.begin(), c.begin() + nc);
-    for (int a = 0; a < nc; ++a) is_corner[c[a]] = 1;
+    for (int a = 0; a < nc; ++a) idx[a] = d.p_dof[c[a]];
     const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> K = vol * G * G.transpose();
     PH_PETSC(MatSetValues(A, nc, idx.data(), nc, idx.data(), K.data(), ADD_VALUES));
   }
-  // Mid-edge nodes (quadratic meshes) are not unknowns here: identity rows.
-  for (std::size_t i = 0; i < n; ++i)
-    if (!is_corner[i]) PH_PETSC(MatSetValue(A, static_cast<PetscInt>(i), static_cast<PetscInt>(i), 1.0, ADD_VALUES));
   PH_PETSC(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY));
   PH_PETSC(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY));
 
-  Vec x, b;
-  PH_PETSC(MatCreateVecs(A, &x, &b));
+  PetscHandle<Vec> x, b;
+  PH_PETSC(MatCreateVecs(A, x.out(), b.out()));
   PH_PETSC(VecZeroEntries(x));
-  std::vector<PetscInt> rows;
+  std::vector<PetscInt> rows;  // the prescribed rows this rank owns
   for (const auto& [node, value] : prescribed) {
-    if (!is_corner[node]) continue;
-    rows.push_back(static_cast<PetscInt>(node));
-    PH_PETSC(VecSetValue(x, static_cast<PetscInt>(node), value, INSERT_VALUES));
+    if (d.node_owner[node] != d.rank || d.p_dof[node] < 0) continue;
+    rows.push_back(d.p_dof[node]);
+    PH_PETSC(VecSetValue(x, d.p_dof[node], value, INSERT_VALUES));
   }
   PH_PETSC(VecAssemblyBegin(x));
   PH_PETSC(VecAssemblyEnd(x));
   // Dirichlet rows and columns: b = -A_free,prescribed x_prescribed, x kept on the prescribed rows.
   PH_PETSC(MatZeroRowsColumns(A, static_cast<PetscInt>(rows.size()), rows.data(), 1.0, x, b));
-  KSP ksp;
-  PH_PETSC(KSPCreate(PETSC_COMM_SELF, &ksp));
+  PetscHandle<KSP> ksp;
+  PH_PETSC(KSPCreate(comm, ksp.out()));
   PH_PETSC(KSPSetOperators(ksp, A, A));
   PH_PETSC(KSPSetType(ksp, KSPCG));
   PH_PETSC(KSPSetTolerances(ksp, 1e-10, 1e-14, PETSC_DEFAULT, 5000));
@@ -85,15 +87,14 @@ std::vector<double> solve_laplace(const Mesh& mesh, const std::map<std::int64_t,
   PH_PETSC(KSPGetConvergedReason(ksp, &reason));
   if (reason < 0) throw std::runtime_error("the fiber Laplace solve did not converge (KSP reason " +
                                            std::to_string(reason) + ")");
-  std::vector<double> phi(n);
+  // The owned corners' values, then every copy's from its owner.
+  std::vector<double> phi(mesh.X.size(), 0.0);
   const PetscScalar* xa;
   PH_PETSC(VecGetArrayRead(x, &xa));
-  for (std::size_t i = 0; i < n; ++i) phi[i] = xa[i];
+  for (std::size_t n = 0; n < mesh.X.size(); ++n)
+    if (d.node_owner[n] == d.rank && d.p_dof[n] >= 0) phi[n] = xa[d.p_dof[n] - d.first_owned];
   PH_PETSC(VecRestoreArrayRead(x, &xa));
-  KSPDestroy(&ksp);
-  VecDestroy(&x);
-  VecDestroy(&b);
-  MatDestroy(&A);
+  NodeExchange(mesh, comm).to_copies(phi);
   // Mid-edge nodes: the mean of their edge's ends.
   const auto edges = mid_edge_corners(mesh.cells.type);
   for (std::size_t k = 0; k < mesh.cells.size(); ++k) {
@@ -104,8 +105,9 @@ std::vector<double> solve_laplace(const Mesh& mesh, const std::map<std::int64_t,
   return phi;
 }
 
-std::vector<Vec3> node_gradients(const Mesh& mesh, const std::vector<double>& phi) {
-  std::vector<Vec3> grad(mesh.X.size(), Vec3::Zero());
+std::vector<Vec3> node_gradients(const Mesh& mesh, const std::vector<double>& phi, MPI_Comm comm) {
+  // At an owned node all of its cells are in this part; copies take their owner's mean.
+  std::vector<double> grad(3 * mesh.X.size(), 0.0);
   std::vector<double> weight(mesh.X.size(), 0.0);
   const int nc = corner_count(mesh.cells.type);
   Eigen::MatrixXd G;
@@ -116,13 +118,17 @@ std::vector<Vec3> node_gradients(const Mesh& mesh, const std::vector<double>& ph
     Vec3 g = Vec3::Zero();
     for (int a = 0; a < nc; ++a) g += phi[c[a]] * G.row(a).transpose();
     for (auto node : c) {
-      grad[node] += vol * g;
+      for (int i = 0; i < 3; ++i) grad[3 * node + i] += vol * g[i];
       weight[node] += vol;
     }
   }
-  for (std::size_t i = 0; i < grad.size(); ++i)
-    if (weight[i] > 0.0) grad[i] /= weight[i];
-  return grad;
+  for (std::size_t n = 0; n < mesh.X.size(); ++n)
+    if (weight[n] > 0.0)
+      for (int i = 0; i < 3; ++i) grad[3 * n + i] /= weight[n];
+  NodeExchange(mesh, comm).to_copies(grad, 3);
+  std::vector<Vec3> out(mesh.X.size());
+  for (std::size_t n = 0; n < mesh.X.size(); ++n) out[n] = Vec3(grad[3 * n], grad[3 * n + 1], grad[3 * n + 2]);
+  return out;
 }
 
 }  // namespace poroheart

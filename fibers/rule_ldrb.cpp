@@ -8,27 +8,41 @@
 
 namespace poroheart {
 
-FiberField ldrb_fibers(const Mesh& mesh, const LdrbRule& rule) {
+FiberField ldrb_fibers(const Mesh& mesh, const LdrbRule& rule, MPI_Comm comm) {
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
   std::map<std::int64_t, double> transmural, apicobasal;
   for (const auto& name : rule.endo)
     for (auto n : surface_nodes(mesh, surface_tag(mesh, name))) transmural[n] = 0.0;
   const auto epi = surface_nodes(mesh, surface_tag(mesh, rule.epi));
   for (auto n : epi) transmural[n] = 1.0;
   const auto base = surface_nodes(mesh, surface_tag(mesh, rule.base));
-  Vec3 centre = Vec3::Zero();
+  // The base's centre over its owned nodes on all ranks, and the apex: the epicardial node
+  // farthest from it (the lowest id among equals).
+  double sums[4] = {0, 0, 0, 0};
   for (auto n : base) {
     apicobasal[n] = 1.0;
-    centre += mesh.X[n];
+    if (mesh.node_owner[n] != rank) continue;
+    for (int i = 0; i < 3; ++i) sums[i] += mesh.X[n][i];
+    sums[3] += 1.0;
   }
-  centre /= static_cast<double>(base.size());
-  std::int64_t apex = epi.front();
+  MPI_Allreduce(MPI_IN_PLACE, sums, 4, MPI_DOUBLE, MPI_SUM, comm);
+  const Vec3 centre = Vec3(sums[0], sums[1], sums[2]) / sums[3];
+  struct {
+    double distance;
+    int id;
+  } farthest{-1.0, 0}, apex{};
+  for (auto n : epi) {
+    const double r = (mesh.X[n] - centre).norm();
+    if (mesh.node_owner[n] == rank && r > farthest.distance) farthest = {r, static_cast<int>(mesh.global_node[n])};
+  }
+  MPI_Allreduce(&farthest, &apex, 1, MPI_DOUBLE_INT, MPI_MAXLOC, comm);
   for (auto n : epi)
-    if ((mesh.X[n] - centre).norm() > (mesh.X[apex] - centre).norm()) apex = n;
-  apicobasal[apex] = 0.0;
+    if (mesh.global_node[n] == apex.id) apicobasal[n] = 0.0;
 
-  const std::vector<double> d = solve_laplace(mesh, transmural);
-  const std::vector<Vec3> gd = node_gradients(mesh, d);
-  const std::vector<Vec3> gpsi = node_gradients(mesh, solve_laplace(mesh, apicobasal));
+  const std::vector<double> d = solve_laplace(mesh, transmural, comm);
+  const std::vector<Vec3> gd = node_gradients(mesh, d, comm);
+  const std::vector<Vec3> gpsi = node_gradients(mesh, solve_laplace(mesh, apicobasal, comm), comm);
 
   FiberField field;
   field.location = FiberField::Location::Node;
@@ -38,7 +52,7 @@ FiberField ldrb_fibers(const Mesh& mesh, const LdrbRule& rule) {
   for (std::size_t i = 0; i < mesh.X.size(); ++i) {
     Vec3 et = gd[i];
     if (et.norm() < 1e-12) {  // no transmural gradient (isolated node): keep any frame
-      ++field.filled;
+      if (mesh.node_owner[i] == rank) ++field.filled;
       et = Vec3::UnitZ();
     }
     et.normalize();

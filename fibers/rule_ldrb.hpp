@@ -11,6 +11,8 @@
 //   s = cos(b) e_t + sin(b) (e_t x f),  b = beta_endo (1 - d) + beta_epi d (sheet angle).
 // Bayer's bi-ventricular blending (bislerp of LV and RV frames across the septum) is not done:
 // with both endocardia at d = 0 the septum rotates from endo to endo.
+#include <mpi.h>
+
 #include <string>
 #include <vector>
 
@@ -24,7 +26,8 @@ struct LdrbRule {
   double alpha_endo = 60.0, alpha_epi = -60.0, beta_endo = 0.0, beta_epi = 0.0;  // degrees
 };
 
-// Node frames; InputError if a surface name is unknown.
-FiberField ldrb_fibers(const Mesh& mesh, const LdrbRule& rule);
+// Frames at the nodes of this part of the mesh (the Laplace problems solved over comm);
+// InputError if a surface name is unknown. Collective.
+FiberField ldrb_fibers(const Mesh& mesh, const LdrbRule& rule, MPI_Comm comm);
 
 }  // namespace poroheart

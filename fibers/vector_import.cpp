@@ -156,47 +156,52 @@ FiberField fibers_from_vtu(const Mesh& mesh, const fs::path& file, const std::st
                                        (per_node ? "point" : "cell") + " data; both must be of the same kind"));
   }
 
-  // Which file entries correspond to the mesh's nodes / cells.
+  // Which file entries correspond to the nodes / cells of this part of the mesh (the file holds
+  // the whole mesh, in the order of the mesh file).
   std::vector<vtkIdType> rows;
   if (per_node) {
     const vtkIdType n = grid->GetNumberOfPoints();
-    if (static_cast<std::size_t>(n) != mesh.X.size())
+    if (n != mesh.global_nodes)
       throw InputError(at_location(path, 0,
                                    "point array '" + fiber_array + "' has " + std::to_string(n) +
-                                       " points but the mesh has " + std::to_string(mesh.X.size()) +
+                                       " points but the mesh has " + std::to_string(mesh.global_nodes) +
                                        " nodes; a per-node fiber file must be on the same mesh"));
     // Same mesh means same node positions (up to the file's float precision).
-    Eigen::AlignedBox3d box;
-    for (const auto& x : mesh.X) box.extend(x);
-    const double tol = 1e-5 * std::max(box.diagonal().norm(), 1e-12);
-    for (vtkIdType i = 0; i < n; ++i) {
+    double bounds[6];
+    grid->GetBounds(bounds);
+    const Vec3 diagonal(bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4]);
+    const double tol = 1e-5 * std::max(diagonal.norm(), 1e-12);
+    for (std::size_t k = 0; k < mesh.X.size(); ++k) {
+      const vtkIdType i = mesh.global_node[k];
       double p[3];
       grid->GetPoint(i, p);
       const Vec3 x(p[0], p[1], p[2]);
-      if ((x - mesh.X[static_cast<std::size_t>(i)]).norm() > tol)
+      if ((x - mesh.X[k]).norm() > tol)
         throw InputError(at_location(path, 0,
                                      "point " + std::to_string(i) + " is at " + vec_str(x) + " but mesh node " +
-                                         std::to_string(i) + " is at " + vec_str(mesh.X[static_cast<std::size_t>(i)]) +
+                                         std::to_string(i) + " is at " + vec_str(mesh.X[k]) +
                                          "; a per-node fiber file must be on the same mesh (same nodes, "
                                          "same order)"));
       rows.push_back(i);
     }
   } else {
     const vtkIdType n = grid->GetNumberOfCells();
-    if (static_cast<std::size_t>(n) == mesh.cells.size()) {
-      for (vtkIdType c = 0; c < n; ++c) rows.push_back(c);
+    std::vector<vtkIdType> cells;  // the file's cells of the mesh's dimension, in order
+    if (n == mesh.global_cells) {
+      for (vtkIdType c = 0; c < n; ++c) cells.push_back(c);
     } else {
       // The file may also hold facets (as a mesh .vtu does): use the cells of the mesh's dimension
       // (by cell type: building the cells would read their points, which need not exist).
       for (vtkIdType c = 0; c < n; ++c)
-        if (vtk_cell_dimension(grid->GetCellType(c)) == mesh.dim) rows.push_back(c);
-      if (rows.size() != mesh.cells.size())
+        if (vtk_cell_dimension(grid->GetCellType(c)) == mesh.dim) cells.push_back(c);
+      if (static_cast<std::int64_t>(cells.size()) != mesh.global_cells)
         throw InputError(at_location(path, 0,
                                      "cell array '" + fiber_array + "' has " + std::to_string(n) + " cells (" +
-                                         std::to_string(rows.size()) + " of dimension " + std::to_string(mesh.dim) +
-                                         ") but the mesh has " + std::to_string(mesh.cells.size()) +
+                                         std::to_string(cells.size()) + " of dimension " + std::to_string(mesh.dim) +
+                                         ") but the mesh has " + std::to_string(mesh.global_cells) +
                                          " cells; a per-cell fiber file must be on the same mesh"));
     }
+    for (auto c : mesh.global_cell) rows.push_back(cells[static_cast<std::size_t>(c)]);
   }
 
   const char* entity = per_node ? "point" : "cell";
@@ -263,15 +268,17 @@ FiberField fibers_from_lon(const Mesh& mesh, const fs::path& file) {
   }
   if (ndir == 0) throw InputError(at_location(path, 0, "empty file; expected a .lon header line (1 or 2)"));
 
-  const std::size_t ncells = mesh.cells.size();
+  // One line per cell of the whole mesh; this part keeps the lines of its cells (global_cell is
+  // in increasing order).
+  const auto ncells = static_cast<std::size_t>(mesh.global_cells);
   const std::size_t per_line = 3 * static_cast<std::size_t>(ndir);
   FiberField field;
   field.location = FiberField::Location::Cell;
-  field.frames.reserve(ncells);
+  field.frames.reserve(mesh.cells.size());
+  std::size_t elem = 0;  // the cell of the next line
   while (std::getline(in, line)) {
     ++line_no;
     if (blank(line)) continue;
-    const std::size_t elem = field.frames.size();
     if (elem == ncells)
       throw InputError(
           at_location(path, line_no,
@@ -298,11 +305,14 @@ FiberField fibers_from_lon(const Mesh& mesh, const fs::path& file) {
     };
     check(f, "fiber");
     if (ndir == 2) check(s, "sheet");
-    field.frames.push_back(orthonormal_frame(direction(f), ndir == 2 ? direction(s) : s));
+    if (field.frames.size() < mesh.global_cell.size() &&
+        mesh.global_cell[field.frames.size()] == static_cast<std::int64_t>(elem))
+      field.frames.push_back(orthonormal_frame(direction(f), ndir == 2 ? direction(s) : s));
+    ++elem;
   }
-  if (field.frames.size() != ncells)
+  if (elem != ncells)
     throw InputError(at_location(path, line_no,
-                                 "too few lines: " + std::to_string(field.frames.size()) +
+                                 "too few lines: " + std::to_string(elem) +
                                      " elements but the mesh has " + std::to_string(ncells) +
                                      " cells; expected one line per cell"));
   field.source = path + " (openCARP .lon, " + std::to_string(ndir) + " direction" + (ndir == 2 ? "s" : "") + ")";

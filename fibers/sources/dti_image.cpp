@@ -27,8 +27,8 @@ class DtiImage : public FiberSource {
       for (int i = 0; i < 16; ++i) o_.transform(i / 4, i % 4) = t[static_cast<std::size_t>(i)];
     }
   }
-  FiberField build(const Mesh& mesh) const override {
-    return import_at(block_, [&] { return fibers_from_dti(mesh, o_); });
+  FiberField build(const Mesh& mesh, MPI_Comm comm) const override {
+    return import_at(block_, [&] { return fibers_from_dti(mesh, o_, comm); });
   }
 
  private:

@@ -18,7 +18,7 @@ class EllipsoidSource : public FiberSource {
     if (block && (r_.rs_epi <= r_.rs_endo || r_.rl_epi <= r_.rl_endo))
       block->fail("the epicardial radii must exceed the endocardial ones");
   }
-  FiberField build(const Mesh&) const override {
+  FiberField build(const Mesh&, MPI_Comm) const override {
     FiberField field;
     field.location = FiberField::Location::Rule;
     field.rule = [r = r_](const Vec3& X) { return ellipsoid_frame(r, X); };

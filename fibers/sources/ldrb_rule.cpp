@@ -24,7 +24,7 @@ class LdrbSource : public FiberSource {
     r_.beta_endo = p["beta_endo"];
     r_.beta_epi = p["beta_epi"];
   }
-  FiberField build(const Mesh& mesh) const override {
+  FiberField build(const Mesh& mesh, MPI_Comm comm) const override {
     try {  // the surfaces, named at the block
       for (const auto& name : r_.endo) surface_tag(mesh, name);
       surface_tag(mesh, r_.epi);
@@ -32,7 +32,7 @@ class LdrbSource : public FiberSource {
     } catch (const InputError& e) {
       block_.fail(e.what());
     }
-    return ldrb_fibers(mesh, r_);
+    return ldrb_fibers(mesh, r_, comm);
   }
 
  private:

@@ -9,7 +9,7 @@ namespace {
 class LonVectors : public FiberSource {
  public:
   LonVectors(const Params&, const ConfigNode* block) : block_(*block), file_(block->existing_file("lon")) {}
-  FiberField build(const Mesh& mesh) const override {
+  FiberField build(const Mesh& mesh, MPI_Comm) const override {
     return import_at(block_, [&] { return fibers_from_lon(mesh, file_); });
   }
 

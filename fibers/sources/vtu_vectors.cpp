@@ -13,7 +13,7 @@ class VtuVectors : public FiberSource {
         file_(block->existing_file("file")),
         fiber_(block->string("fiber_array", "fiber")),
         sheet_(block->string("sheet_array", "sheet")) {}
-  FiberField build(const Mesh& mesh) const override {
+  FiberField build(const Mesh& mesh, MPI_Comm) const override {
     return import_at(block_, [&] { return fibers_from_vtu(mesh, file_, fiber_, sheet_); });
   }
 

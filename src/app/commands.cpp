@@ -153,12 +153,15 @@ int check(const std::vector<std::string>& args, const SceneRegistries& reg) {
   Scene scene = load_scene(a, reg);
   const Topology topo = build_topology(scene.mesh);
   const DofLayout d = scene.mechanics ? build_dof_layout(scene.mesh, topo, scene.solid.has_pressure(), PETSC_COMM_WORLD)
-                                      : build_scalar_layout(scene.mesh, topo, PETSC_COMM_WORLD);
+                                      : build_scalar_layout(scene.mesh, PETSC_COMM_WORLD);
+  long long facets = 0;  // each counted on the rank that assembles its cell
+  for (std::size_t k = 0; k < scene.mesh.facets.size(); ++k) facets += scene.mesh.cell_rank[topo.facet_cell[k]] == d.rank;
+  MPI_Allreduce(MPI_IN_PLACE, &facets, 1, MPI_LONG_LONG, MPI_SUM, PETSC_COMM_WORLD);
   if (!rank0()) return 0;
   std::printf("config %s: valid\n", a.config.c_str());
-  std::printf("mesh: %s, %zu %s cells, %zu nodes, %zu boundary facets\n", scene.mesh_file.c_str(),
-              scene.mesh.cells.size(), std::string(cell_name(scene.mesh.cells.type)).c_str(), scene.mesh.X.size(),
-              scene.mesh.facets.size());
+  std::printf("mesh: %s, %lld %s cells, %lld nodes, %lld boundary facets\n", scene.mesh_file.c_str(),
+              static_cast<long long>(scene.mesh.global_cells), std::string(cell_name(scene.mesh.cells.type)).c_str(),
+              static_cast<long long>(scene.mesh.global_nodes), facets);
   if (scene.mechanics) {
     std::printf("fields: displacement (%lld dofs)", static_cast<long long>(d.n_u_global));
     if (scene.solid.has_pressure())
@@ -292,7 +295,8 @@ int fibers(const std::vector<std::string>& args, const SceneRegistries& reg) {
   if (mesh_file.empty() || source.empty() || out.empty())
     throw InputError("usage: poroheart fibers MESH --from SOURCE [KEY=VALUE ...] -o OUT.vtu "
                      "(SOURCE: ellipsoid, ldrb, FILE.vtu, FILE.lon or a NIfTI image)");
-  Mesh mesh = read_mesh(mesh_file);
+  Mesh mesh = read_mesh(mesh_file);  // every rank on its own: a tool for one mesh file
+  keep_whole(mesh);
   build_topology(mesh);
   auto ends_with = [&](const std::string& e) {
     return source.size() >= e.size() && source.compare(source.size() - e.size(), e.size(), e) == 0;
@@ -308,7 +312,7 @@ int fibers(const std::vector<std::string>& args, const SceneRegistries& reg) {
   doc["fibers"] = block;
   Config cfg = Config::from_map(doc, "poroheart fibers", std::filesystem::current_path());
   for (const auto& k : keys) cfg.apply_override("fibers." + k);
-  const auto field = build_fiber_field(cfg.root().child("fibers"), mesh, reg.fibers);
+  const auto field = build_fiber_field(cfg.root().child("fibers"), mesh, reg.fibers, PETSC_COMM_SELF);
   cfg.reject_unknown_keys();
   if (rank0()) {
     write_fiber_field(out, mesh, *field);

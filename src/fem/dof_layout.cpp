@@ -1,29 +1,26 @@
 #include "fem/dof_layout.hpp"
 
 #include <algorithm>
-#include <set>
 #include <stdexcept>
+
+#include "mesh/node_exchange.hpp"
 
 namespace poroheart {
 
 namespace {
 
-DofLayout build_layout(const Mesh& mesh, const Topology& topo, int ncomp, bool with_pressure, MPI_Comm comm) {
-  int rank = 0, ranks = 1;
-  MPI_Comm_rank(comm, &rank);
-  MPI_Comm_size(comm, &ranks);
+DofLayout build_layout(const Mesh& mesh, int ncomp, bool with_pressure, MPI_Comm comm) {
+  if (mesh.cell_rank.size() != mesh.cells.size())
+    throw std::logic_error("build_dof_layout: the mesh is not distributed (distribute_mesh)");
   DofLayout d;
   d.comm = comm;
-  d.rank = rank;
-  d.ranks = ranks;
+  MPI_Comm_rank(comm, &d.rank);
+  MPI_Comm_size(comm, &d.ranks);
   d.ncomp = ncomp;
   d.has_pressure = with_pressure;
-  if (mesh.cell_rank.size() != mesh.cells.size())
-    throw std::logic_error("build_dof_layout: the mesh is not partitioned (partition_mesh)");
-  const std::size_t n_nodes = mesh.X.size();
   d.node_owner = mesh.node_owner;
-
-  std::vector<char> is_p_node(n_nodes, 0);
+  const std::size_t n_nodes = mesh.X.size();
+  std::vector<char> is_p_node(n_nodes, 0);  // complete at owned nodes: all their cells are here
   if (with_pressure) {
     const int nc = corner_count(mesh.cells.type);
     for (std::size_t i = 0; i < mesh.cells.size(); ++i) {
@@ -31,73 +28,88 @@ DofLayout build_layout(const Mesh& mesh, const Topology& topo, int ncomp, bool w
       for (int a = 0; a < nc; ++a) is_p_node[c[a]] = 1;
     }
   }
-
+  // My nodes' numbers, after those of the ranks below me.
+  PetscInt owned_nodes = 0, owned_p = 0;
+  for (std::size_t n = 0; n < n_nodes; ++n)
+    if (d.node_owner[n] == d.rank) {
+      ++owned_nodes;
+      owned_p += is_p_node[n];
+    }
+  d.n_owned = owned_nodes * ncomp + owned_p;
+  MPI_Exscan(&d.n_owned, &d.first_owned, 1, MPIU_INT, MPI_SUM, comm);
+  if (d.rank == 0) d.first_owned = 0;
+  d.rank_start.resize(d.ranks + 1);
+  MPI_Allgather(&d.first_owned, 1, MPIU_INT, d.rank_start.data(), 1, MPIU_INT, comm);
+  PetscInt sizes[3] = {d.n_owned, owned_nodes * ncomp, owned_p}, totals[3];
+  MPI_Allreduce(sizes, totals, 3, MPIU_INT, MPI_SUM, comm);
+  d.n_global = d.rank_start[d.ranks] = totals[0];
+  d.n_u_global = totals[1];
+  d.n_p_global = totals[2];
   d.u_dof.assign(n_nodes, -1);
   d.p_dof.assign(n_nodes, -1);
-  d.rank_start.assign(ranks + 1, 0);
-  std::vector<std::vector<std::int64_t>> owned(ranks);
+  PetscInt next = d.first_owned;
   for (std::size_t n = 0; n < n_nodes; ++n)
-    if (d.node_owner[n] < ranks) owned[d.node_owner[n]].push_back(static_cast<std::int64_t>(n));
-  PetscInt next = 0;
-  for (int r = 0; r < ranks; ++r) {
-    d.rank_start[r] = next;
-    for (auto n : owned[r]) {
+    if (d.node_owner[n] == d.rank) {
       d.u_dof[n] = next;
-      next += d.ncomp;
-      d.n_u_global += d.ncomp;
+      next += ncomp;
     }
-    for (auto n : owned[r])
-      if (is_p_node[n]) {
-        d.p_dof[n] = next++;
-        ++d.n_p_global;
-      }
-  }
-  d.rank_start[ranks] = next;
-  d.n_global = next;
-  d.first_owned = d.rank_start[rank];
-  d.n_owned = d.rank_start[rank + 1] - d.first_owned;
+  for (std::size_t n = 0; n < n_nodes; ++n)
+    if (d.node_owner[n] == d.rank && is_p_node[n]) d.p_dof[n] = next++;
+  // The other nodes of my part: their numbers from their owners.
+  const NodeExchange exchange(mesh, comm);
+  exchange.to_copies(d.u_dof);
+  exchange.to_copies(d.p_dof);
 
   for (std::size_t i = 0; i < mesh.cells.size(); ++i)
-    if (mesh.cell_rank[i] == rank) d.my_cells.push_back(i);
-  for (std::size_t k = 0; k < mesh.facets.size(); ++k)
-    if (mesh.cell_rank[topo.facet_cell[k]] == rank) d.my_facets.push_back(k);
-
-  std::set<PetscInt> ghost_set;
+    if (mesh.cell_rank[i] == d.rank) d.my_cells.push_back(i);
   for (auto i : d.my_cells)
     for (auto n : mesh.cells.cell(i)) {
-      if (d.node_owner[n] == rank) continue;
-      for (int k = 0; k < d.ncomp; ++k) ghost_set.insert(d.u_dof[n] + k);
-      if (d.p_dof[n] >= 0) ghost_set.insert(d.p_dof[n]);
+      if (d.node_owner[n] == d.rank) continue;
+      for (int k = 0; k < d.ncomp; ++k) d.ghosts.push_back(d.u_dof[n] + k);
+      if (d.p_dof[n] >= 0) d.ghosts.push_back(d.p_dof[n]);
     }
-  d.ghosts.assign(ghost_set.begin(), ghost_set.end());
-  d.local_of_global.assign(d.n_global, -1);
-  for (PetscInt g = 0; g < d.n_owned; ++g) d.local_of_global[d.first_owned + g] = g;
-  for (std::size_t k = 0; k < d.ghosts.size(); ++k)
-    d.local_of_global[d.ghosts[k]] = d.n_owned + static_cast<PetscInt>(k);
+  std::sort(d.ghosts.begin(), d.ghosts.end());
+  d.ghosts.erase(std::unique(d.ghosts.begin(), d.ghosts.end()), d.ghosts.end());
   return d;
 }
 
 }  // namespace
 
+PetscInt DofLayout::local(PetscInt global) const {
+  if (global >= first_owned && global < first_owned + n_owned) return global - first_owned;
+  const auto it = std::lower_bound(ghosts.begin(), ghosts.end(), global);
+  return it != ghosts.end() && *it == global ? n_owned + static_cast<PetscInt>(it - ghosts.begin()) : -1;
+}
+
 DofLayout build_dof_layout(const Mesh& mesh, const Topology& topo, bool with_pressure, MPI_Comm comm) {
-  return build_layout(mesh, topo, mesh.dim, with_pressure, comm);
+  DofLayout d = build_layout(mesh, mesh.dim, with_pressure, comm);
+  for (std::size_t k = 0; k < mesh.facets.size(); ++k)
+    if (mesh.cell_rank[topo.facet_cell[k]] == d.rank) d.my_facets.push_back(k);
+  return d;
 }
 
-DofLayout build_scalar_layout(const Mesh& mesh, const Topology& topo, MPI_Comm comm) {
-  return build_layout(mesh, topo, 0, true, comm);
-}
+DofLayout build_scalar_layout(const Mesh& mesh, MPI_Comm comm) { return build_layout(mesh, 0, true, comm); }
 
-void count_nonzeros(const Mesh& mesh, const Topology& topo, const DofLayout& d, std::vector<PetscInt>& d_nnz,
-                    std::vector<PetscInt>& o_nnz) {
+void count_nonzeros(const Mesh& mesh, const DofLayout& d, std::vector<PetscInt>& d_nnz, std::vector<PetscInt>& o_nnz) {
   d_nnz.assign(d.n_owned, 0);
   o_nnz.assign(d.n_owned, 0);
   const PetscInt lo = d.first_owned;
+  // The cells around each owned node (all of them are in this part), CSR.
+  const std::size_t n_nodes = mesh.X.size();
+  std::vector<std::size_t> offsets(n_nodes + 1, 0), cells;
+  for (std::size_t i = 0; i < mesh.cells.size(); ++i)
+    for (auto n : mesh.cells.cell(i)) ++offsets[n + 1];
+  for (std::size_t n = 0; n < n_nodes; ++n) offsets[n + 1] += offsets[n];
+  cells.resize(offsets.back());
+  std::vector<std::size_t> fill(offsets.begin(), offsets.end() - 1);
+  for (std::size_t i = 0; i < mesh.cells.size(); ++i)
+    for (auto n : mesh.cells.cell(i)) cells[fill[n]++] = i;
   std::vector<std::int64_t> neighbours;
-  for (std::size_t n = 0; n < mesh.X.size(); ++n) {
+  for (std::size_t n = 0; n < n_nodes; ++n) {
     if (d.node_owner[n] != d.rank) continue;
     neighbours.clear();
-    for (auto k = topo.node_cell_offsets[n]; k < topo.node_cell_offsets[n + 1]; ++k)
-      for (auto m : mesh.cells.cell(topo.node_cells[k])) neighbours.push_back(m);
+    for (auto k = offsets[n]; k < offsets[n + 1]; ++k)
+      for (auto m : mesh.cells.cell(cells[k])) neighbours.push_back(m);
     std::sort(neighbours.begin(), neighbours.end());
     neighbours.erase(std::unique(neighbours.begin(), neighbours.end()), neighbours.end());
     PetscInt in = 0, out = 0;

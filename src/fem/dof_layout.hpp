@@ -1,9 +1,9 @@
 #pragma once
-// Global numbering of the unknowns and who owns them, for a mesh partitioned over MPI ranks.
-// Every rank holds the (replicated) mesh and computes the same numbering without talking:
-//   rank r owns the nodes whose lowest-ranked cell is on r; its rows are contiguous:
-//   [displacement dofs of its nodes (ncomp per node, interlaced)] [pressure dofs of its nodes].
-// Linear algebra (vectors, matrices, solvers) is fully distributed through PETSc.
+// Global numbering of the unknowns of a distributed mesh (mesh/distribute.hpp) and who owns them.
+// Each rank numbers the nodes it owns, contiguously after the ranks below it:
+//   [displacement dofs of its nodes (ncomp per node, interlaced)] [pressure dofs of its nodes],
+// and learns the numbers of the other nodes of its part from their owners. Linear algebra
+// (vectors, matrices, solvers) is distributed through PETSc.
 #include <petscsys.h>
 
 #include <vector>
@@ -18,30 +18,30 @@ struct DofLayout {
   int rank = 0, ranks = 1;
   int ncomp = 3;                          // displacement components (mesh dimension)
   bool has_pressure = false;              // a pressure field on the corner nodes
-  std::vector<int> node_owner;            // rank owning each node
+  std::vector<int> node_owner;            // rank owning each node of this part
   std::vector<PetscInt> u_dof;            // first displacement dof of each node (global)
   std::vector<PetscInt> p_dof;            // pressure dof of each node, -1 if none
   std::vector<PetscInt> rank_start;       // first global row of each rank (+ total at the end)
   PetscInt n_global = 0, n_owned = 0, first_owned = 0;
   PetscInt n_u_global = 0, n_p_global = 0;
-  std::vector<PetscInt> ghosts;           // global dofs my cells touch that others own
-  std::vector<PetscInt> local_of_global;  // index in my ghosted local vector, -1 if absent
+  std::vector<PetscInt> ghosts;           // global dofs my cells touch that others own, sorted
   std::vector<std::size_t> my_cells;      // cells assembled here
   std::vector<std::size_t> my_facets;     // facets assembled here (their cell is mine)
 
-  PetscInt local(PetscInt global) const { return local_of_global[global]; }
+  // Index of global dof g in my ghosted local vector (owned rows, then ghosts); -1 if absent.
+  PetscInt local(PetscInt global) const;
 };
 
 DofLayout build_dof_layout(const Mesh& mesh, const Topology& topo, bool with_pressure, MPI_Comm comm);
 
-// One scalar unknown per corner node (the P1 field of electrophysiology), numbered like the
-// pressure of build_dof_layout (p_dof) with no displacement components (ncomp = 0). Same
-// partition, so a node has the same owner in both layouts.
-DofLayout build_scalar_layout(const Mesh& mesh, const Topology& topo, MPI_Comm comm);
+// One scalar unknown per corner node (the P1 field of electrophysiology, the fibers' Laplace
+// problems), numbered like the pressure of build_dof_layout (p_dof) with no displacement
+// components (ncomp = 0); no facets.
+DofLayout build_scalar_layout(const Mesh& mesh, MPI_Comm comm);
 
 // Preallocation for an MPIAIJ matrix over this layout: nonzeros per owned row in the
 // diagonal (owned columns) and off-diagonal blocks.
-void count_nonzeros(const Mesh& mesh, const Topology& topo, const DofLayout& dofs,
-                    std::vector<PetscInt>& d_nnz, std::vector<PetscInt>& o_nnz);
+void count_nonzeros(const Mesh& mesh, const DofLayout& dofs, std::vector<PetscInt>& d_nnz,
+                    std::vector<PetscInt>& o_nnz);
 
 }  // namespace poroheart

@@ -1,6 +1,6 @@
 #pragma once
-// The mesh as read from file: node coordinates, one block of volume (3D) or area (2D) cells,
-// one block of tagged boundary facets, and the physical names of the tags.
+// The mesh as read from file, or this rank's part of it: node coordinates, one block of volume
+// (3D) or area (2D) cells, one block of tagged boundary facets, and the physical names of the tags.
 // Node ordering inside a cell follows VTK's convention for every cell type:
 //   Tet10: corners 0-3, then mid-edge nodes on edges (0,1) (1,2) (2,0) (0,3) (1,3) (2,3)
 //   Tri6:  corners 0-2, then edges (0,1) (1,2) (2,0);   Line3: ends 0,1 then middle.
@@ -50,12 +50,18 @@ struct Mesh {
   std::map<std::string, int> region_names;     // physical name -> cell tag
   std::map<std::string, int> surface_names;    // physical name -> facet tag
   std::string source;                          // file it came from (for messages)
-  // How the mesh is split over the MPI ranks (mesh/partition.hpp): the rank that assembles each
-  // cell, the rank that owns each node (the lowest rank among the cells around it), and each
-  // node's id in the whole mesh (its number in the file).
-  std::vector<int> cell_rank;
-  std::vector<int> node_owner;
-  std::vector<std::int64_t> global_node;
+  // After distribute_mesh (mesh/distribute.hpp) the arrays above hold this rank's part, and these
+  // say how it sits in the whole mesh:
+  std::int64_t global_nodes = 0, global_cells = 0;  // sizes of the whole mesh
+  std::vector<std::int64_t> global_node;  // each node's id in the file
+  std::vector<std::int64_t> global_cell;  // each cell's id in the file
+  std::vector<int> cell_rank;             // the rank that assembles each cell
+  std::vector<int> node_owner;            // the rank that owns each node (the lowest rank among its cells)
+  std::vector<std::int64_t> owner_index;  // each node's index among its owner's nodes
 };
+
+// Sets the fields above for the whole mesh as the one part of a single rank (what
+// distribute_mesh does on one rank), for tools and tests that hold a mesh without MPI.
+void keep_whole(Mesh& mesh);
 
 }  // namespace poroheart

@@ -6,7 +6,6 @@
 #include <array>
 #include <cstdlib>
 #include <limits>
-#include <numeric>
 
 #include "core/collectively.hpp"
 #include "core/petsc_error.hpp"
@@ -49,64 +48,53 @@ void cell_dual_graph(const Mesh& mesh, std::vector<std::int64_t>& offsets, std::
   for (std::size_t i = 0; i < mesh.cells.size(); ++i) offsets[i + 1] += offsets[i];
 }
 
-void partition_mesh(Mesh& mesh, MPI_Comm comm) {
+std::vector<int> partition_cells(const Mesh& mesh, MPI_Comm comm) {
   int rank = 0, ranks = 1;
   MPI_Comm_rank(comm, &rank);
   MPI_Comm_size(comm, &ranks);
-  const std::size_t n_cells = mesh.cells.size();
-  mesh.cell_rank.assign(n_cells, 0);
-  if (ranks > 1) {
-    std::vector<PetscInt> start, adjacency;
-    if (rank == 0) {  // the whole graph on rank 0, none elsewhere: the partitioner distributes it
-      std::vector<std::int64_t> offsets, neighbours;
-      cell_dual_graph(mesh, offsets, neighbours);
-      start.assign(offsets.begin(), offsets.end());
-      adjacency.assign(neighbours.begin(), neighbours.end());
-    } else {
-      start.assign(1, 0);
-    }
-    const PetscInt n_local = rank == 0 ? static_cast<PetscInt>(n_cells) : 0;
-    // Scotch maps the graph with threads, whose timing changes the split from run to run; one
-    // thread splits a mesh the same way every time (a restart needs the same partition).
-    setenv("SCOTCH_PTHREAD_NUMBER", "1", 1);
-    PetscHandle<PetscPartitioner> part;
-    PH_PETSC(PetscPartitionerCreate(comm, part.out()));
-    PH_PETSC(PetscPartitionerSetType(part, PETSCPARTITIONERPTSCOTCH));
-    PH_PETSC(PetscPartitionerSetFromOptions(part));
-    PetscHandle<PetscSection> parts;
-    PH_PETSC(PetscSectionCreate(comm, parts.out()));
-    PetscHandle<IS> cells;
-    PH_PETSC(PetscPartitionerPartition(part, ranks, n_local, start.data(), adjacency.data(), nullptr, nullptr, parts,
-                                       cells.out()));
-    std::vector<int> cell_rank(n_cells, 0);
-    int empty = -1;
-    if (rank == 0) {
-      const PetscInt* ids;
-      PH_PETSC(ISGetIndices(cells, &ids));
-      for (int r = 0; r < ranks; ++r) {
-        PetscInt count, offset;
-        PH_PETSC(PetscSectionGetDof(parts, r, &count));
-        PH_PETSC(PetscSectionGetOffset(parts, r, &offset));
-        if (count == 0 && empty < 0) empty = r;
-        for (PetscInt k = offset; k < offset + count; ++k) cell_rank[ids[k]] = r;
-      }
-      PH_PETSC(ISRestoreIndices(cells, &ids));
-    }
-    collectively(comm, [&] {
-      if (rank == 0 && empty >= 0)
-        throw InputError(mesh.source + ": the mesh has " + std::to_string(n_cells) +
-                         (n_cells == 1 ? " cell" : " cells") + ", too few to split over " + std::to_string(ranks) +
-                         " MPI ranks (rank " + std::to_string(empty) +
-                         " would get none); run on fewer ranks or use a finer mesh");
-    });
-    MPI_Bcast(cell_rank.data(), static_cast<int>(n_cells), MPI_INT, 0, comm);
-    mesh.cell_rank = std::move(cell_rank);
+  const std::size_t n_cells = rank == 0 ? mesh.cells.size() : 0;
+  std::vector<int> cell_rank(n_cells, 0);
+  if (ranks == 1) return cell_rank;
+  std::vector<PetscInt> start(1, 0), adjacency;
+  if (rank == 0) {  // the whole graph on rank 0, none elsewhere
+    std::vector<std::int64_t> offsets, neighbours;
+    cell_dual_graph(mesh, offsets, neighbours);
+    start.assign(offsets.begin(), offsets.end());
+    adjacency.assign(neighbours.begin(), neighbours.end());
   }
-  mesh.global_node.resize(mesh.X.size());
-  std::iota(mesh.global_node.begin(), mesh.global_node.end(), 0);
-  mesh.node_owner.assign(mesh.X.size(), ranks);
-  for (std::size_t i = 0; i < n_cells; ++i)
-    for (auto n : mesh.cells.cell(i)) mesh.node_owner[n] = std::min(mesh.node_owner[n], mesh.cell_rank[i]);
+  // Scotch maps the graph with threads, whose timing changes the split from run to run; one
+  // thread splits a mesh the same way every time (a restart needs the same partition).
+  setenv("SCOTCH_PTHREAD_NUMBER", "1", 1);
+  PetscHandle<PetscPartitioner> part;
+  PH_PETSC(PetscPartitionerCreate(comm, part.out()));
+  PH_PETSC(PetscPartitionerSetType(part, PETSCPARTITIONERPTSCOTCH));
+  PH_PETSC(PetscPartitionerSetFromOptions(part));
+  PetscHandle<PetscSection> parts;
+  PH_PETSC(PetscSectionCreate(comm, parts.out()));
+  PetscHandle<IS> cells;
+  PH_PETSC(PetscPartitionerPartition(part, ranks, static_cast<PetscInt>(n_cells), start.data(), adjacency.data(),
+                                     nullptr, nullptr, parts, cells.out()));
+  int empty = -1;
+  if (rank == 0) {
+    const PetscInt* ids;
+    PH_PETSC(ISGetIndices(cells, &ids));
+    for (int r = 0; r < ranks; ++r) {
+      PetscInt count, offset;
+      PH_PETSC(PetscSectionGetDof(parts, r, &count));
+      PH_PETSC(PetscSectionGetOffset(parts, r, &offset));
+      if (count == 0 && empty < 0) empty = r;
+      for (PetscInt k = offset; k < offset + count; ++k) cell_rank[ids[k]] = r;
+    }
+    PH_PETSC(ISRestoreIndices(cells, &ids));
+  }
+  collectively(comm, [&] {
+    if (rank == 0 && empty >= 0)
+      throw InputError(mesh.source + ": the mesh has " + std::to_string(n_cells) +
+                       (n_cells == 1 ? " cell" : " cells") + ", too few to split over " + std::to_string(ranks) +
+                       " MPI ranks (rank " + std::to_string(empty) +
+                       " would get none); run on fewer ranks or use a finer mesh");
+  });
+  return cell_rank;
 }
 
 }  // namespace poroheart

@@ -34,7 +34,7 @@ Monodomain::Monodomain(const Mesh& mesh, const Topology& topo, Electrophysiology
   if (!is_linear(mesh.cells.type))
     throw InputError("electrophysiology needs a mesh of linear cells (Tet4, Hex8, Tri3, Quad4); " + mesh.source +
                      " has " + std::string(cell_name(mesh.cells.type)) + " cells");
-  dofs_ = build_scalar_layout(mesh, topo, comm);
+  dofs_ = build_scalar_layout(mesh, comm);
   const int rank = dofs_.rank;
   vm_index_ = options_.cell_model->membrane_potential();
   n_cell_ = options_.cell_model->states().size();
@@ -70,7 +70,7 @@ Monodomain::Monodomain(const Mesh& mesh, const Topology& topo, Electrophysiology
 
   // M and K over this rank's cells: P1 on the corners, D = sum_i D_i a_i a_i^T in the fiber frame.
   std::vector<PetscInt> d_nnz, o_nnz;
-  count_nonzeros(mesh, topo, dofs_, d_nnz, o_nnz);
+  count_nonzeros(mesh, dofs_, d_nnz, o_nnz);
   auto create = [&](PetscHandle<Mat>& handle) {
     PH_PETSC(MatCreate(dofs_.comm, handle.out()));
     Mat A = handle;

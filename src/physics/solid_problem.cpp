@@ -271,7 +271,7 @@ Vec SolidProblem::create_vector() const {
 
 Mat SolidProblem::create_matrix() const {
   std::vector<PetscInt> d_nnz, o_nnz;
-  count_nonzeros(mesh_, topo_, dofs_, d_nnz, o_nnz);
+  count_nonzeros(mesh_, dofs_, d_nnz, o_nnz);
   Mat A;
   PH_PETSC(MatCreate(dofs_.comm, &A));
   PH_PETSC(MatSetSizes(A, dofs_.n_owned, dofs_.n_owned, dofs_.n_global, dofs_.n_global));

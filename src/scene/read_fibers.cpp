@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <map>
 
+#include "core/collectively.hpp"
 #include "scene/readers.hpp"
 
 namespace poroheart {
@@ -28,7 +29,7 @@ FiberFrame read_frame(const ConfigNode& node) {
 }
 
 std::shared_ptr<const FiberField> build_fiber_field(const ConfigNode& node, const Mesh& mesh,
-                                                    const Registry<FiberSource>& sources) {
+                                                    const Registry<FiberSource>& sources, MPI_Comm comm) {
   const int given = node.has("rule") + node.has("file") + node.has("lon") + node.has("dti");
   if (given != 1)
     node.fail("expected exactly one fiber source: rule (ellipsoid | ldrb), file (a .vtu with fiber/sheet "
@@ -47,7 +48,9 @@ std::shared_ptr<const FiberField> build_fiber_field(const ConfigNode& node, cons
   }
   const auto& entry = sources.find(name);
   const std::unique_ptr<FiberSource> source = entry.make(read_params(node, entry.params), &node);
-  return std::make_shared<const FiberField>(source->build(mesh));
+  FiberField field;
+  collectively(comm, [&] { field = source->build(mesh, comm); });  // a file's error may show on some ranks only
+  return std::make_shared<const FiberField>(std::move(field));
 }
 
 }  // namespace poroheart

@@ -38,7 +38,8 @@ VerificationSpec read_verification(const ConfigNode& v, std::shared_ptr<const An
   return spec;
 }
 
-std::vector<Material> read_materials(const ConfigNode& node, const Mesh& mesh, const Registries& registries) {
+std::vector<Material> read_materials(const ConfigNode& node, const Mesh& mesh, const Registries& registries,
+                                     MPI_Comm comm) {
   std::vector<Material> materials;
   std::set<int> covered;
   for (const auto& m : node.items()) {
@@ -71,9 +72,12 @@ std::vector<Material> read_materials(const ConfigNode& node, const Mesh& mesh, c
       materials.push_back(mat);
     }
   }
-  for (const auto& [name, tag] : mesh.region_names)
-    if (!covered.count(tag) && std::count(mesh.cells.tags.begin(), mesh.cells.tags.end(), tag))
-      node.fail("region '" + name + "' of the mesh has no material");
+  for (const auto& [name, tag] : mesh.region_names) {
+    if (covered.count(tag)) continue;
+    long long cells = std::count(mesh.cells.tags.begin(), mesh.cells.tags.end(), tag);
+    MPI_Allreduce(MPI_IN_PLACE, &cells, 1, MPI_LONG_LONG, MPI_SUM, comm);  // the region's cells on all ranks
+    if (cells > 0) node.fail("region '" + name + "' of the mesh has no material");
+  }
   return materials;
 }
 

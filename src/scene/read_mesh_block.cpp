@@ -8,6 +8,7 @@
 #include "core/errors.hpp"
 #include "mesh/carp_reader.hpp"
 #include "mesh/cell_geometry.hpp"
+#include "mesh/distribute.hpp"
 #include "mesh/perturb.hpp"
 #include "mesh/read_mesh.hpp"
 #include "scene/readers.hpp"
@@ -19,6 +20,8 @@ namespace poroheart {
 // {file: NAME.pts, surfaces: {endo: NAME_endo.surf, ...}} (NAME.elem next to NAME.pts). scale: the
 // factor from the file's length unit to mm (default 1; 0.001 for openCARP, whose unit is um).
 Mesh read_scene_mesh(const ConfigNode& node, std::string& mesh_file, MPI_Comm comm) {
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
   std::filesystem::path file;
   const bool has_geo = node.has("geo"), has_file = node.has("file");
   if (has_geo == has_file)
@@ -39,9 +42,7 @@ Mesh read_scene_mesh(const ConfigNode& node, std::string& mesh_file, MPI_Comm co
     }
     const int order = node.integer("order", 1, Range::closed(1, 2));
     file = geo.parent_path() / "generated" / (geo.stem().string() + suffix + "_o" + std::to_string(order) + ".msh");
-    // One rank meshes, the others wait and read the same file.
-    int rank = 0;
-    MPI_Comm_rank(comm, &rank);
+    // One rank meshes, the others wait.
     try {
       collectively(comm, [&] {
         if (rank == 0) generate_mesh(geo, params, order, file);
@@ -61,25 +62,30 @@ Mesh read_scene_mesh(const ConfigNode& node, std::string& mesh_file, MPI_Comm co
     for (const auto& name : s->keys()) surfaces.emplace_back(name, s->existing_file(name));
   }
   mesh_file = file.string();
-  Mesh mesh;
-  try {
-    mesh = carp ? read_carp_mesh(file, surfaces) : read_mesh(file);
-  } catch (const InputError& e) {  // the mesh file's own error, at the key that named it
-    node.child(has_geo ? "geo" : "file").fail(e.what());
-  }
   const double scale = node.number("scale", carp ? 1e-3 : 1.0, Range::positive());
-  if (scale != 1.0)
-    for (auto& x : mesh.X) x *= scale;
-  if (node.has("perturb")) {  // the stress tests' distorted meshes
-    const double amount = node.number("perturb", Range::closed(0.0, 0.5));
-    const auto seed = static_cast<unsigned>(node.integer("seed", 1, Range::closed(0, 1e9)));
+  const bool perturb = node.has("perturb");  // the stress tests' distorted meshes
+  const double amount = perturb ? node.number("perturb", Range::closed(0.0, 0.5)) : 0.0;
+  const auto seed = static_cast<unsigned>(node.integer("seed", 1, Range::closed(0, 1e9)));
+  // Rank 0 reads the whole mesh and hands each rank its part.
+  Mesh mesh;
+  collectively(comm, [&] {
+    if (rank != 0) return;
+    try {
+      mesh = carp ? read_carp_mesh(file, surfaces) : read_mesh(file);
+    } catch (const InputError& e) {  // the mesh file's own error, at the key that named it
+      node.child(has_geo ? "geo" : "file").fail(e.what());
+    }
+    if (scale != 1.0)
+      for (auto& x : mesh.X) x *= scale;
+    if (!perturb) return;
     perturb_interior_nodes(mesh, amount, seed);
     const BadCells bad = find_bad_cells(mesh);
     if (bad.count > 0)
       node.child("perturb").fail("perturbing the nodes by " + std::to_string(amount) + " h inverts " +
                                  std::to_string(bad.count) + " cells (first: cell " + std::to_string(bad.first) +
                                  "); use a smaller amount");
-  }
+  });
+  distribute_mesh(mesh, comm);
   return mesh;
 }
 

@@ -21,7 +21,8 @@ void read_solid(const std::optional<ConfigNode>& node, const Mesh& mesh, const s
 // verification: {solution: terzaghi | mandel, parameters...}; the solution it names.
 VerificationSpec read_verification(const ConfigNode& node, std::shared_ptr<const AnalyticSolution>& analytic);
 // materials: one per region (or list of regions); every region of the mesh needs one.
-std::vector<Material> read_materials(const ConfigNode& node, const Mesh& mesh, const Registries& registries);
+std::vector<Material> read_materials(const ConfigNode& node, const Mesh& mesh, const Registries& registries,
+                                     MPI_Comm comm);
 // perfusion: {porosity, permeability, fluid: {viscosity, density}, stabilization, ...}
 std::shared_ptr<const Perfusion> read_perfusion(const ConfigNode& node, const Mesh& mesh,
                                                 const std::vector<Material>& materials, const Registries& registries);
@@ -38,13 +39,15 @@ std::vector<std::shared_ptr<Probe>> read_probes(const ConfigNode& node, const Sc
 // checkpoint: {every, max_wall_time, stop_grace}
 void read_checkpoint(const ConfigNode& node, Scene& scene);
 
-// fibers: the fiber field of the whole mesh (a rule or a file), and a material's uniform frame.
+// fibers: the fiber field on this rank's part of the mesh (a rule or a file), and a material's
+// uniform frame.
 // A uniform frame {f: [x, y, z], s: [x, y, z]} (s optional, made orthogonal to f).
 FiberFrame read_frame(const ConfigNode& node);
 
-// The fiber field a `fibers` block describes (rule or file) on `mesh`; InputError on bad input.
+// The fiber field a `fibers` block describes (rule or file) on `mesh`; InputError on every rank
+// on bad input (collective over comm).
 std::shared_ptr<const FiberField> build_fiber_field(const ConfigNode& node, const Mesh& mesh,
-                                                    const Registry<FiberSource>& sources);
+                                                    const Registry<FiberSource>& sources, MPI_Comm comm);
 
 // The `electrophysiology` block (monodomain, cell and tension models, conductivities, stimuli);
 // `fibers` is the scene's fiber field, if any. InputError on bad input.

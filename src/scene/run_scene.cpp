@@ -87,6 +87,8 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options, MPI_Comm com
   s.peak_rss_mb = peak_rss_mb(comm);
   const DofLayout& layout = dofs ? *dofs : ep->dofs();
   s.partition = {on_each_rank(static_cast<double>(layout.my_cells.size()), comm),
+                 on_each_rank(static_cast<double>(mesh.cells.size()), comm),
+                 on_each_rank(static_cast<double>(mesh.X.size()), comm),
                  on_each_rank(static_cast<double>(layout.n_owned), comm),
                  on_each_rank(static_cast<double>(layout.ghosts.size()), comm), on_each_rank(own_peak_rss_mb(), comm)};
   s.cpu_time_s = cpu_seconds(comm);

@@ -4,7 +4,6 @@
 
 #include "fem/quadrature.hpp"
 #include "mesh/topology.hpp"
-#include "mesh/partition.hpp"
 #include "scene/readers.hpp"
 
 namespace poroheart {
@@ -42,7 +41,6 @@ Scene build_scene(const Config& config, const SceneRegistries& registries, MPI_C
   sc.config_file = config.file();
   sc.name = root.string("name", std::filesystem::path(config.file()).stem().string());
   sc.mesh = read_scene_mesh(root.child("mesh"), sc.mesh_file, comm);
-  partition_mesh(sc.mesh, comm);
   Mesh& mesh = sc.mesh;
   sc.time = read_time(root.child("time"));  // first: ramps refer to t_end
   const auto solid = root.optional_child("solid");
@@ -57,7 +55,7 @@ Scene build_scene(const Config& config, const SceneRegistries& registries, MPI_C
       if (root.has(key))
         root.child(key).fail(std::string("'") + key +
                              "' needs a materials block (without one the scene is electrophysiology only)");
-  if (sc.mechanics) sc.materials = read_materials(root.child("materials"), mesh, models);
+  if (sc.mechanics) sc.materials = read_materials(root.child("materials"), mesh, models, comm);
   if (sc.solid.mixed && (mesh.cells.type == CellType::Tet4 || mesh.cells.type == CellType::Tri3))
     sc.solid.projection_modulus = solid->number("stabilization_modulus", rest_shear_modulus(sc.materials, mesh.dim),
                                                 Range::positive());
@@ -65,7 +63,7 @@ Scene build_scene(const Config& config, const SceneRegistries& registries, MPI_C
     for (const auto& m : sc.mechanics ? root.child("materials").items() : std::vector<ConfigNode>{})
       if (m.has("fibers"))
         m.child("fibers").fail("the scene has a fibers block for the whole mesh; remove the region's own fibers");
-    sc.solid.fibers = build_fiber_field(*f, mesh, registries.fibers);
+    sc.solid.fibers = build_fiber_field(*f, mesh, registries.fibers, comm);
   }
   if (auto e = root.optional_child("electrophysiology")) {
     sc.electrophysiology = read_electrophysiology(*e, mesh, models, sc.solid.fibers);

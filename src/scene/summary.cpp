@@ -18,8 +18,8 @@ void write_summary(const std::filesystem::path& file, const Scene& scene, const 
   j["config"] = scene.config_file.string();
   j["mesh"] = {{"file", scene.mesh_file},
                {"cell_type", std::string(cell_name(scene.mesh.cells.type))},
-               {"cells", scene.mesh.cells.size()},
-               {"nodes", scene.mesh.X.size()}};
+               {"cells", scene.mesh.global_cells},
+               {"nodes", scene.mesh.global_nodes}};
   j["wall_time_s"] = s.wall_time_s;
   j["t_final"] = s.t_final;
   j["steps"] = s.steps;
@@ -36,6 +36,8 @@ void write_summary(const std::filesystem::path& file, const Scene& scene, const 
   j["mpi_ranks"] = s.mpi_ranks;
   j["peak_rss_mb"] = s.peak_rss_mb;
   j["partition"] = {{"cells", s.partition.cells},
+                    {"held_cells", s.partition.held_cells},
+                    {"held_nodes", s.partition.held_nodes},
                     {"owned_dofs", s.partition.owned_dofs},
                     {"ghost_dofs", s.partition.ghost_dofs},
                     {"peak_rss_mb", s.partition.peak_rss_mb}};

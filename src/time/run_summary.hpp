@@ -38,11 +38,12 @@ struct RunSummary {
   std::vector<std::string> fields, stages;
   int mpi_ranks = 1;
   double peak_rss_mb = 0.0;  // largest over ranks
-  // How the work is split (rank 0: one entry per rank): cells assembled, rows owned and the ghost
-  // values each rank receives from others (the unknowns its cells touch that others own), of the
-  // solid's layout (the potential's without mechanics); and each rank's peak memory.
+  // How the work is split (rank 0: one entry per rank): cells assembled, cells and nodes held
+  // (with the overlap around owned nodes), rows owned and the ghost values each rank receives
+  // from others (the unknowns its cells touch that others own), of the solid's layout (the
+  // potential's without mechanics); and each rank's peak memory.
   struct RankShare {
-    std::vector<double> cells, owned_dofs, ghost_dofs, peak_rss_mb;
+    std::vector<double> cells, held_cells, held_nodes, owned_dofs, ghost_dofs, peak_rss_mb;
   } partition;
   std::vector<std::string> probe_columns;
   std::vector<double> probe_values;

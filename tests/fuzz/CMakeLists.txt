@@ -37,7 +37,8 @@ endfunction()
 ph_reader_lib(ph_fuzz_config ${PH_ROOT}/src/core/config.cpp ${PH_ROOT}/src/core/suggest.cpp)
 target_link_libraries(ph_fuzz_config PUBLIC yaml-cpp)
 
-ph_reader_lib(ph_fuzz_mesh ${PH_ROOT}/src/mesh/cell_type.cpp ${PH_ROOT}/src/mesh/cell_geometry.cpp)
+ph_reader_lib(ph_fuzz_mesh ${PH_ROOT}/src/mesh/cell_type.cpp ${PH_ROOT}/src/mesh/cell_geometry.cpp
+              ${PH_ROOT}/src/mesh/mesh.cpp)
 target_link_libraries(ph_fuzz_mesh PUBLIC Eigen3::Eigen)
 
 # The .msh reader parses the file itself (no Gmsh library).

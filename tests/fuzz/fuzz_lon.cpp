@@ -19,6 +19,7 @@ poroheart::Mesh four_tets() {
   m.facets.type = poroheart::CellType::Tri3;
   m.region_names = {{"tissue", 1}};
   m.source = "four_tets (fuzz harness)";
+  keep_whole(m);
   return m;
 }
 

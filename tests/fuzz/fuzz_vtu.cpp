@@ -22,6 +22,7 @@ poroheart::Mesh unit_tet() {
   m.facets.type = poroheart::CellType::Tri3;
   m.region_names = {{"tissue", 1}};
   m.source = "unit tet (fuzz harness)";
+  keep_whole(m);
   return m;
 }
 

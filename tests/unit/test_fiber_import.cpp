@@ -84,6 +84,7 @@ Mesh box_mesh(const Vec3& lo, const Vec3& hi, int n) {
         } while (std::next_permutation(perm.begin(), perm.end()));
       }
   m.facets.type = poroheart::CellType::Tri3;
+  keep_whole(m);
   return m;
 }
 

@@ -34,6 +34,7 @@ const Mesh& ellipsoid_mesh() {
     const auto file = dir / "ellipsoid_h3.msh";
     generate_mesh(std::filesystem::path(PORO_SOURCE_DIR) / "meshes" / "land_ellipsoid.geo", {{"h", 3.0}}, 1, file);
     Mesh m = read_mesh(file);
+    keep_whole(m);
     build_topology(m);
     return m;
   }();
@@ -95,7 +96,7 @@ TEST(FiberRules, LdrbHelixAngleAcrossTheWall) {
   rule.base = "base";
   rule.alpha_endo = 60.0;
   rule.alpha_epi = -60.0;
-  const FiberField field = ldrb_fibers(mesh, rule);
+  const FiberField field = ldrb_fibers(mesh, rule, MPI_COMM_SELF);
   ASSERT_EQ(field.frames.size(), mesh.X.size());
   EXPECT_EQ(field.filled, 0);
   for (const auto& fr : field.frames) expect_orthonormal(fr);
@@ -118,7 +119,7 @@ TEST(FiberRules, LdrbHelixAngleAcrossTheWall) {
   // Mid-wall fibers are nearly circumferential (the check above can fail: endo and epi differ).
   LdrbRule flat = rule;
   flat.alpha_endo = flat.alpha_epi = 0.0;
-  const FiberField circ = ldrb_fibers(mesh, flat);
+  const FiberField circ = ldrb_fibers(mesh, flat, MPI_COMM_SELF);
   for (auto n : surface_nodes(mesh, surface_tag(mesh, "endo"))) {
     const Vec3& X = mesh.X[n];
     if (X.z() > 0.0 || X.z() < -12.0) continue;
@@ -132,7 +133,7 @@ TEST(FiberRules, WrittenFieldReadsBack) {
   rule.endo = {"endo"};
   rule.epi = "epi";
   rule.base = "base";
-  const FiberField field = ldrb_fibers(mesh, rule);
+  const FiberField field = ldrb_fibers(mesh, rule, MPI_COMM_SELF);
   const auto file = std::filesystem::temp_directory_path() / "poroheart_fiber_rules" / "ldrb.vtu";
   write_fiber_field(file, mesh, field);
   const FiberField back = fibers_from_vtu(mesh, file);
