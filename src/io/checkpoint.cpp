@@ -6,10 +6,12 @@
 #include <algorithm>
 #include <cstdio>
 #include <regex>
+#include <stdexcept>
 
 #include "core/collectively.hpp"
 #include "core/errors.hpp"
 #include "core/petsc_error.hpp"
+#include "core/petsc_handle.hpp"
 
 namespace poroheart {
 namespace {
@@ -28,17 +30,14 @@ CheckpointFile::CheckpointFile(std::filesystem::path file, Mode mode, MPI_Comm c
   PetscErrorCode ierr = PetscViewerHDF5Open(comm_, (mode == Mode::Write ? tmp_ : file_).c_str(),
                                             mode == Mode::Write ? FILE_MODE_WRITE : FILE_MODE_READ, &viewer_);
   if (ierr) throw InputError((mode == Mode::Write ? tmp_ : file_).string() + ": cannot open the checkpoint file");
-  if (mode == Mode::Write) {
-    write("mpi_ranks", static_cast<double>(ranks_));
-  } else if (static_cast<int>(read_scalar("mpi_ranks")) != ranks_) {
-    throw InputError(file_.string() + ": written by " + std::to_string(static_cast<int>(read_scalar("mpi_ranks"))) +
-                     " MPI ranks; restart it with the same number (this run has " + std::to_string(ranks_) + ")");
-  }
+  if (mode == Mode::Write) write("mpi_ranks", static_cast<double>(ranks_));
 }
+
+int CheckpointFile::written_ranks() { return static_cast<int>(read_scalar("mpi_ranks")); }
 
 CheckpointFile::~CheckpointFile() { PetscViewerDestroy(&viewer_); }
 
-void CheckpointFile::write(const std::string& name, Vec v) {
+void CheckpointFile::write_vector(const std::string& name, Vec v) {
   PetscInt n;
   check(VecGetSize(v, &n), tmp_);
   write(name + "_size", static_cast<double>(n));
@@ -47,12 +46,44 @@ void CheckpointFile::write(const std::string& name, Vec v) {
   check(VecView(v, viewer_), tmp_);
 }
 
-void CheckpointFile::write(const std::string& name, const std::vector<double>& local) {
-  Vec v;
-  check(VecCreateMPIWithArray(comm_, 1, static_cast<PetscInt>(local.size()), PETSC_DECIDE, local.data(), &v),
+// The scatter between this rank's values (x, in local order) and the natural-order vector.
+PetscHandle<VecScatter> CheckpointFile::to_natural(Vec x, Vec natural, const NaturalOrder& order) const {
+  PetscInt first, n;
+  check(VecGetOwnershipRange(x, &first, nullptr), file_);
+  check(VecGetLocalSize(x, &n), file_);
+  if (static_cast<std::size_t>(n) != order.index.size())
+    throw std::logic_error("checkpoint: " + std::to_string(n) + " values but " + std::to_string(order.index.size()) +
+                           " natural positions");
+  PetscHandle<IS> from, to;
+  check(ISCreateStride(comm_, n, first, 1, from.out()), file_);
+  check(ISCreateGeneral(comm_, n, order.index.data(), PETSC_USE_POINTER, to.out()), file_);
+  PetscHandle<VecScatter> scatter;
+  check(VecScatterCreate(x, from, natural, to, scatter.out()), file_);
+  return scatter;
+}
+
+void CheckpointFile::write(const std::string& name, Vec v, const NaturalOrder& order) {
+  PetscHandle<Vec> natural;
+  check(VecCreateMPI(comm_, PETSC_DECIDE, order.size, natural.out()), tmp_);
+  check(VecZeroEntries(natural), tmp_);
+  const PetscHandle<VecScatter> scatter = to_natural(v, natural, order);
+  check(VecScatterBegin(scatter, v, natural, INSERT_VALUES, SCATTER_FORWARD), tmp_);
+  check(VecScatterEnd(scatter, v, natural, INSERT_VALUES, SCATTER_FORWARD), tmp_);
+  write_vector(name, natural);
+}
+
+void CheckpointFile::write(const std::string& name, const std::vector<double>& local, const NaturalOrder& order) {
+  PetscHandle<Vec> v;
+  check(VecCreateMPIWithArray(comm_, 1, static_cast<PetscInt>(local.size()), PETSC_DECIDE, local.data(), v.out()),
         tmp_);
-  write(name, v);
-  VecDestroy(&v);
+  write(name, v, order);
+}
+
+void CheckpointFile::write(const std::string& name, const std::vector<double>& local) {
+  PetscHandle<Vec> v;
+  check(VecCreateMPIWithArray(comm_, 1, static_cast<PetscInt>(local.size()), PETSC_DECIDE, local.data(), v.out()),
+        tmp_);
+  write_vector(name, v);
 }
 
 void CheckpointFile::write(const std::string& name, double value) {
@@ -72,7 +103,7 @@ bool CheckpointFile::has(const std::string& scalar_name) {
   return has;
 }
 
-void CheckpointFile::read(const std::string& name, Vec v) {
+void CheckpointFile::read_vector(const std::string& name, Vec v) {
   PetscInt n;
   check(VecGetSize(v, &n), file_);
   if (static_cast<PetscInt>(read_scalar(name + "_size")) != n)
@@ -84,16 +115,35 @@ void CheckpointFile::read(const std::string& name, Vec v) {
   check(VecLoad(v, viewer_), file_);
 }
 
-void CheckpointFile::read(const std::string& name, std::vector<double>& local) {
-  // VecLoad may swap a vector's storage, so load into a vector of its own and copy out.
-  Vec v;
-  check(VecCreateMPI(comm_, static_cast<PetscInt>(local.size()), PETSC_DETERMINE, &v), file_);
-  read(name, v);
+void CheckpointFile::read(const std::string& name, Vec v, const NaturalOrder& order) {
+  PetscHandle<Vec> natural;
+  check(VecCreateMPI(comm_, PETSC_DECIDE, order.size, natural.out()), file_);
+  read_vector(name, natural);
+  const PetscHandle<VecScatter> scatter = to_natural(v, natural, order);
+  check(VecScatterBegin(scatter, natural, v, INSERT_VALUES, SCATTER_REVERSE), file_);
+  check(VecScatterEnd(scatter, natural, v, INSERT_VALUES, SCATTER_REVERSE), file_);
+}
+
+// VecLoad may swap a vector's storage, so the values are loaded into a vector of their own and
+// copied out.
+void CheckpointFile::read(const std::string& name, std::vector<double>& local, const NaturalOrder& order) {
+  PetscHandle<Vec> v;
+  check(VecCreateMPI(comm_, static_cast<PetscInt>(local.size()), PETSC_DETERMINE, v.out()), file_);
+  read(name, v, order);
   const PetscScalar* a;
   check(VecGetArrayRead(v, &a), file_);
   std::copy(a, a + local.size(), local.begin());
   check(VecRestoreArrayRead(v, &a), file_);
-  VecDestroy(&v);
+}
+
+void CheckpointFile::read(const std::string& name, std::vector<double>& local) {
+  PetscHandle<Vec> v;
+  check(VecCreateMPI(comm_, static_cast<PetscInt>(local.size()), PETSC_DETERMINE, v.out()), file_);
+  read_vector(name, v);
+  const PetscScalar* a;
+  check(VecGetArrayRead(v, &a), file_);
+  std::copy(a, a + local.size(), local.begin());
+  check(VecRestoreArrayRead(v, &a), file_);
 }
 
 void CheckpointFile::commit() {
@@ -131,19 +181,19 @@ std::vector<std::pair<int, std::filesystem::path>> checkpoints(const std::filesy
 
 }  // namespace
 
-void CheckpointState::entry(const std::string& name, Vec v) {
+void CheckpointState::entry(const std::string& name, Vec v, const NaturalOrder& order) {
   if (reading_) {
-    file_.read(name, v);
+    file_.read(name, v, order);
   } else {
-    file_.write(name, v);
+    file_.write(name, v, order);
   }
 }
 
-void CheckpointState::entry(const std::string& name, std::vector<double>& local) {
+void CheckpointState::entry(const std::string& name, std::vector<double>& local, const NaturalOrder& order) {
   if (reading_) {
-    file_.read(name, local);
+    file_.read(name, local, order);
   } else {
-    file_.write(name, local);
+    file_.write(name, local, order);
   }
 }
 

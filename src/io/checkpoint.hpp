@@ -1,8 +1,9 @@
 #pragma once
 // Checkpoints for restart (DESIGN.md: HDF5, not VTK): one HDF5 file per checkpoint, written by all
-// ranks together through PETSc's HDF5 viewer. It holds named distributed vectors (the solution
-// and its rates), per-rank arrays of point history (written as one distributed dataset, so a
-// restart needs the same rank count and partition) and scalars (time, step, step size, ...).
+// ranks together through PETSc's HDF5 viewer. It holds named distributed data (the solution and
+// its rates, point history) and scalars (time, step, step size, ...). Distributed data is stored
+// in its natural order (by node or cell id of the mesh file, not by rank), so a checkpoint
+// written on N ranks restarts on any number of ranks.
 // A file is written to "<file>.tmp" and renamed when complete, so a killed run leaves either the
 // previous checkpoint or the new one, never half of one.
 #include <petscvec.h>
@@ -12,30 +13,47 @@
 #include <string>
 #include <vector>
 
+#include "core/petsc_handle.hpp"
+
 namespace poroheart {
+
+// Where this rank's values of a distributed entry sit in the order that does not depend on the
+// partition: index[i] is the natural position of this rank's i-th value (e.g. node id x width +
+// component), size the number of positions over all ranks.
+struct NaturalOrder {
+  std::vector<PetscInt> index;
+  PetscInt size = 0;
+};
 
 class CheckpointFile {
  public:
   enum class Mode { Write, Read };
-  // Collective over comm. Read: InputError if the file cannot be opened or was written by another
-  // number of ranks.
+  // Collective over comm. Read: InputError if the file cannot be opened.
   CheckpointFile(std::filesystem::path file, Mode mode, MPI_Comm comm);
   ~CheckpointFile();
   CheckpointFile(const CheckpointFile&) = delete;
   CheckpointFile& operator=(const CheckpointFile&) = delete;
 
-  void write(const std::string& name, Vec v);
-  void write(const std::string& name, const std::vector<double>& local);  // this rank's part
+  // A distributed vector (its owned entries) or this rank's values, in natural order.
+  void write(const std::string& name, Vec v, const NaturalOrder& order);
+  void write(const std::string& name, const std::vector<double>& local, const NaturalOrder& order);
+  // This rank's values as they are (what only a restart on the same ranks and partition reads).
+  void write(const std::string& name, const std::vector<double>& local);
   void write(const std::string& name, double value);
-  // Reads into v (same layout as written); InputError if the dataset is missing.
-  void read(const std::string& name, Vec v);
+  // Reads back what write stored; InputError if the dataset is missing or has another size.
+  void read(const std::string& name, Vec v, const NaturalOrder& order);
+  void read(const std::string& name, std::vector<double>& local, const NaturalOrder& order);
   void read(const std::string& name, std::vector<double>& local);  // sized as when written
   double read_scalar(const std::string& name);
   bool has(const std::string& scalar_name);  // whether the file holds this scalar
+  int written_ranks();                       // how many ranks wrote it
   // Write mode: closes the file and renames it into place (collective).
   void commit();
 
  private:
+  void write_vector(const std::string& name, Vec v);
+  void read_vector(const std::string& name, Vec v);  // same size as written
+  PetscHandle<VecScatter> to_natural(Vec x, Vec natural, const NaturalOrder& order) const;
   std::filesystem::path file_, tmp_;
   Mode mode_;
   MPI_Comm comm_;
@@ -55,8 +73,8 @@ class CheckpointState {
   bool at_stop() const { return at_stop_; }
   double t() const { return t_; }
   CheckpointFile& file() { return file_; }
-  void entry(const std::string& name, Vec v);                         // a distributed vector
-  void entry(const std::string& name, std::vector<double>& local);    // this rank's part
+  void entry(const std::string& name, Vec v, const NaturalOrder& order);                   // a distributed vector
+  void entry(const std::string& name, std::vector<double>& local, const NaturalOrder& order);  // this rank's part
   void entry(const std::string& name, double& value);
   void entry(const std::string& name, int& value);
 

@@ -349,8 +349,18 @@ void Monodomain::restore() {
 }
 
 void Monodomain::state(CheckpointState& c) {
-  c.entry("ep_states", states_n_);
-  c.entry("ep_activation", activation_n_);
+  // By node id, so that any number of ranks can restart the checkpoint.
+  const std::size_t stride = states_per_node();
+  NaturalOrder states, nodes;
+  nodes.size = static_cast<PetscInt>(mesh_.global_nodes);
+  states.size = nodes.size * static_cast<PetscInt>(stride);
+  for (auto n : owned_nodes_) {
+    const auto id = static_cast<PetscInt>(mesh_.global_node[n]);
+    nodes.index.push_back(id);
+    for (std::size_t j = 0; j < stride; ++j) states.index.push_back(id * static_cast<PetscInt>(stride) + static_cast<PetscInt>(j));
+  }
+  c.entry("ep_states", states_n_, states);
+  c.entry("ep_activation", activation_n_, nodes);
   for (std::size_t i = 0; i < points_.size(); ++i) {  // replicated on every rank
     c.entry("ep_point_" + std::to_string(i) + "_value", points_[i].value_n);
     c.entry("ep_point_" + std::to_string(i) + "_activation", points_[i].activation_n);

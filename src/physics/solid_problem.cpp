@@ -90,6 +90,23 @@ SolidProblem::SolidProblem(const Mesh& mesh, const Topology& topo, const DofLayo
             .initial_state(std::span<double>(state_n_).subspan((i * nq + q) * state_stride_, state_stride_));
   state_ = state_n_;
 
+  // The partition-independent order of checkpoints: rows by node id (its displacement
+  // components, then its pressure), history by cell id.
+  const PetscInt width = dofs.ncomp + (dofs.has_pressure ? 1 : 0);
+  row_order_.size = static_cast<PetscInt>(mesh.global_nodes) * width;
+  row_order_.index.assign(static_cast<std::size_t>(dofs.n_owned), -1);
+  for (std::size_t n = 0; n < mesh.X.size(); ++n) {
+    if (dofs.node_owner[n] != dofs.rank) continue;
+    const PetscInt at = static_cast<PetscInt>(mesh.global_node[n]) * width;
+    for (int k = 0; k < dofs.ncomp; ++k) row_order_.index[dofs.u_dof[n] + k - dofs.first_owned] = at + k;
+    if (dofs.p_dof[n] >= 0) row_order_.index[dofs.p_dof[n] - dofs.first_owned] = at + dofs.ncomp;
+  }
+  const auto per_cell = static_cast<PetscInt>(cell_state_size());
+  history_order_.size = static_cast<PetscInt>(mesh.global_cells) * per_cell;
+  for (auto c : dofs.my_cells)
+    for (PetscInt j = 0; j < per_cell; ++j)
+      history_order_.index.push_back(static_cast<PetscInt>(mesh.global_cell[c]) * per_cell + j);
+
   // Dirichlet rows owned here (a later condition on the same dof overrides an earlier one).
   std::map<PetscInt, std::pair<double, int>> prescribed;
   for (std::size_t b = 0; b < bcs_.size(); ++b) {
@@ -180,6 +197,19 @@ void SolidProblem::gather_cell(std::size_t cell, Value&& value, SolidCellInput& 
     const std::size_t nq = u_space_->rule->weights.size();
     in.frames = std::span<const FiberFrame>(point_frames_).subspan(static_cast<std::size_t>(my_index_[cell]) * nq, nq);
   }
+}
+
+NaturalOrder SolidProblem::point_order(const std::vector<QuadraturePoint>& points, int width) const {
+  const auto nq = static_cast<PetscInt>(u_space_->rule->weights.size());
+  NaturalOrder order;
+  order.size = static_cast<PetscInt>(mesh_.global_cells) * nq * width;
+  for (const auto& p : points) {  // index: my cell i, point q as i nq + q
+    const auto i = static_cast<std::size_t>(p.index) / static_cast<std::size_t>(nq);
+    const PetscInt q = static_cast<PetscInt>(p.index) % nq;
+    const PetscInt at = (static_cast<PetscInt>(mesh_.global_cell[dofs_.my_cells[i]]) * nq + q) * width;
+    for (int k = 0; k < width; ++k) order.index.push_back(at + k);
+  }
+  return order;
 }
 
 std::vector<SolidProblem::QuadraturePoint> SolidProblem::region_points(int tag) const {

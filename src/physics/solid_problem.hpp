@@ -66,8 +66,11 @@ class SolidProblem : public ImplicitProblem {
   void begin_step(const ThetaStep& step) override;
   // After an accepted step: its point history becomes the committed one.
   void commit_history() { state_n_ = state_; }
-  // The committed point history of this rank's cells (viscous state, ...), for checkpoints.
+  // The committed point history of this rank's cells (viscous state, ...), for checkpoints, and
+  // where its values sit in the partition-independent order (by cell id).
   const std::vector<double>& history() const { return state_n_; }
+  const NaturalOrder& history_order() const { return history_order_; }
+  const NaturalOrder& natural_order() const override { return row_order_; }  // by node id
   void restore_history(const std::vector<double>& h) { state_n_ = state_ = h; }
   // The active tension (kPa) of the cells of region `tag` for the coming evaluations.
   void set_active_tension(int tag, double Ta) { tension_of_tag_.at(static_cast<std::size_t>(tag)) = Ta; }
@@ -83,6 +86,8 @@ class SolidProblem : public ImplicitProblem {
     double volume;
   };
   std::vector<QuadraturePoint> region_points(int tag) const;
+  // Where values per point (width each) of such points sit in the partition-independent order.
+  NaturalOrder point_order(const std::vector<QuadraturePoint>& points, int width) const;
   void set_point_tension(std::size_t index, double Ta) { tension_of_point_.at(index) = Ta; }
   // M a = -(f_int - f_ext)(U), a = 0 on prescribed and pressure dofs.
   void initial_acceleration(Vec U, double t, Vec A) override;
@@ -163,6 +168,7 @@ class SolidProblem : public ImplicitProblem {
   bool porosity_failed_ = false;
   int state_stride_ = 0;                   // history values per quadrature point
   std::vector<double> state_n_, state_;    // per my cell, per quadrature point
+  NaturalOrder row_order_, history_order_;  // for checkpoints
   std::size_t cell_state_size() const { return u_space_->rule->weights.size() * state_stride_; }
   const double* read_local_u(Vec U, Vec& loc);  // ghost update; restore with release_local_u
   void release_local_u(Vec loc, const double* values);

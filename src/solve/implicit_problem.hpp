@@ -8,6 +8,7 @@
 //     the rate is not a linear combination of dof rates; darcy_element.hpp);
 //   second order (inertia): M a with a = shift U + a_hist, and the Jacobian gains shift M;
 //   point history (viscous rates): (x - x_n) / dt, backward Euler (docs/architecture.md says why).
+#include "io/checkpoint.hpp"
 #include "solve/nonlinear_problem.hpp"
 
 namespace poroheart {
@@ -33,6 +34,9 @@ class ImplicitProblem : public NonlinearProblem {
   // Second order: the acceleration in equilibrium with the loads at t, M A = -R_static(U, t),
   // A = 0 on prescribed and algebraic (pressure) dofs: a consistent start for the theta scheme.
   virtual void initial_acceleration(Vec U, double t, Vec A) = 0;
+  // Where each owned row of the problem's vectors sits in the order that does not depend on the
+  // partition (what checkpoints store, so that any number of ranks can restart them).
+  virtual const NaturalOrder& natural_order() const = 0;
 };
 
 }  // namespace poroheart

@@ -86,12 +86,13 @@ void ThetaStepper::restore() {
 }
 
 void ThetaStepper::state(CheckpointState& c) {
-  c.entry("U", U_);
+  const NaturalOrder& order = problem_.natural_order();
+  c.entry("U", U_, order);
   c.entry("dt_last", dt_last_);
-  if (U_older_) c.entry("U_older", U_older_);
+  if (U_older_) c.entry("U_older", U_older_, order);
   if (A_hist_) {
-    c.entry("V", V_n_);
-    c.entry("A", A_n_);
+    c.entry("V", V_n_, order);
+    c.entry("A", A_n_, order);
   }
   if (c.reading() && A_hist_) {
     PH_PETSC(VecCopy(V_n_, V_));

@@ -51,10 +51,14 @@ void MechanicsStage::restore() { stepper_.restore(); }
 void MechanicsStage::state(CheckpointState& c) {
   stepper_.state(c);
   std::vector<double> history = problem_.history();
-  c.entry("solid_history", history);
+  c.entry("solid_history", history, problem_.history_order());
+  int ranks = 1;
+  MPI_Comm_size(problem_.comm(), &ranks);
   if (c.reading()) {
     problem_.restore_history(history);
-    newton_.read_kept_jacobian(c.file());
+    // A kept Jacobian is stored by rank: on other ranks the continued run assembles a fresh one.
+    if (c.file().written_ranks() == ranks) newton_.read_kept_jacobian(c.file());
+    else newton_.forget_jacobian();
   } else if (c.at_stop()) {
     newton_.write_kept_jacobian(c.file());
   } else {

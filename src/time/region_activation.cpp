@@ -55,7 +55,7 @@ double RegionActivation::apply_point_tensions(double t) {
 
 void RegionActivation::state(CheckpointState& c, const std::string& key) {
   if (varies_) {
-    c.entry(key + "points", y_n_);
+    c.entry(key + "points", y_n_, problem_.point_order(points_, static_cast<int>(n_)));
   } else {
     for (std::size_t k = 0; k < y_n_.size(); ++k) c.entry(key + std::to_string(k), y_n_[k]);
   }

@@ -15,8 +15,11 @@ Darcy flow; the Niederer slab: monodomain EP with ionic cells; the porous heart 
      probes in summary.json. On one rank the runs agree bit for bit; two 2-rank runs differ in
      their last bits even without a restart (rows before the kill differ too, by up to 1e-10 of
      a probe's scale for the near-zero p_min), so np = 2 is held to 1e-9.
-Also: restarting with another number of MPI ranks is refused with a clear message (exit 2), and a
-directory with a previous run is not overwritten without --overwrite (exit 2).
+A checkpoint is stored by node and cell id, not by rank, so the killed run may have another
+number of ranks than the restart: 1 -> 2 and 2 -> 1 (the porous heart), 2 -> 3 (the Niederer
+slab), each compared with the uninterrupted run on the restart's rank count, to 1e-9 (runs on
+different rank counts differ in their last bits, before the kill too).
+Also: a directory with a previous run is not overwritten without --overwrite (exit 2).
 """
 import csv
 import glob
@@ -61,6 +64,15 @@ def close(a, b, rtol=1e-12):
     return all(abs(u - v) <= rtol * scale[j] for x, y in zip(a, b) for j, (u, v) in enumerate(zip(x, y)))
 
 
+def largest(a, b):
+    """The largest difference of two tables of the same shape, relative to each column's largest
+    magnitude."""
+    if len(a) != len(b) or not a:
+        return float("inf")
+    scale = [max(max(abs(r[j]) for r in a), 1e-300) for j in range(len(a[0]))]
+    return max(abs(u - v) / scale[j] for x, y in zip(a, b) for j, (u, v) in enumerate(zip(x, y)))
+
+
 def valid_outputs(run):
     """Every VTU readable by VTK with points and cells; the .pvd valid XML naming existing files."""
     import vtk
@@ -82,15 +94,18 @@ def valid_outputs(run):
     return problems
 
 
-def case(exe, out, name, config, sets, kill_at, np=1):
+def case(exe, out, name, config, sets, kill_at, np=1, np_killed=None):
+    """np: the ranks of the reference run and of the restart; np_killed: those of the killed run
+    (default np)."""
+    np_killed = np_killed or np
     ref, killed = os.path.join(out, name + "_reference"), os.path.join(out, name + "_killed")
     for d in (ref, killed):
         shutil.rmtree(d, ignore_errors=True)
-    env = MPI_ENV if np > 1 else None
+    env = MPI_ENV
     p = subprocess.run(command(exe, config, ref, sets, np), capture_output=True, text=True, env=env, timeout=1200)
     if p.returncode != 0:
         return [(f"{name}: reference run failed: exit {p.returncode}: {p.stderr.strip()}", False)]
-    proc = subprocess.Popen(command(exe, config, killed, sets, np), stdout=subprocess.DEVNULL,
+    proc = subprocess.Popen(command(exe, config, killed, sets, np_killed), stdout=subprocess.DEVNULL,
                             stderr=subprocess.DEVNULL, env=env, start_new_session=True)
     target = os.path.join(killed, kill_at)
     deadline = time.time() + 1200
@@ -110,16 +125,18 @@ def case(exe, out, name, config, sets, kill_at, np=1):
         sa = json.load(f)["probes"]
     with open(os.path.join(killed, "summary.json")) as f:
         sb = json.load(f)["probes"]
-    rtol = 1e-12 if np == 1 else 1e-9  # two 2-rank runs differ in their last bits (see above)
+    one_rank = np == 1 and np_killed == 1
+    rtol = 1e-12 if one_rank else 1e-9  # runs on several ranks differ in their last bits (see above)
     same_final = close([list(map(float, sa.values()))], [list(map(float, sb.values()))], rtol)
     bitwise = a == b
     return [
         (f"{name}: killed (SIGKILL) before the end once {kill_at} existed", killed_early),
         (f"{name}: the {left} VTU files and the .pvd left by the killed run are valid" +
          (f" -- bad: {problems}" if problems else ""), left > 0 and not problems),
-        (f"{name}: restarted run equals the uninterrupted one: {len(b)} probe rows (reference {len(a)}), "
-         f"every value to {rtol:g}, final probes too ({'bit for bit' if bitwise else 'not bit for bit'})",
-         close(a, b, rtol) and same_final and (bitwise or np > 1)),
+        (f"{name}: restarted run ({np_killed} -> {np} ranks) equals the uninterrupted one on {np}: {len(b)} probe "
+         f"rows (reference {len(a)}), every value to {rtol:g}, final probes too "
+         f"({'bit for bit' if bitwise else 'not bit for bit'}; largest difference {largest(a, b):.1e} of a probe's scale)",
+         close(a, b, rtol) and same_final and (bitwise or not one_rank)),
         (f"{name}: the restarted run's outputs are valid", not valid_outputs(killed)),
     ]
 
@@ -138,13 +155,13 @@ def main():
     checks += case(exe, out, "porous_heart_np2", heart, heart_sets + ["solver.newton.jacobian_reuse=0"],
                    "checkpoint_000100.h5", np=2)
 
-    # Another rank count: refused, naming both counts.
-    p = subprocess.run(command(exe, heart, os.path.join(out, "porous_heart_np2_killed"),
-                               heart_sets + ["solver.newton.jacobian_reuse=0"], 1,
-                               ["--restart", os.path.join(out, "porous_heart_np2_killed")]),
-                       capture_output=True, text=True, timeout=600)
-    checks.append((f"restart of a 2-rank checkpoint on 1 rank: exit {p.returncode}, '{p.stderr.strip()[:140]}'",
-                   p.returncode == 2 and "2 MPI ranks" in p.stderr))
+    # Another rank count for the restart than for the killed run.
+    newton = heart_sets + ["solver.newton.jacobian_reuse=0"]
+    checks += case(exe, out, "porous_heart_1to2", heart, newton, "checkpoint_000100.h5", np=2, np_killed=1)
+    checks += case(exe, out, "porous_heart_2to1", heart, newton, "checkpoint_000100.h5", np=1, np_killed=2)
+    # CG to 1e-12, as niederer_mpi: at its default tolerance the partitions' solves differ by 1e-10.
+    checks += case(exe, out, "niederer_2to3", niederer, ep_sets + ["electrophysiology.linear_rtol=1e-12"],
+                   "checkpoint_000200.h5", np=3, np_killed=2)
     # A previous run is not overwritten silently.
     p = subprocess.run(command(exe, heart, os.path.join(out, "porous_heart_reference"), heart_sets, 1),
                        capture_output=True, text=True, timeout=600)
