@@ -21,7 +21,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <deque>
+#include <limits>
 #include <sstream>
 #include <system_error>
 #include <unordered_map>
@@ -401,29 +401,50 @@ std::vector<std::size_t> fill_from_neighbours(const NodeGraph& g, const Mesh& me
   return todo;
 }
 
-// Breadth-first over the node graph of this part: each node's f and s are flipped to point
-// along those of the node it was reached from (fibers are axial: only the look of the field
-// depends on it; copies take their owner's signs afterwards).
-void make_signs_consistent(const NodeGraph& g, std::vector<FiberFrame>& frames) {
-  std::vector<char> seen(frames.size(), 0);
-  std::deque<std::size_t> queue;
-  for (std::size_t root = 0; root < frames.size(); ++root) {
-    if (seen[root]) continue;
-    seen[root] = 1;
-    queue.push_back(root);
-    while (!queue.empty()) {
-      const std::size_t i = queue.front();
-      queue.pop_front();
-      for (auto jj : g.of(i)) {
-        const auto j = static_cast<std::size_t>(jj);
-        if (seen[j]) continue;
-        seen[j] = 1;
-        FiberFrame& fj = frames[j];
-        if (fj.f.dot(frames[i].f) < 0.0) fj.f = -fj.f;
-        if (fj.s.dot(frames[i].s) < 0.0) fj.s = -fj.s;
-        fj.n = fj.f.cross(fj.s);
-        queue.push_back(j);
+// Level by level from a root (the lowest node id not yet reached, one per connected part of the
+// mesh): each node reached in a level flips its f and s to point along those of its neighbour
+// with the lowest id among the nodes reached before. Fibers are axial, so only the look of the
+// field depends on it; levels and ids make it the same on any number of ranks (each rank sets
+// its owned nodes, copies follow after every level).
+void make_signs_consistent(const NodeGraph& g, const Mesh& mesh, const NodeExchange& exchange, MPI_Comm comm,
+                           std::vector<FiberFrame>& frames) {
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  const std::size_t n = frames.size();
+  std::vector<char> seen(n, 0);
+  std::vector<std::pair<std::size_t, FiberFrame>> level;
+  for (;;) {
+    long long root = std::numeric_limits<long long>::max();
+    for (std::size_t i = 0; i < n; ++i)
+      if (!seen[i] && mesh.node_owner[i] == rank) root = std::min(root, static_cast<long long>(mesh.global_node[i]));
+    MPI_Allreduce(MPI_IN_PLACE, &root, 1, MPI_LONG_LONG, MPI_MIN, comm);
+    if (root == std::numeric_limits<long long>::max()) return;
+    for (std::size_t i = 0; i < n; ++i)
+      if (mesh.global_node[i] == root) seen[i] = 1;
+    for (;;) {
+      level.clear();
+      for (std::size_t i = 0; i < n; ++i) {
+        if (seen[i] || mesh.node_owner[i] != rank) continue;
+        std::int64_t from = -1;
+        for (auto j : g.of(i))
+          if (seen[static_cast<std::size_t>(j)] && (from < 0 || mesh.global_node[j] < mesh.global_node[from])) from = j;
+        if (from < 0) continue;
+        FiberFrame fi = frames[i];
+        const FiberFrame& ff = frames[static_cast<std::size_t>(from)];
+        if (fi.f.dot(ff.f) < 0.0) fi.f = -fi.f;
+        if (fi.s.dot(ff.s) < 0.0) fi.s = -fi.s;
+        fi.n = fi.f.cross(fi.s);
+        level.emplace_back(i, fi);
       }
+      int any = !level.empty();
+      MPI_Allreduce(MPI_IN_PLACE, &any, 1, MPI_INT, MPI_LOR, comm);
+      if (!any) break;
+      for (const auto& [i, fi] : level) {
+        frames[i] = fi;
+        seen[i] = 1;
+      }
+      frames_to_copies(exchange, frames);
+      flags_to_copies(exchange, seen);
     }
   }
 }
@@ -549,8 +570,7 @@ FiberField fibers_from_dti(const Mesh& mesh, const DtiOptions& opt, MPI_Comm com
        << ")); the image does not cover that part of the mesh";
     throw InputError(at_location(path, 0, os.str()));
   });
-  make_signs_consistent(graph, field.frames);
-  frames_to_copies(exchange, field.frames);
+  make_signs_consistent(graph, mesh, exchange, comm, field.frames);
 
   field.source = path + " (DTI " + (tensor ? "tensor" : "vector") + " image, " +
                  (opt.interpolation == DtiOptions::Nearest ? "nearest voxel"

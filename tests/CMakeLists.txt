@@ -212,6 +212,27 @@ set_tests_properties(niederer_mpi PROPERTIES LABELS "mpi" TIMEOUT 900 PROCESSORS
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMP_NUM_THREADS=1")
 set_tests_properties(niederer niederer_cells_stimulus PROPERTIES LABELS "verification" TIMEOUT 5400)
 
+# Three ranks (oversubscribed on two cores; the third part of a distributed mesh has neighbours on
+# both sides): np = 1 and np = 3 agree on every probe to 1e-8 relative, as np = 2 does above.
+add_test(NAME land_p1_np3 COMMAND ${CHECK_RUN} parallel $<TARGET_FILE:poroheart> ${BENCH}/land_p1.yaml
+         ${VOUT}/land_p1_np3 --set mesh.parameters.N=20 --np 3 --rtol 1e-8)
+add_test(NAME land_p2_np3 COMMAND ${CHECK_RUN} parallel $<TARGET_FILE:poroheart> ${BENCH}/land_p2.yaml
+         ${VOUT}/land_p2_np3 --set mesh.parameters.h=3 --np 3 --rtol 1e-8)
+add_test(NAME terzaghi_np3 COMMAND ${CHECK_RUN} parallel $<TARGET_FILE:poroheart> ${BENCH}/terzaghi.yaml
+         ${VOUT}/terzaghi_np3 --set mesh.parameters.ny=20 --set time.t_end=20 --np 3 --rtol 1e-8)
+add_test(NAME mandel_np3 COMMAND ${CHECK_RUN} parallel $<TARGET_FILE:poroheart> ${BENCH}/mandel.yaml
+         ${VOUT}/mandel_np3 --set mesh.parameters.nx=16 --set mesh.parameters.ny=4 --set mesh.order=1 --np 3 --rtol 1e-8)
+add_test(NAME niederer_np3 COMMAND ${CHECK_RUN} parallel $<TARGET_FILE:poroheart> ${BENCH}/niederer.yaml
+         ${VOUT}/niederer_np3 --set mesh.parameters.h=0.5 --set time.t_end=0.04 --set electrophysiology.linear_rtol=1e-12
+         --np 3 --rtol 1e-8)
+add_test(NAME porous_heart_np3 COMMAND ${CHECK_RUN} parallel $<TARGET_FILE:poroheart>
+         ${CMAKE_SOURCE_DIR}/configs/porous_heart.yaml ${VOUT}/porous_heart_np3 --set mesh.parameters.h=5
+         --set time.t_end=0.2 --set time.dt=0.005 --set solver.newton.jacobian_reuse=0
+         --set "materials.0.activation.signal={expression: '-30 + 35*(t > 0.1 + 0.002*(z + 50))'}" --np 3 --rtol 1e-8)
+set_tests_properties(land_p1_np3 land_p2_np3 terzaghi_np3 mandel_np3 niederer_np3 porous_heart_np3 PROPERTIES
+  LABELS "mpi" TIMEOUT 900 PROCESSORS 2
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMP_NUM_THREADS=1")
+
 # The porous heart's variants (issue 6): no perfusion (no pressure field, no Darcy stage), and
 # electromechanics (monodomain EP drives the active stress; cell model swapped by --set; the
 # dt study of the staggered coupling: the pressures and the fluid mass converge at first order).
