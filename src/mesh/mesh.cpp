@@ -16,4 +16,12 @@ void keep_whole(Mesh& mesh) {
   mesh.node_owner.assign(mesh.X.size(), 0);
 }
 
+double mesh_megabytes(const Mesh& mesh) {
+  auto bytes = [](const auto& v) { return static_cast<double>(v.capacity() * sizeof(v[0])); };
+  const double total = bytes(mesh.X) + bytes(mesh.cells.nodes) + bytes(mesh.cells.tags) + bytes(mesh.facets.nodes) +
+                       bytes(mesh.facets.tags) + bytes(mesh.global_node) + bytes(mesh.global_cell) +
+                       bytes(mesh.cell_rank) + bytes(mesh.node_owner) + bytes(mesh.owner_index);
+  return total / (1024.0 * 1024.0);
+}
+
 }  // namespace poroheart

@@ -64,4 +64,7 @@ struct Mesh {
 // distribute_mesh does on one rank), for tools and tests that hold a mesh without MPI.
 void keep_whole(Mesh& mesh);
 
+// The memory the mesh's arrays hold (MB).
+double mesh_megabytes(const Mesh& mesh);
+
 }  // namespace poroheart

@@ -29,7 +29,7 @@ bool Stimulus::active(double t) const {
   return local < duration;
 }
 
-Monodomain::Monodomain(const Mesh& mesh, const Topology& topo, ElectrophysiologyOptions options, MPI_Comm comm)
+Monodomain::Monodomain(const Mesh& mesh, ElectrophysiologyOptions options, MPI_Comm comm)
     : mesh_(mesh), options_(std::move(options)) {
   if (!is_linear(mesh.cells.type))
     throw InputError("electrophysiology needs a mesh of linear cells (Tet4, Hex8, Tri3, Quad4); " + mesh.source +

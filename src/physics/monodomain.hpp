@@ -63,7 +63,7 @@ struct ElectrophysiologyOptions {
 class Monodomain {
  public:
   // Assembles M and K on the cells this rank owns (same partition as the solid).
-  Monodomain(const Mesh& mesh, const Topology& topo, ElectrophysiologyOptions options, MPI_Comm comm);
+  Monodomain(const Mesh& mesh, ElectrophysiologyOptions options, MPI_Comm comm);
   Monodomain(const Monodomain&) = delete;
   Monodomain& operator=(const Monodomain&) = delete;
 

@@ -46,7 +46,7 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options, MPI_Comm com
   std::unique_ptr<Monodomain> ep;
   std::unique_ptr<MonodomainStage> electrophysiology;
   if (scene.electrophysiology) {
-    ep = std::make_unique<Monodomain>(mesh, topo, *scene.electrophysiology, comm);
+    ep = std::make_unique<Monodomain>(mesh, *scene.electrophysiology, comm);
     electrophysiology = std::make_unique<MonodomainStage>(*ep, problem.get());
     s.dofs_potential = ep->dofs().n_global;
     s.dofs_total += s.dofs_potential;
@@ -90,7 +90,9 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options, MPI_Comm com
                  on_each_rank(static_cast<double>(mesh.cells.size()), comm),
                  on_each_rank(static_cast<double>(mesh.X.size()), comm),
                  on_each_rank(static_cast<double>(layout.n_owned), comm),
-                 on_each_rank(static_cast<double>(layout.ghosts.size()), comm), on_each_rank(own_peak_rss_mb(), comm)};
+                 on_each_rank(static_cast<double>(layout.ghosts.size()), comm), on_each_rank(own_peak_rss_mb(), comm),
+                 on_each_rank(mesh_megabytes(mesh), comm),
+                 on_each_rank(newton ? newton->jacobian_megabytes() : 0.0, comm)};
   s.cpu_time_s = cpu_seconds(comm);
   if (rank == 0) write_summary(scene.output.directory / "summary.json", scene, s, output.probe_widths());
   if (s.status == "solve_failed") throw SolveError(s.message);

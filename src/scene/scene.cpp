@@ -1,6 +1,7 @@
 #include "scene/scene.hpp"
 
 #include <algorithm>
+#include <chrono>
 
 #include "fem/quadrature.hpp"
 #include "mesh/topology.hpp"
@@ -40,7 +41,9 @@ Scene build_scene(const Config& config, const SceneRegistries& registries, MPI_C
   const ConfigNode root = config.root();
   sc.config_file = config.file();
   sc.name = root.string("name", std::filesystem::path(config.file()).stem().string());
+  const auto t_mesh = std::chrono::steady_clock::now();
   sc.mesh = read_scene_mesh(root.child("mesh"), sc.mesh_file, comm);
+  sc.mesh_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_mesh).count();
   Mesh& mesh = sc.mesh;
   sc.time = read_time(root.child("time"));  // first: ramps refer to t_end
   const auto solid = root.optional_child("solid");

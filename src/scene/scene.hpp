@@ -25,8 +25,9 @@ namespace poroheart {
 struct Scene {
   std::string name;
   std::filesystem::path config_file;
-  Mesh mesh;
+  Mesh mesh;                              // this rank's part
   std::string mesh_file;
+  double mesh_seconds = 0.0;              // reading (meshing a .geo) and distributing it
   bool mechanics = true;                  // false: electrophysiology only (no materials block)
   std::vector<Material> materials;
   std::vector<BoundaryCondition> bcs;

@@ -40,8 +40,10 @@ void write_summary(const std::filesystem::path& file, const Scene& scene, const 
                     {"held_nodes", s.partition.held_nodes},
                     {"owned_dofs", s.partition.owned_dofs},
                     {"ghost_dofs", s.partition.ghost_dofs},
-                    {"peak_rss_mb", s.partition.peak_rss_mb}};
-  j["timings"] = {{"assembly", s.assembly_s}, {"solve", s.solve_s}, {"output", s.output_s}};
+                    {"peak_rss_mb", s.partition.peak_rss_mb},
+                    {"mesh_mb", s.partition.mesh_mb},
+                    {"jacobian_mb", s.partition.jacobian_mb}};
+  j["timings"] = {{"mesh", scene.mesh_seconds}, {"assembly", s.assembly_s}, {"solve", s.solve_s}, {"output", s.output_s}};
   if (scene.mechanics) {
     j["timings"]["residual_assembly"] = s.residual_assembly_s;
     j["timings"]["jacobian_assembly"] = s.jacobian_assembly_s;

@@ -196,6 +196,17 @@ NewtonResult NewtonSolver::solve_once(Vec U, double t) {
   return res;
 }
 
+double NewtonSolver::jacobian_megabytes() const {
+  // PETSc 3.18's AIJ matrices report no memory in MatGetInfo: count the stored entries (a value
+  // and a column index each) and the row offsets.
+  MatInfo info;
+  PH_PETSC(MatGetInfo(jacobian_, MAT_LOCAL, &info));
+  PetscInt rows;
+  PH_PETSC(MatGetLocalSize(jacobian_, &rows, nullptr));
+  const double bytes = info.nz_allocated * (sizeof(PetscScalar) + sizeof(PetscInt)) + (rows + 1.0) * sizeof(PetscInt);
+  return bytes / (1024.0 * 1024.0);
+}
+
 // The local rows of the matrix as compressed rows with global columns (the matrix keeps its
 // preallocated pattern; the values go back in place).
 void NewtonSolver::write_kept_jacobian(CheckpointFile& f) const {

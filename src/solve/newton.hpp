@@ -56,6 +56,7 @@ class NewtonSolver {
   // Solves R(U, t) = 0; U holds the initial guess (with Dirichlet values set) and the result.
   NewtonResult solve(Vec U, double t);
   double linear_solve_seconds() const { return linear_s_; }
+  double jacobian_megabytes() const;  // this rank's part of the Jacobian: its values, columns, rows
   // The next iteration assembles a fresh Jacobian (after a checkpoint: a restarted run, which
   // starts without a kept Jacobian, then takes exactly the same iterations).
   void forget_jacobian() { jacobian_valid_ = false; }

@@ -44,6 +44,7 @@ struct RunSummary {
   // potential's without mechanics); and each rank's peak memory.
   struct RankShare {
     std::vector<double> cells, held_cells, held_nodes, owned_dofs, ghost_dofs, peak_rss_mb;
+    std::vector<double> mesh_mb, jacobian_mb;  // the mesh's arrays, the Jacobian's part (mechanics)
   } partition;
   std::vector<std::string> probe_columns;
   std::vector<double> probe_values;

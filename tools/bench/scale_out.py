@@ -1,0 +1,106 @@
+#!/usr/bin/env python3
+"""Memory and time per rank of the distributed mesh (issue 17): the porous heart (h = 1.6 mm,
+88k Tet4) and the same biventricle at about 1 million Tet4 (h = 0.69 mm), on 1, 2 and 4 ranks
+(oversubscribed on this 2-core machine: memory is what 4 ranks measure, not speed).
+
+Each run is one time step of configs/porous_heart.yaml with the activation held at u = 5 from
+t = 0 (so that the first step contracts: Newton iterates, the Jacobian is assembled and solved),
+MUMPS at h = 1.6, at h = 0.69 the fieldsplit solver (a direct factorisation of 0.75M dofs is not
+what this measures), no field output. From summary.json, per rank: the mesh's arrays (MB), the Jacobian's part (MB,
+PETSc's MatGetInfo), the peak resident set (MB), cells held; the time to read and distribute
+the mesh (rank 0 reads); wall time. The full heart's time over 100 such steps on 1 and 2 ranks
+gives the speed-up on the two cores.
+
+    tools/bench/scale_out.py [--exe build/poroheart] [--out tools/bench/results/scale_out]
+                             [--cases heart,million] [--ranks 1,2,4] [--speed-steps 100]
+Results: OUT.csv and OUT.md.
+"""
+import argparse
+import json
+import os
+import subprocess
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import common  # noqa: E402
+
+ENV = {"OMPI_ALLOW_RUN_AS_ROOT": "1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1",
+       "OMPI_MCA_rmaps_base_oversubscribe": "1", "OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1"}
+CASES = {"heart": (1.6, "direct"), "million": (0.69, "fieldsplit")}
+
+
+def run(exe, np_, h, linear, steps, outdir):
+    cmd = ["mpirun", "-np", str(np_), exe, "run", os.path.join(common.ROOT, "configs", "porous_heart.yaml"),
+           "-o", outdir, "--quiet", "--overwrite", "--set", f"mesh.parameters.h={h}",
+           "--set", f"time.t_end={0.001 * steps:g}", "--set", f"solver.linear.type={linear}",
+           "--set", "output.vtu=false", "--set", "materials.0.activation.signal={expression: '5'}"]
+    p = subprocess.run(cmd, env=dict(os.environ, **ENV), capture_output=True, text=True)
+    if p.returncode != 0:
+        raise SystemExit(f"{' '.join(cmd)}: exit {p.returncode}\n{p.stderr[-2000:]}")
+    with open(os.path.join(outdir, "summary.json")) as f:
+        return json.load(f)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--exe", default=common.DEFAULT_EXE)
+    ap.add_argument("--out", default=os.path.join(common.ROOT, "tools", "bench", "results", "scale_out"))
+    ap.add_argument("--cases", default="heart,million")
+    ap.add_argument("--ranks", default="1,2,4")
+    ap.add_argument("--speed-steps", type=int, default=100)
+    args = ap.parse_args()
+    common.make_heart_fibers(args.exe)
+    work = os.path.join(common.ROOT, "out", "bench_scale_out")
+    rows = []
+    for case in args.cases.split(","):
+        h, linear = CASES[case]
+        for np_ in [int(r) for r in args.ranks.split(",")]:
+            s = run(args.exe, np_, h, linear, 1, os.path.join(work, f"{case}_np{np_}"))
+            part = s["partition"]
+            for r in range(np_):
+                rows.append({"case": case, "h_mm": h, "cells": s["mesh"]["cells"], "ranks": np_, "rank": r,
+                             "steps": 1, "held_cells": int(part["held_cells"][r]),
+                             "mesh_mb": round(part["mesh_mb"][r], 2), "jacobian_mb": round(part["jacobian_mb"][r], 2),
+                             "peak_rss_mb": round(part["peak_rss_mb"][r], 1),
+                             "mesh_read_distribute_s": round(s["timings"]["mesh"], 2),
+                             "wall_time_s": round(s["wall_time_s"], 2)})
+    speed = []
+    if "heart" in args.cases.split(",") and args.speed_steps > 0:
+        for np_ in (1, 2):
+            s = run(args.exe, np_, CASES["heart"][0], "direct", args.speed_steps, os.path.join(work, f"speed_np{np_}"))
+            speed.append({"ranks": np_, "steps": s["steps"], "newton_iterations": s["newton_iterations"],
+                          "wall_time_s": round(s["wall_time_s"], 2)})
+    common.write_csv(args.out + ".csv", rows)
+    if speed:
+        common.write_csv(args.out + "_speed.csv", speed)
+    lines = ["# Scale-out: memory per rank and time of the distributed mesh", "",
+             ", ".join(f"{k}: {v}" for k, v in common.machine_info().items()), "",
+             "| case | cells | ranks | held cells per rank (max) | mesh MB per rank (max) | Jacobian MB per rank (max) | "
+             "(mesh + Jacobian) x ranks / np=1 | peak RSS MB per rank (max) | read + distribute (s) |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    for case in args.cases.split(","):
+        base = None
+        for np_ in [int(r) for r in args.ranks.split(",")]:
+            sel = [r for r in rows if r["case"] == case and r["ranks"] == np_]
+            if not sel:
+                continue
+            per_rank = max(r["mesh_mb"] + r["jacobian_mb"] for r in sel)
+            if base is None:
+                base = per_rank
+            lines.append(f"| {case} | {sel[0]['cells']} | {np_} | {max(r['held_cells'] for r in sel)} | "
+                         f"{max(r['mesh_mb'] for r in sel):.1f} | {max(r['jacobian_mb'] for r in sel):.1f} | "
+                         f"{per_rank * np_ / base:.3f} | {max(r['peak_rss_mb'] for r in sel):.0f} | "
+                         f"{sel[0]['mesh_read_distribute_s']:.1f} |")
+    if speed:
+        lines += ["", f"Full heart (h = 1.6 mm), {args.speed_steps} steps:", "",
+                  "| ranks | wall (s) | Newton iterations | speed-up |", "|---|---|---|---|"]
+        for r in speed:
+            lines.append(f"| {r['ranks']} | {r['wall_time_s']:.1f} | {r['newton_iterations']} | "
+                         f"{speed[0]['wall_time_s'] / r['wall_time_s']:.2f} |")
+    with open(args.out + ".md", "w") as f:
+        f.write("\n".join(lines) + "\n")
+    print("\n".join(lines))
+
+
+if __name__ == "__main__":
+    main()
