@@ -64,5 +64,9 @@ else
   profile_args=(--h 1.6 --dt 0.001 --t-end 0.3 --solvers direct,fieldsplit)
 fi
 step profile     $py "$root/tools/bench/profile_heart.py" "${profile_args[@]}" --out "$out" --runs "$runs/profile" --exe "$exe"
+# The distributed mesh (issue 17): partition quality on the heart, memory per rank and the 2-rank
+# speed-up (the million-cell heart: about 5 min).
+step partition   $py "$root/tools/bench/partition_quality.py" --exe "$exe" --out "$out/partition_quality"
+step scale_out   $py "$root/tools/bench/scale_out.py" --exe "$exe" --out "$out/scale_out" ${quick:+--cases heart --speed-steps 20}
 stamp "all cases $((SECONDS - t_all)) s"
 $py "$root/tools/bench/report.py" --results "$out" ${quick:+--quick}
