@@ -22,27 +22,23 @@ NodeExchange::NodeExchange(const Mesh& mesh, MPI_Comm comm) {
   PH_PETSC(PetscSFSetUp(sf_));
 }
 
-void NodeExchange::exchange(void* values, std::size_t bytes, MPI_Datatype unit) const {
+void NodeExchange::exchange(void* values, std::size_t bytes, MPI_Datatype type, int width) const {
+  MPI_Datatype unit;  // one node's values
+  MPI_Type_contiguous(width, type, &unit);
+  MPI_Type_commit(&unit);
   std::vector<char> roots(bytes);  // the owners' values, read while the copies are written
   std::memcpy(roots.data(), values, bytes);
   PH_PETSC(PetscSFBcastBegin(sf_, unit, roots.data(), values, MPI_REPLACE));
   PH_PETSC(PetscSFBcastEnd(sf_, unit, roots.data(), values, MPI_REPLACE));
+  MPI_Type_free(&unit);
 }
 
 void NodeExchange::to_copies(std::vector<double>& values, int width) const {
-  MPI_Datatype unit;
-  MPI_Type_contiguous(width, MPI_DOUBLE, &unit);
-  MPI_Type_commit(&unit);
-  exchange(values.data(), values.size() * sizeof(double), unit);
-  MPI_Type_free(&unit);
+  exchange(values.data(), values.size() * sizeof(double), MPI_DOUBLE, width);
 }
 
 void NodeExchange::to_copies(std::vector<PetscInt>& values, int width) const {
-  MPI_Datatype unit;
-  MPI_Type_contiguous(width, MPIU_INT, &unit);
-  MPI_Type_commit(&unit);
-  exchange(values.data(), values.size() * sizeof(PetscInt), unit);
-  MPI_Type_free(&unit);
+  exchange(values.data(), values.size() * sizeof(PetscInt), MPIU_INT, width);
 }
 
 }  // namespace poroheart

@@ -22,7 +22,7 @@ class NodeExchange {
   void to_copies(std::vector<PetscInt>& values, int width = 1) const;
 
  private:
-  void exchange(void* values, std::size_t bytes, MPI_Datatype unit) const;
+  void exchange(void* values, std::size_t bytes, MPI_Datatype type, int width) const;
   PetscHandle<PetscSF> sf_;
 };
 

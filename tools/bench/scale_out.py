@@ -48,11 +48,12 @@ def main():
     ap.add_argument("--cases", default="heart,million")
     ap.add_argument("--ranks", default="1,2,4")
     ap.add_argument("--speed-steps", type=int, default=100)
+    ap.add_argument("--ranks-only", action="store_true", help="skip the memory runs: only the speed-up")
     args = ap.parse_args()
     common.make_heart_fibers(args.exe)
     work = os.path.join(common.ROOT, "out", "bench_scale_out")
     rows = []
-    for case in args.cases.split(","):
+    for case in ([] if args.ranks_only else args.cases.split(",")):
         h, linear = CASES[case]
         for np_ in [int(r) for r in args.ranks.split(",")]:
             s = run(args.exe, np_, h, linear, 1, os.path.join(work, f"{case}_np{np_}"))
@@ -69,8 +70,10 @@ def main():
         for np_ in (1, 2):
             s = run(args.exe, np_, CASES["heart"][0], "direct", args.speed_steps, os.path.join(work, f"speed_np{np_}"))
             speed.append({"ranks": np_, "steps": s["steps"], "newton_iterations": s["newton_iterations"],
-                          "wall_time_s": round(s["wall_time_s"], 2)})
-    common.write_csv(args.out + ".csv", rows)
+                          "wall_time_s": round(s["wall_time_s"], 2), "assembly_s": round(s["timings"]["assembly"], 2),
+                          "solve_s": round(s["timings"]["solve"], 2)})
+    if rows:
+        common.write_csv(args.out + ".csv", rows)
     if speed:
         common.write_csv(args.out + "_speed.csv", speed)
     lines = ["# Scale-out: memory per rank and time of the distributed mesh", "",
@@ -93,10 +96,11 @@ def main():
                          f"{sel[0]['mesh_read_distribute_s']:.1f} |")
     if speed:
         lines += ["", f"Full heart (h = 1.6 mm), {args.speed_steps} steps:", "",
-                  "| ranks | wall (s) | Newton iterations | speed-up |", "|---|---|---|---|"]
+                  "| ranks | wall (s) | assembly (s) | linear solve (s) | Newton iterations | speed-up |",
+                  "|---|---|---|---|---|---|"]
         for r in speed:
-            lines.append(f"| {r['ranks']} | {r['wall_time_s']:.1f} | {r['newton_iterations']} | "
-                         f"{speed[0]['wall_time_s'] / r['wall_time_s']:.2f} |")
+            lines.append(f"| {r['ranks']} | {r['wall_time_s']:.1f} | {r['assembly_s']:.1f} | {r['solve_s']:.1f} | "
+                         f"{r['newton_iterations']} | {speed[0]['wall_time_s'] / r['wall_time_s']:.2f} |")
     with open(args.out + ".md", "w") as f:
         f.write("\n".join(lines) + "\n")
     print("\n".join(lines))
