@@ -97,7 +97,12 @@ void OutputStage::accept(const AcceptedStep& step) {
   output_s_ += seconds(t0);
 }
 
+// The last probe values go into the checkpoint too: a run restarted from a checkpoint at its
+// end time takes no step, and its summary still reports them.
 void OutputStage::state(CheckpointState& c) {
+  if (c.reading()) last_values_.assign(columns_.size(), 0.0);
+  if (last_values_.size() == columns_.size())
+    for (std::size_t i = 0; i < columns_.size(); ++i) c.entry("probe_" + columns_[i], last_values_[i]);
   if (!in_.analytic) return;
   c.entry("error2", error2_);
   c.entry("reference2", reference2_);

@@ -162,6 +162,22 @@ def main():
     # CG to 1e-12, as niederer_mpi: at its default tolerance the partitions' solves differ by 1e-10.
     checks += case(exe, out, "niederer_2to3", niederer, ep_sets + ["electrophysiology.linear_rtol=1e-12"],
                    "checkpoint_000200.h5", np=3, np_killed=2)
+    # A restart from the checkpoint at the end time takes no step; its summary still has the final
+    # probes (a kill between that checkpoint and the summary leaves such a run).
+    ended = os.path.join(out, "niederer_ended")
+    shutil.rmtree(ended, ignore_errors=True)
+    shutil.copytree(os.path.join(out, "niederer_reference"), ended)
+    os.remove(os.path.join(ended, "summary.json"))
+    p = subprocess.run(command(exe, niederer, ended, ep_sets, 1, ["--restart", ended]), capture_output=True, text=True,
+                       timeout=600)
+    with open(os.path.join(out, "niederer_reference", "summary.json")) as f:
+        want = json.load(f)["probes"]
+    got = {}
+    if p.returncode == 0:
+        with open(os.path.join(ended, "summary.json")) as f:
+            got = json.load(f)["probes"]
+    checks.append((f"a restart from the final checkpoint (exit {p.returncode}) reports the final probes: "
+                   f"{len(got)} of {len(want)}, equal: {got == want}", p.returncode == 0 and got == want))
     # A previous run is not overwritten silently.
     p = subprocess.run(command(exe, heart, os.path.join(out, "porous_heart_reference"), heart_sets, 1),
                        capture_output=True, text=True, timeout=600)
