@@ -10,11 +10,14 @@
 // the Physiome repository) run by CVODE in the Myokit paper's examples (Clerx et al., Prog Biophys
 // Mol Biol 120:100, 2016; repository myokit/pbmb-2016, example-2-transmural-differences.ipynb):
 // 50 beats at 1 Hz from the CellML epicardial state, then one logged beat with the stimulus at
-// t = 10 ms, saved as ttp-2006-{Epicardial,Endocardial,Mid-myocardial}.csv. The initial states and
-// the voltages below are rows of those files.
+// t = 10 ms, saved as ttp-2006-{Epicardial,Endocardial,Mid-myocardial}.csv (commit 39e65f79). Their
+// time, V and Ca_i columns are tests/data/ten_tusscher_2006/myokit_{epi,endo,mid}.csv (445-564 rows
+// at CVODE's own output times over 0-500 ms); the initial states below are their first rows.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -29,10 +32,6 @@ namespace {
 constexpr double kDtMs = 0.001;
 constexpr double kStimAmplitude = 52.0;  // uA/uF, > 0 depolarises
 
-struct Probe {
-  double t_ms, v_mV;
-};
-
 struct Beat {
   double v_rest = 0.0;   // at the stimulus onset (mV)
   double v_peak = -1e9;  // (mV)
@@ -40,7 +39,8 @@ struct Beat {
   double notch = 0.0;    // peak minus the minimum in the 50 ms after the peak (mV)
   double dome = 0.0;     // rise of V after that minimum, within 150 ms (mV): the spike-and-dome
   double ca_peak = 0.0;  // (uM)
-  std::vector<double> v_at;  // V at the probe times
+  std::vector<double> v_at;   // V at the probe times (mV)
+  std::vector<double> ca_at;  // Ca_i at the probe times (uM)
 };
 
 // Integrates from y at t = 0 to t_end_ms with stimuli [k 1000 + stim_ms, + 1 ms); measures the beat
@@ -59,10 +59,13 @@ Beat run(const ActivationModel& m, std::vector<double>& y, double stim_ms, doubl
     ActivationInputs in;
     in.I_stim = (t0 >= stim_ms - 1e-9 && phase < 1.0 - 1e-9) ? kStimAmplitude : 0.0;
     if (std::abs(t0 - last_stim) < 0.5 * kDtMs) b.v_rest = y[0];
-    const double v0 = y[0];
+    const double v0 = y[0], ca0 = m.outputs(y, in).Ca_i;
     integrator.step(1e-3 * t0, 1e-3 * kDtMs, in, y);
+    const double ca1 = m.outputs(y, in).Ca_i;
     while (ip < probes.size() && probes[ip] <= t1 + 1e-12) {
-      b.v_at.push_back(v0 + (y[0] - v0) * (probes[ip] - t0) / kDtMs);
+      const double s = (probes[ip] - t0) / kDtMs;
+      b.v_at.push_back(v0 + (y[0] - v0) * s);
+      b.ca_at.push_back(ca0 + (ca1 - ca0) * s);
       ++ip;
     }
     if (t1 > last_stim) {
@@ -91,6 +94,53 @@ Beat run(const ActivationModel& m, std::vector<double>& y, double stim_ms, doubl
   b.notch = b.v_peak - v_beat[inotch];
   b.dome = v_after - v_beat[inotch];
   return b;
+}
+
+// A logged Myokit beat: t (ms), V (mV), Ca_i (converted from mM to uM).
+struct Trace {
+  std::vector<double> t, v, ca;
+};
+
+Trace read_myokit_trace(const std::string& variant) {
+  const std::string path = std::string(PORO_SOURCE_DIR) + "/tests/data/ten_tusscher_2006/myokit_" + variant + ".csv";
+  std::ifstream in(path);
+  EXPECT_TRUE(in.good()) << path;
+  Trace tr;
+  std::string line;
+  std::getline(in, line);  // header: t_ms,V_mV,Ca_i_mM
+  while (std::getline(in, line)) {
+    std::istringstream row(line);
+    std::string t, v, ca;
+    std::getline(row, t, ',');
+    std::getline(row, v, ',');
+    std::getline(row, ca, ',');
+    tr.t.push_back(std::stod(t));
+    tr.v.push_back(std::stod(v));
+    tr.ca.push_back(1000.0 * std::stod(ca));
+  }
+  return tr;
+}
+
+// The reference's APD90 from its logged rows: V at the stimulus onset as rest, the largest logged
+// V as peak, the 90 % crossing interpolated between rows.
+double trace_apd90(const Trace& tr, double stim_ms) {
+  std::size_t i0 = 0, ipk = 0;
+  while (tr.t[i0] < stim_ms) ++i0;
+  for (std::size_t i = 0; i < tr.v.size(); ++i)
+    if (tr.v[i] > tr.v[ipk]) ipk = i;
+  const double v90 = tr.v[ipk] - 0.9 * (tr.v[ipk] - tr.v[i0]);
+  for (std::size_t i = ipk + 1; i < tr.v.size(); ++i)
+    if (tr.v[i] < v90) {
+      const double s = (tr.v[i - 1] - v90) / (tr.v[i - 1] - tr.v[i]);
+      return tr.t[i - 1] + s * (tr.t[i] - tr.t[i - 1]) - stim_ms;
+    }
+  return NAN;
+}
+
+double rms(const std::vector<double>& a, const std::vector<double>& b) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) sum += (a[i] - b[i]) * (a[i] - b[i]);
+  return std::sqrt(sum / a.size());
 }
 
 std::vector<double> initial_state(const ActivationModel& m) {
@@ -152,61 +202,63 @@ TEST(TenTusscher2006, GatesAgreeWithRhs) {
   }
 }
 
-// One beat from Myokit's 50-beat 1 Hz state against its CVODE trace (see the file comment). The
-// model is the same (its rhs equals the CellML-generated code's to round-off, checked when it was
-// written) and forward Euler at 1 us is converged here (halving dt moves V by < 0.02 mV), so the
-// tolerance is the reference's own accuracy: CVODE at Myokit's default tolerances (rel 1e-4)
-// drifts by ~1e-4 of the 300-400 ms action potential, 0.03-0.1 ms, i.e. up to ~0.2 mV where V
-// falls at 2.3 mV/ms. Measured: epi <= 0.02, mid 0.06, endo 0.14 mV (converged in dt: 0.13).
-// Epicardial cell: V_rest -85.47 mV, peak 38.03 mV at 11.3 ms (the largest logged value, so a
-// lower bound by ~0.1 mV), 90 % repolarisation (-73.12 mV) at t = 314.16 ms, i.e. APD90 = 304.2 ms
-// from the stimulus (interpolated between logged rows); Ca_i 0.6560 uM at 95.09 ms.
+// One beat from Myokit's 50-beat 1 Hz state against its CVODE trace over the whole beat (see the
+// file comment): V and Ca_i at every logged time from the stimulus (t = 10 ms) to 500 ms, 437-560
+// rows per variant, with ours interpolated linearly within its 1 us steps. Forward Euler at 1 us is
+// converged here (halving dt moves V by < 0.02 mV), so what is left is the reference's accuracy:
+// CVODE at Myokit's default tolerances (rel 1e-4) drifts by ~1e-4 of the 300-400 ms action
+// potential, i.e. 0.03-0.1 ms, up to ~0.2 mV where V falls at 2.3 mV/ms and ~0.6 mV on the upstroke
+// (300 mV/ms, one CVODE step of a few us). Measured: V RMS 0.078 / 0.140 / 0.120 mV (epi, endo,
+// mid), largest 0.48 / 0.59 / 0.59 mV; Ca_i RMS 2.3e-4 / 2.8e-4 / 1.6e-4 of its peak; APD90
+// 304.167 / 304.483 / 401.753 ms against the trace's 304.162 / 304.548 / 401.784 ms.
 TEST(TenTusscher2006, OneBeatMatchesMyokitReferenceTraces) {
   struct Case {
     const char* name;
+    const char* file;
     std::vector<double> y0;
-    std::vector<Probe> probes;
   };
   const std::vector<Case> cases = {
-      {"ten_tusscher_2006_epi",
+      {"ten_tusscher_2006_epi", "epi",
        {-85.4691382769975, 0.00010288927672117748, 3.4313513530735005, 0.00021239620321026112, 9.25226499916683,
         136.2834360742156, 0.0016304520536081165, 0.7514043831759135, 0.7510035758154476, 0.00020497021159936803,
         0.4736605166150857, 0.003214694803985889, 2.3222895529936808e-08, 0.9999979417601945, 3.2663705047509486e-05,
-        0.9757554654345898, 0.9994013789653052, 0.9999710319089822, 0.9887475377497944},
-       {{95.0881991727703, 24.1994408471789}, {117.962600341580, 22.7096919334456},
-        {313.736798493067, -72.3607722528916}, {315.673563835165, -75.5068392684471}}},
-      {"ten_tusscher_2006_endo",  // (the row at t = 0.0017 ms)
+        0.9757554654345898, 0.9994013789653052, 0.9999710319089822, 0.9887475377497944}},
+      {"ten_tusscher_2006_endo", "endo",  // (the row at t = 0.0017 ms)
        {-85.51247509877898, 0.00010079900120312765, 3.3259010350323712, 0.00021053461726917825, 8.98266647217215,
         136.57075850202278, 0.0016151698858566164, 0.7525698247767371, 0.7521745945157868, 0.0002038443791714694,
         0.4741107159140539, 0.0032066682363723923, 2.305575630808175e-08, 0.6351350835357249, 3.247551609050403e-05,
-        0.9757968261279154, 0.9994008130558916, 0.9999702909120232, 0.9886869676651269},
-       {{307.136706228053, -56.3517021461824}, {308.026848805196, -58.4376348317972}}},
-      {"ten_tusscher_2006_mid",  // (the row at t = 0.0042 ms)
+        0.9757968261279154, 0.9994008130558916, 0.9999702909120232, 0.9886869676651269}},
+      {"ten_tusscher_2006_mid", "mid",  // (the row at t = 0.0042 ms)
        {-85.3118326900839, 0.00011533860505103788, 4.1185536657798885, 0.00023363904885297587, 9.196479693815048,
         136.22693199016905, 0.0016859372083838273, 0.7471304730846906, 0.7462276042241589, 0.00021416001126167754,
         0.4720264181352944, 0.003354563443626118, 2.3840472817941007e-08, 0.9999978758116989, 3.33560832159468e-05,
-        0.9573532187417377, 0.9991386916408768, 0.9999580903029667, 0.9868936550313417},
-       {{407.320639162185, -63.4056503731012}, {408.744376283432, -66.7185187102084}}},
+        0.9573532187417377, 0.9991386916408768, 0.9999580903029667, 0.9868936550313417}},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.name);
+    const Trace ref = read_myokit_trace(c.file);
+    std::vector<double> t, v_ref, ca_ref;  // the logged rows from the stimulus on
+    for (std::size_t i = 0; i < ref.t.size(); ++i)
+      if (ref.t[i] >= 10.0) {
+        t.push_back(ref.t[i]);
+        v_ref.push_back(ref.v[i]);
+        ca_ref.push_back(ref.ca[i]);
+      }
+    ASSERT_GE(t.size(), 200u);
     const auto m = builtin().activation.create_default(c.name);
-    std::vector<double> y = c.y0, t_probe;
-    for (const auto& p : c.probes) t_probe.push_back(p.t_ms);
-    const Beat b = run(*m, y, 10.0, c.probes.back().t_ms + 1.0, t_probe);
-    ASSERT_EQ(b.v_at.size(), c.probes.size());
-    for (std::size_t i = 0; i < c.probes.size(); ++i)
-      EXPECT_NEAR(b.v_at[i], c.probes[i].v_mV, 0.25) << "t = " << c.probes[i].t_ms << " ms";
-    if (std::string(c.name) == "ten_tusscher_2006_epi") {
-      EXPECT_NEAR(b.v_peak, 38.03, 0.3);
-      EXPECT_NEAR(b.apd90, 304.16, 0.5);
+    std::vector<double> y = c.y0;
+    const Beat b = run(*m, y, 10.0, t.back() + 1e-3, t);
+    ASSERT_EQ(b.v_at.size(), t.size());
+    double v_max = 0.0, ca_top = 0.0;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      v_max = std::max(v_max, std::abs(b.v_at[i] - v_ref[i]));
+      ca_top = std::max(ca_top, ca_ref[i]);
     }
+    EXPECT_LT(rms(b.v_at, v_ref), 0.25);
+    EXPECT_LT(v_max, 1.0);
+    EXPECT_LT(rms(b.ca_at, ca_ref), 1e-3 * ca_top);
+    EXPECT_NEAR(b.apd90, trace_apd90(ref, 10.0), 1.0);
   }
-  // Ca_i in the plateau (epicardial, t = 95.09 ms): 0.6560 uM, to 0.5 %.
-  const auto epi = builtin().activation.create_default("ten_tusscher_2006_epi");
-  std::vector<double> y = cases[0].y0;
-  run(*epi, y, 10.0, 95.088);
-  EXPECT_NEAR(epi->outputs(y, {}).Ca_i, 0.6560, 0.0033);
 }
 
 // Paced from each variant's published (CellML) 1 Hz state: the second beat is already within ~1 ms
