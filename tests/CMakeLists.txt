@@ -90,6 +90,17 @@ endforeach()
 add_test(NAME mms_poro COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/mms/poro_mms.py study
          $<TARGET_FILE:poroheart> --out ${VOUT}/mms_poro --quick --check)
 set_tests_properties(mms_poro PROPERTIES LABELS "coarse" TIMEOUT 900)
+# The mixed incompressible solid by a manufactured twist (det F = 1 exactly; tools/mms/
+# incompressible_mms.py): Taylor-Hood and P1-P1 orders in h in 2D, and a 5 % wrong c1 is caught.
+add_test(NAME mms_incompressible COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/mms/incompressible_mms.py study
+         $<TARGET_FILE:poroheart> --out ${VOUT}/mms_incompressible --quick --check)
+set_tests_properties(mms_incompressible PROPERTIES LABELS "coarse" TIMEOUT 600)
+# The monodomain equation with the FitzHugh-Nagumo membrane by a manufactured potential (tools/mms/
+# monodomain_mms.py, the applied current from electrophysiology.source): P1 orders in h (L2 2,
+# H1 1) and first order in dt (Godunov splitting), and a 10 % wrong c1 is caught.
+add_test(NAME mms_monodomain COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/mms/monodomain_mms.py study
+         $<TARGET_FILE:poroheart> --out ${VOUT}/mms_monodomain --quick --check)
+set_tests_properties(mms_monodomain PROPERTIES LABELS "coarse" TIMEOUT 600)
 add_test(NAME terzaghi_mpi COMMAND ${CHECK_RUN} parallel $<TARGET_FILE:poroheart> ${BENCH}/terzaghi.yaml
          ${VOUT}/terzaghi_mpi --set mesh.parameters.ny=20 --set time.t_end=20 --np 2 --rtol 1e-8)
 add_test(NAME mandel_mpi COMMAND ${CHECK_RUN} parallel $<TARGET_FILE:poroheart> ${BENCH}/mandel.yaml
@@ -126,6 +137,13 @@ set_tests_properties(fiber_files_mpi PROPERTIES LABELS "mpi" TIMEOUT 300 PROCESS
 add_test(NAME activation_seed COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verification/activation.py
          $<TARGET_FILE:poroheart> ${VOUT}/activation ${CMAKE_SOURCE_DIR})
 set_tests_properties(activation_seed PROPERTIES LABELS "coarse" TIMEOUT 300)
+# Land et al. 2017 twitch driven by a ten Tusscher calcium transient (poroheart cell --chain): the
+# tension against the Land equations integrated independently in the script (scipy Radau,
+# parameters from the authors' released code): RMS < 1e-3 of the peak, first order in dt, and a
+# 5 % wrong k_ws is caught.
+add_test(NAME land_twitch COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verification/land_twitch.py
+         $<TARGET_FILE:poroheart> ${VOUT}/land_twitch)
+set_tests_properties(land_twitch PROPERTIES LABELS "coarse" TIMEOUT 300)
 # The same law driven by a given signal: an expression or a table of the built-in curve, a
 # travelling activation integrated at each quadrature point, and its restart from a checkpoint.
 add_test(NAME activation_signal COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verification/activation_signal.py
@@ -199,10 +217,12 @@ set_tests_properties(interrupt_mpi PROPERTIES LABELS "mpi" TIMEOUT 900 PROCESSOR
 # structured Tet4). dx = 0.5 mm here, where the 1.5 mm stimulus cube is made of whole cells: P8
 # must meet the published 55.8-56.0 ms within 1 ms, P1 (in the stimulus) 1.24 ms; np = 2 agrees to
 # 1e-8 (with CG at rtol 1e-12: the block-Jacobi preconditioner differs with the partition, and the
-# upstroke amplifies the solver's tolerance in the potential field). Under "verification", the default dx = 0.2 mm at dt = 0.01 ms (the reproduction's dt): P8 within 1 ms of the published
-# same-resolution reproduction (FEniCS beat's table, P1 tetrahedra, dx 0.2, dt 0.01: 38.42 ms); and,
-# with the stimulus on the cells inside the cube as that reproduction has it (the cube [0, 1.4]^3
-# at this dx), all nine points within 0.5 ms of its table (README).
+# upstroke amplifies the solver's tolerance in the potential field). Under "verification": the
+# default dx = 0.2 mm at dt = 0.005 ms, P8 against the published 38.2 ms within 1 ms, the sum of the
+# discretisation spreads measured at this dx (the mesh dx 0.2 -> 0.1: 0.38 ms, the stimulus on
+# cut cells: 0.50 ms, dt 0.01 -> 0.005: 0.11 ms; docs/verification.md); and at dt = 0.01 ms, with
+# the stimulus on the cells inside the cube as FEniCS beat's reproduction has it (the cube
+# [0, 1.4]^3 at this dx), all nine points within 0.5 ms of its table (P1 tetrahedra, dx 0.2).
 add_test(NAME niederer_coarse COMMAND ${CHECK_RUN} expect $<TARGET_FILE:poroheart> ${BENCH}/niederer.yaml
          ${VOUT}/niederer_coarse --set mesh.parameters.h=0.5 --expect activation_P1=0.00124:0.0001
          --expect activation_P8=0.0559:0.001)
@@ -210,7 +230,7 @@ add_test(NAME niederer_mpi COMMAND ${CHECK_RUN} parallel $<TARGET_FILE:poroheart
          ${VOUT}/niederer_mpi --set mesh.parameters.h=0.5 --set time.t_end=0.04 --set electrophysiology.linear_rtol=1e-12
          --np 2 --rtol 1e-8)
 add_test(NAME niederer COMMAND ${CHECK_RUN} expect $<TARGET_FILE:poroheart> ${BENCH}/niederer.yaml
-         ${VOUT}/niederer --set electrophysiology.dt=1e-5 --expect activation_P8=0.03842:0.001)
+         ${VOUT}/niederer --set electrophysiology.dt=5e-6 --expect activation_P8=0.0382:0.001)
 add_test(NAME niederer_cells_stimulus COMMAND ${CHECK_RUN} expect $<TARGET_FILE:poroheart> ${BENCH}/niederer.yaml
          ${VOUT}/niederer_cells_stimulus --set electrophysiology.dt=1e-5 --set "electrophysiology.stimuli.0.box={min: [0, 0, 0], max: [1.4, 1.4, 1.4]}"
          --set output.fields=[] --expect activation_P1=0.00124:0.0005 --expect activation_P2=0.02909:0.0005

@@ -1,7 +1,10 @@
 #include "mesh/carp_reader.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -104,6 +107,55 @@ void read_surface(const std::string& name, const std::filesystem::path& file, in
   mesh.surface_names[name] = tag;
 }
 
+// The boundary faces of the tetrahedra (those of one cell only), outward for positively oriented
+// cells; each with its three point indices sorted, for look-ups.
+std::vector<std::array<std::int64_t, 3>> boundary_faces(const Mesh& mesh) {
+  static constexpr int kFaces[4][3] = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}};
+  std::map<std::array<std::int64_t, 3>, std::pair<int, std::array<std::int64_t, 3>>> count;
+  for (std::size_t c = 0; c < mesh.cells.size(); ++c) {
+    const auto cell = mesh.cells.cell(c);
+    for (const auto& f : kFaces) {
+      const std::array<std::int64_t, 3> face = {cell[f[0]], cell[f[1]], cell[f[2]]};
+      auto key = face;
+      std::sort(key.begin(), key.end());
+      auto& entry = count[key];
+      entry.first += 1;
+      entry.second = face;
+    }
+  }
+  std::vector<std::array<std::int64_t, 3>> out;
+  for (const auto& [key, entry] : count)
+    if (entry.first == 1) out.push_back(entry.second);
+  return out;
+}
+
+// A .vtx node set as a surface: the boundary faces whose three points are all in the set.
+void read_vertex_set(const std::string& name, const std::filesystem::path& file, int tag,
+                     const std::vector<std::array<std::int64_t, 3>>& faces, Mesh& mesh) {
+  LineReader r(file);
+  const std::size_t n = r.count("points");
+  auto kind = r.next("'intra' or 'extra'");
+  std::string word;
+  kind >> word;
+  if (word != "intra" && word != "extra") r.fail(r.line(), "expected 'intra' or 'extra' on the second line, found '" + word + "'");
+  std::vector<char> in_set(mesh.X.size(), 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    auto s = r.next("point " + std::to_string(i) + " of " + std::to_string(n));
+    in_set[static_cast<std::size_t>(read_index(s, r, mesh.X.size(), "a point index"))] = 1;
+  }
+  std::size_t found = 0;
+  for (const auto& f : faces)
+    if (in_set[f[0]] && in_set[f[1]] && in_set[f[2]]) {
+      mesh.facets.nodes.insert(mesh.facets.nodes.end(), f.begin(), f.end());
+      mesh.facets.tags.push_back(tag);
+      ++found;
+    }
+  if (found == 0)
+    throw InputError(file.string() + ": no boundary face of the mesh has all three of its points in this set of " +
+                     std::to_string(n) + " points; a .vtx surface needs the points of whole boundary faces");
+  mesh.surface_names[name] = tag;
+}
+
 }  // namespace
 
 Mesh read_carp_mesh(const std::filesystem::path& pts, const NamedSurfaceFiles& surfaces) {
@@ -114,12 +166,20 @@ Mesh read_carp_mesh(const std::filesystem::path& pts, const NamedSurfaceFiles& s
   elem.replace_extension(".elem");
   read_elements(elem, mesh);
   mesh.facets.type = CellType::Tri3;
-  int tag = 1;
-  for (const auto& [name, file] : surfaces) read_surface(name, file, tag++, mesh);
 
   // openCARP does not fix the orientation of a tetrahedron: turn the negative ones.
   for (std::size_t c = 0; c < mesh.cells.size(); ++c)
     if (signed_measure(mesh, mesh.cells.cell(c)).measure < 0.0) std::swap(mesh.cells.nodes[4 * c + 1], mesh.cells.nodes[4 * c + 2]);
+  int tag = 1;
+  std::vector<std::array<std::int64_t, 3>> faces;
+  for (const auto& [name, file] : surfaces) {
+    if (file.extension() != ".vtx") {
+      read_surface(name, file, tag++, mesh);
+      continue;
+    }
+    if (faces.empty()) faces = boundary_faces(mesh);
+    read_vertex_set(name, file, tag++, faces, mesh);
+  }
   const BadCells bad = find_bad_cells(mesh);
   if (bad.count > 0)
     throw InputError(at_location(elem.string(), static_cast<int>(bad.first) + 2,

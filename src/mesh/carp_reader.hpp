@@ -4,7 +4,10 @@
 //   NAME.elem  the number of elements on the first line, then one element per line: its type,
 //              its 0-based point indices and an optional integer region tag ("Tt 0 1 2 3 2");
 //   a .surf    (one per named boundary surface) the number of faces on the first line (anything
-//              after the number is ignored), then "Tr i j k" per line.
+//              after the number is ignored), then "Tr i j k" per line;
+//   or a .vtx  a node set: the number of points, "intra" or "extra", then one 0-based point index
+//              per line; the surface is made of the mesh's boundary faces whose three points are
+//              all in the set.
 // Only tetrahedra (Tt) are read for now: an element of another type (Hx, Py, Pr, Oc, Tr, Qd, Ln)
 // is refused with its line. Regions are named by their tag ("1", "2", ...; tag 0 when the
 // column is absent); surfaces by the names given. Tetrahedra with negative volume get their

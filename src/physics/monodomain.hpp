@@ -12,7 +12,9 @@
 // cell model (its inputs: the cell model's outputs, V_m and Ca_i), giving the active tension at the
 // nodes. A stimulus in a box or region (indicator chi) reaches node i with the weight
 // int N_i chi / int N_i, the lumped finite-element load of the source term, so the stimulated
-// volume is the box's whatever the mesh; nodes on the box's faces get part of the current. The
+// volume is the box's whatever the mesh; nodes on the box's faces get part of the current. An
+// applied current given as an expression I(x, t) (e.g. a manufactured solution's) reaches node i
+// as its value at the node and the middle of the cell step. The
 // activation time of a node is the first upward crossing of `threshold`, interpolated linearly
 // within the step.
 #include <petscksp.h>
@@ -22,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "core/expression.hpp"
 #include "core/petsc_handle.hpp"
 #include "fem/dof_layout.hpp"
 #include "fibers/fiber_field.hpp"
@@ -56,6 +59,8 @@ struct ElectrophysiologyOptions {
   double linear_rtol = 1e-10;       // CG tolerance of the diffusion solve (relative)
   CellIntegratorOptions integrator;
   std::vector<Stimulus> stimuli;
+  std::shared_ptr<const Expression> source;  // optional applied current I(x, t) (uA/cm^3)
+  double source_scale = 0.0;                 // to uA/uF: 1 / (10 chi C_m)
   std::shared_ptr<const FiberField> fibers;  // the scene's fiber field, else `frame` everywhere
   FiberFrame frame;
 };

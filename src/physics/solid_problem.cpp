@@ -5,7 +5,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <set>
+#include <sstream>
 
+#include "core/collectively.hpp"
 #include "core/errors.hpp"
 #include "core/petsc_error.hpp"
 #include "physics/facet_terms.hpp"
@@ -16,6 +19,48 @@ namespace {
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Taylor-Hood's pressure is a Lagrange multiplier: a corner node whose cells have every
+// displacement component held by Dirichlet conditions has nothing to act on (its row of the
+// constraint is zero) and the system is singular, e.g. a Tet10 at a box corner where three held
+// faces meet. Refused before the first solve, naming the node and the surfaces (collective).
+void check_pressure_determined(const Mesh& mesh, const DofLayout& dofs, const std::vector<BoundaryCondition>& bcs) {
+  std::vector<int> held(mesh.X.size(), 0);  // bit k: component k is prescribed
+  std::vector<std::set<std::string>> by(mesh.X.size());
+  for (const auto& bc : bcs) {
+    if (bc.kind != BcKind::Dirichlet) continue;
+    for (auto n : surface_nodes(mesh, bc.tag)) {
+      for (int k = 0; k < dofs.ncomp; ++k)
+        if (bc.components[k]) held[n] |= 1 << k;
+      by[n].insert(bc.surface);
+    }
+  }
+  const int all = (1 << dofs.ncomp) - 1;
+  std::vector<char> free_near(mesh.X.size(), 0);  // a corner node with a free displacement in one of its cells
+  std::vector<char> corner(mesh.X.size(), 0);
+  const int nc = corner_count(mesh.cells.type);
+  for (std::size_t c = 0; c < mesh.cells.size(); ++c) {
+    const auto cell = mesh.cells.cell(c);
+    const bool any_free = std::any_of(cell.begin(), cell.end(), [&](std::int64_t n) { return held[n] != all; });
+    for (int a = 0; a < nc; ++a) {
+      corner[cell[a]] = 1;
+      if (any_free) free_near[cell[a]] = 1;
+    }
+  }
+  collectively(dofs.comm, [&] {
+    for (std::size_t n = 0; n < mesh.X.size(); ++n) {
+      if (!corner[n] || free_near[n] || dofs.node_owner[n] != dofs.rank) continue;
+      std::ostringstream msg;
+      msg << "boundary_conditions: the pressure of the mixed formulation at the node (" << mesh.X[n].x() << ", "
+          << mesh.X[n].y() << ", " << mesh.X[n].z() << ") is undetermined: every displacement of its cells is held by "
+          << "the Dirichlet conditions on";
+      for (const auto& name : by[n]) msg << " '" << name << "'";
+      msg << ", so the Taylor-Hood system is singular there (a quadratic cell whose nodes all lie on held "
+          << "surfaces, e.g. where three held faces meet); hold fewer surfaces there, or only the normal component of one";
+      throw InputError(msg.str());
+    }
+  });
 }
 
 }  // namespace
@@ -31,6 +76,8 @@ SolidProblem::SolidProblem(const Mesh& mesh, const Topology& topo, const DofLayo
   for (const auto& m : materials_)
     if (m.tag >= 0 && m.tag <= max_tag) material_of_tag_[m.tag] = &m;
 
+  if (options.mixed && !options.perfusion && corner_count(mesh.cells.type) < nodes_per_cell(mesh.cells.type))
+    check_pressure_determined(mesh, dofs, bcs_);
   u_space_ = &tabulate(mesh.cells.type, options.quadrature_degree);
   if (options.has_pressure()) p_space_ = &tabulate(linear_type(mesh.cells.type), options.quadrature_degree);
   facet_space_ = &tabulate(mesh.facets.type, options.facet_quadrature_degree);

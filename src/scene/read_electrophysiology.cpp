@@ -17,6 +17,8 @@
 //       - {box: {min: [0, 0, 0], max: [1.5, 1.5, 1.5]}, start: 0, duration: 0.002, current: 50000}
 //         # or region: NAME; current in uA/cm^3 (per tissue volume, as in Niederer et al. 2011),
 //         # optional period (s) to repeat
+//     source: "..."              # optional applied current I(x, y, z, t) (uA/cm^3, an expression; > 0
+//                                #   depolarises), e.g. a manufactured solution's; stimuli may then be left out
 // Units: D = sigma / (chi C_m) = 1e5 sigma[S/m] / (chi[1/mm] C_m[uF/cm^2]) mm^2/s; the stimulus
 // per capacitance I/(chi C_m) = current[uA/cm^3] / (10 chi[1/mm] C_m[uF/cm^2]) uA/uF.
 #include "core/errors.hpp"
@@ -79,7 +81,12 @@ ElectrophysiologyOptions read_electrophysiology(const ConfigNode& node, const Me
     ep.frame = {Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()};
   }
 
-  for (const auto& st : node.child("stimuli").items()) {
+  if (auto src = node.optional_child("source")) {
+    ep.source = std::make_shared<const Expression>(*src, "the applied current (uA/cm^3)");
+    ep.source_scale = 1.0 / (10.0 * chi * Cm);
+  }
+  const auto stimuli = ep.source ? node.optional_child("stimuli") : std::optional<ConfigNode>(node.child("stimuli"));
+  for (const auto& st : stimuli ? stimuli->items() : std::vector<ConfigNode>{}) {
     Stimulus stim;
     if (st.has("box") == st.has("region")) st.fail("a stimulus needs either a box {min, max} or a region");
     if (st.has("box")) {

@@ -14,10 +14,11 @@ void read_solid(const std::optional<ConfigNode>& solid, const Mesh& mesh, const 
       solid ? solid->choice("formulation", "displacement", {"displacement", "mixed"}) : "displacement";
   options.mixed = formulation == "mixed";
   const CellType type = mesh.cells.type;
-  if (options.mixed && type != CellType::Tet10 && type != CellType::Tet4 && type != CellType::Tri3)
+  if (options.mixed && type != CellType::Tet10 && type != CellType::Tri6 && type != CellType::Tet4 &&
+      type != CellType::Tri3)
     solid->child("formulation")
-        .fail("the mixed formulation needs simplices: Tet10 (Taylor-Hood) or Tet4 / Tri3 (P1-P1 with a pressure "
-              "projection); the mesh " + mesh_file + " has " + std::string(cell_name(type)) + " cells");
+        .fail("the mixed formulation needs simplices: Tet10 / Tri6 (Taylor-Hood) or Tet4 / Tri3 (P1-P1 with a "
+              "pressure projection); the mesh " + mesh_file + " has " + std::string(cell_name(type)) + " cells");
   if (solid && solid->has("stabilization_modulus") && !(options.mixed && (type == CellType::Tet4 || type == CellType::Tri3)))
     solid->child("stabilization_modulus")
         .fail("the pressure projection's modulus belongs to the mixed formulation on linear cells (Tet4, Tri3); "

@@ -17,7 +17,8 @@ namespace poroheart {
 
 // mesh: {file: PATH} or {geo: PATH, parameters: {N: 40}, order: 2}, optionally perturb: 0.2
 // (interior nodes moved by up to 0.2 h, for the stress tests) and seed: N. An openCARP mesh is
-// {file: NAME.pts, surfaces: {endo: NAME_endo.surf, ...}} (NAME.elem next to NAME.pts). scale: the
+// {file: NAME.pts, surfaces: {endo: NAME_endo.surf, base: NAME_base.vtx, ...}} (NAME.elem next to NAME.pts;
+// a .vtx node set names the boundary faces whose points it holds). scale: the
 // factor from the file's length unit to mm (default 1; 0.001 for openCARP, whose unit is um).
 Mesh read_scene_mesh(const ConfigNode& node, std::string& mesh_file, MPI_Comm comm) {
   int rank = 0;

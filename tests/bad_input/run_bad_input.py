@@ -323,7 +323,7 @@ def make_cases(base, geo, order2_mesh):
              err=["file not found", "nosuch.geo"], at=("mesh.geo", r"geo: nosuch.geo")))
     add(Case("mesh_unknown_extension", edited(B, ("mesh", {"file": "beam.stl"})), files={"beam.stl": "solid beam\n"},
              err=["beam.stl", "unknown mesh format '.stl'", ".msh", ".vtu", ".pts"], at=("mesh.file", r"file: beam.stl")))
-    # openCARP meshes (NAME.pts + NAME.elem, .surf surfaces): each error at its file and line.
+    # openCARP meshes (NAME.pts + NAME.elem, .surf or .vtx surfaces): each error at its file and line.
     pts = "4\n0 0 0\n1000 0 0\n0 1000 0\n0 0 1000\n"
     carp = lambda **m: edited(B, ("mesh", {"file": "one.pts", **m}))  # noqa: E731
     add(Case("carp_elem_missing", carp(), files={"one.pts": pts}, err=["one.elem", "file not found"],
@@ -350,6 +350,15 @@ def make_cases(base, geo, order2_mesh):
     add(Case("carp_surface_file_missing", carp(surfaces={"top": "nosuch.surf"}),
              files={"one.pts": pts, "one.elem": "1\nTt 0 1 2 3 1\n"},
              err=["file not found", "nosuch.surf"], at=("mesh.surfaces.top", r"top: nosuch.surf")))
+    add(Case("carp_vtx_no_whole_face", carp(surfaces={"base": "base.vtx"}),
+             files={"one.pts": pts, "one.elem": "1\nTt 0 1 2 3 1\n", "base.vtx": "2\nintra\n0\n1\n"},
+             err=["base.vtx", "no boundary face of the mesh has all three of its points in this set of 2 points"]))
+    add(Case("carp_vtx_not_intra_extra", carp(surfaces={"base": "base.vtx"}),
+             files={"one.pts": pts, "one.elem": "1\nTt 0 1 2 3 1\n", "base.vtx": "3\n0\n1\n2\n"},
+             err=["base.vtx:2", "expected 'intra' or 'extra' on the second line, found '0'"]))
+    add(Case("carp_vtx_index_out_of_range", carp(surfaces={"base": "base.vtx"}),
+             files={"one.pts": pts, "one.elem": "1\nTt 0 1 2 3 1\n", "base.vtx": "3\nextra\n0\n1\n9\n"},
+             err=["base.vtx:5", "point index 9 out of range"]))
     add(Case("carp_scale_negative", carp(scale=-1.0), files={"one.pts": pts, "one.elem": "1\nTt 0 1 2 3 1\n"},
              err=["scale", "> 0"], at=("mesh.scale", r"scale: -1")))
     one_tet_scene = edited(B, ("mesh", {"file": "one_tet.msh"}),
@@ -427,6 +436,13 @@ def make_cases(base, geo, order2_mesh):
              err=["the mixed formulation needs simplices", "Hex8 cells"], at=("solid.formulation", r"formulation: mixed")))
     add(Case("stabilization_modulus_without_mixed", edited(B, ("solid.stabilization_modulus", 5.0)),
              err=["belongs to the mixed formulation on linear cells"], at=("solid.stabilization_modulus", r"stabilization_modulus:")))
+    add(Case("mixed_tet10_pressure_undetermined", edited(B, ("mesh", order2_mesh), ("solid.formulation", "mixed"),
+                                                         ("boundary_conditions", [
+                                                             {"surface": "x0", "type": "dirichlet"},
+                                                             {"surface": "y0", "type": "dirichlet"},
+                                                             {"surface": "z0", "type": "dirichlet"}])),
+             err=["the pressure of the mixed formulation at the node (0, 0, 0) is undetermined", "'x0' 'y0' 'z0'",
+                  "Taylor-Hood system is singular"]))
     add(Case("stabilization_modulus_on_tet10", edited(B, ("mesh", order2_mesh), ("solid.formulation", "mixed"),
                                                      ("solid.stabilization_modulus", 5.0)),
              err=["Taylor-Hood needs none"], at=("solid.stabilization_modulus", r"stabilization_modulus:")))
@@ -783,6 +799,18 @@ def make_cases(base, geo, order2_mesh):
     add(Case("ep_field_without_electrophysiology", edited(B, ("output.fields", ["potential"])),
              err=["'potential' needs an electrophysiology block"]))
     add(Case("ep_quadratic_mesh", edited(EP, ("mesh", order2_mesh)), err=["electrophysiology needs a mesh of linear cells"]))
+    add(Case("ep_source_unknown_variable", edited(EP, ("electrophysiology.source", "1000 * V")),
+             err=["unknown variable 'V'", "electrophysiology.source"]))
+    add(Case("ep_source_nan_at_run_time", edited(EP, ("electrophysiology.stimuli", DELETE),
+                                                 ("electrophysiology.source", "sqrt(0.0003 - t)"),
+                                                 ("output", {"vtu": False}), ("probes", DELETE)),
+             err=['the expression "sqrt(0.0003 - t)" gives NaN', "the applied current (uA/cm^3) must be finite"]))
+    add(Case("ep_without_stimuli_or_source", edited(EP, ("electrophysiology.stimuli", DELETE)),
+             err=["missing required key 'stimuli'"]))
+    add(Case("error_norm_potential_without_electrophysiology",
+             edited(B, ("probes", B["probes"] + [{"name": "e", "type": "error_norm", "field": "potential",
+                                                  "exact": "0"}])),
+             err=["'error_norm' needs electrophysiology"]))
 
     # -- Checkpoints, restart and the output directory.
     add(Case("checkpoint_every_zero", edited(B, ("checkpoint", {"every": 0})), err=["checkpoint.every"]))

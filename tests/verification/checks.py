@@ -30,10 +30,20 @@ def run_poroheart(exe, *args):
 
 
 def report(checks):
-    """checks: list of (text, ok). Prints them and the closing count; returns the exit code."""
+    """checks: list of (text, ok). Prints them and the closing count; returns the exit code. With
+    POROHEART_CHECK_LOG=DIR also writes them to DIR/NAME.txt, NAME the run's output directory
+    (the script's second argument, e.g. poro_mandel): tools/bench/check_logs.sh keeps these logs
+    in tools/bench/results/checks/, the data behind the numbers the docs quote from the tests."""
     failed = 0
+    lines = []
     for text, ok in checks:
         failed += not ok
-        print(("ok   " if ok else "FAIL ") + text)
-    print(f"{len(checks) - failed} passed, {failed} failed")
+        lines.append(("ok   " if ok else "FAIL ") + text)
+    lines.append(f"{len(checks) - failed} passed, {failed} failed")
+    print("\n".join(lines))
+    log_dir = os.environ.get("POROHEART_CHECK_LOG")
+    if log_dir and len(sys.argv) > 2:
+        os.makedirs(log_dir, exist_ok=True)
+        with open(os.path.join(log_dir, os.path.basename(os.path.normpath(sys.argv[2])) + ".txt"), "w") as f:
+            f.write("\n".join(lines) + "\n")
     return 1 if failed else 0

@@ -13,8 +13,9 @@ psi(F) times the unit volume:
   psi = mu/2 (I1 - 3) - mu ln J + lambda/2 (ln J)^2, resp. mu/2 (I1 - 3) with J = 1 (I1 = tr C).
 
 The Tet4_opencarp case reads the cube from openCARP files written here (NAME.pts in um, NAME.elem
-with half of its tetrahedra negatively oriented, one .surf per face): the reader, mesh.scale's
-default 1e-3 for .pts and the named surfaces must give the same exact answer.
+with half of its tetrahedra negatively oriented, one .surf per face, and y0 and x1 as .vtx node
+sets instead): the reader, mesh.scale's default 1e-3 for .pts and the named surfaces must give the
+same exact answer (x1 carries the traction: the faces found from a node set must be outward).
 
   uniaxial.py EXE OUTDIR ROOT
 """
@@ -24,6 +25,8 @@ import math
 import os
 import subprocess
 import sys
+
+from checks import report
 
 MU, LAM, T = 1.0, 2.0, 0.6
 
@@ -68,7 +71,8 @@ def incompressible(plane_strain):
 def write_opencarp_cube(stem, n):
     """The unit cube as an openCARP mesh in um: n^3 cubes of six tetrahedra each (Kuhn's, about
     the diagonal, so that three of the six are negatively oriented), and STEM_<face>.surf for
-    x0, x1, y0, y1, z0, z1 (the tetrahedra's faces that lie on the face)."""
+    x0, x1, y0, y1, z0, z1 (the tetrahedra's faces that lie on the face), and STEM_<face>.vtx, the
+    same face as the set of its points."""
     index = lambda i, j, k: (k * (n + 1) + j) * (n + 1) + i  # noqa: E731
     points = [(1000.0 * i / n, 1000.0 * j / n, 1000.0 * k / n)
               for k in range(n + 1) for j in range(n + 1) for i in range(n + 1)]
@@ -94,6 +98,9 @@ def write_opencarp_cube(stem, n):
         faces = [f for f in boundary if all(points[v][axis] == value for v in f)]
         with open(f"{stem}_{name}.surf", "w") as g:
             g.write(f"{len(faces)}\n" + "".join("Tr " + " ".join(map(str, f)) + "\n" for f in faces))
+        points_on = sorted({v for f in faces for v in f})
+        with open(f"{stem}_{name}.vtx", "w") as g:  # the same face as a node set
+            g.write(f"{len(points_on)}\nintra\n" + "".join(f"{v}\n" for v in points_on))
 
 
 CASES = [  # name, geo, parameters, order, dim, formulation
@@ -103,6 +110,7 @@ CASES = [  # name, geo, parameters, order, dim, formulation
     ("Tet10_mixed", "unit_box.geo", {"n": 1, "hex": 0}, 2, 3, "mixed"),
     ("Tet4_mixed", "unit_box.geo", {"n": 2, "hex": 0}, 1, 3, "mixed"),
     ("Tri3_mixed", "unit_square.geo", {"n": 2, "quad": 0}, 1, 2, "mixed"),
+    ("Tri6_mixed", "unit_square.geo", {"n": 2, "quad": 0}, 2, 2, "mixed"),
     ("Quad4", "unit_square.geo", {"n": 2, "quad": 1}, 1, 2, "displacement"),
     ("Tri3", "unit_square.geo", {"n": 2, "quad": 0}, 1, 2, "displacement"),
     ("Tet4_opencarp", None, {"n": 2}, 1, 3, "displacement"),
@@ -121,7 +129,7 @@ def config(root, geo, params, order, dim, formulation, out):
     if geo is None:  # the openCARP cube
         stem = os.path.join(out, "cube_opencarp")
         write_opencarp_cube(stem, params["n"])
-        surfaces = ", ".join(f"{s}: {stem}_{s}.surf" for s in ("x0", "x1", "y0", "z0"))
+        surfaces = ", ".join(f"{s}: {stem}_{s}.{'vtx' if s in ('y0', 'x1') else 'surf'}" for s in ("x0", "x1", "y0", "z0"))
         mesh, region = f"{{file: {stem}.pts, surfaces: {{{surfaces}}}}}", "tag1"
     else:
         p = ", ".join(f"{k}: {v}" for k, v in params.items())
@@ -153,7 +161,7 @@ probes:
 def main():
     exe, out, root = sys.argv[1:4]
     os.makedirs(out, exist_ok=True)
-    failed = 0
+    checks = []
     for name, geo, params, order, dim, formulation in CASES:
         cfg = os.path.join(out, name + ".yaml")
         with open(cfg, "w") as f:
@@ -161,14 +169,12 @@ def main():
         run = os.path.join(out, name)
         proc = subprocess.run([exe, "run", cfg, "-o", run, "--quiet", "--overwrite"], capture_output=True, text=True, timeout=300)
         if proc.returncode != 0:
-            print(f"FAIL {name}: exit {proc.returncode}: {proc.stderr.strip()}")
-            failed += 1
+            checks.append((f"{name}: exit {proc.returncode}: {proc.stderr.strip()}", False))
             continue
         with open(os.path.join(run, "summary.json")) as f:
             s = json.load(f)
         if s["mesh"]["cell_type"] != name.split("_")[0]:
-            print(f"FAIL {name}: the mesh has {s['mesh']['cell_type']} cells")
-            failed += 1
+            checks.append((f"{name}: the mesh has {s['mesh']['cell_type']} cells", False))
             continue
         l = incompressible(dim == 2) if formulation == "mixed" else compressible(dim == 2)
         expected = [l[k] - 1.0 for k in range(dim)]
@@ -176,13 +182,10 @@ def main():
         err = max(abs(a - b) for a, b in zip(got, expected))
         psi, psi_exact = s["probes"]["psi"], energy(l, formulation)
         psi_err = abs(psi - psi_exact) / psi_exact
-        ok = err < 1e-8 and psi_err < 1e-8
-        failed += not ok
-        print(f"{'ok  ' if ok else 'FAIL'} {name:12s} u = {[round(v, 10) for v in got]} "
-              f"analytic {[round(v, 10) for v in expected]} (error {err:.1e}); "
-              f"stored energy {psi:.10g} analytic {psi_exact:.10g} (relative error {psi_err:.1e})")
-    print(f"{len(CASES) - failed} passed, {failed} failed")
-    return 1 if failed else 0
+        checks.append((f"{name:12s} u = {[round(v, 10) for v in got]} analytic {[round(v, 10) for v in expected]} "
+                       f"(error {err:.1e}); stored energy {psi:.10g} analytic {psi_exact:.10g} "
+                       f"(relative error {psi_err:.1e})", err < 1e-8 and psi_err < 1e-8))
+    return report(checks)
 
 
 if __name__ == "__main__":

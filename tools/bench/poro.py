@@ -9,11 +9,13 @@ Each verification case runs over a ladder that refines space and time together, 
 and writes OUT/poro.csv (dofs, steps, Newton and Krylov iterations, wall and CPU time, peak RSS,
 relative space-time L2 error of the pore pressure; wall time without the comparison with the
 analytic series, which is timed apart) and OUT/terzaghi.png, OUT/mandel.png (error
-against wall time, log-log, one line per method).
+against wall time, log-log, one line per method). It also runs the shipped configs as they are
+(terzaghi, mandel, poro_hex8_4c) into OUT/poro_shipped.csv, with their final probes.
 
   tools/bench/poro.py [--quick] [--out DIR] [--exe build/poroheart]
 """
 import argparse
+import json
 import os
 import sys
 
@@ -77,6 +79,29 @@ def plot(rows, case, path):
     fig.savefig(path, dpi=110)
 
 
+def run_shipped(exe, out):
+    """The shipped configs unchanged: dofs, steps, wall time, error, the final probes."""
+    rows = []
+    for case in ("terzaghi", "mandel", "poro_hex8_4c"):
+        config = os.path.join(ROOT, "configs", "benchmarks", case + ".yaml")
+        res = common.run_poroheart(exe, config, os.path.join(out, "runs", f"{case}_shipped"), ["output.vtu=false"])
+        s = res["summary"]
+        if res["rc"] != 0 or not s:
+            print(f"  {case} (shipped): failed ({res['rc']}): {res['stderr'].strip()[:300]}")
+            continue
+        verification = s.get("timings", {}).get("verification", 0.0)
+        row = {"case": case}
+        row.update(common.metrics(s))
+        row["wall_time_s"] = round(s["wall_time_s"] - verification, 3)
+        row["error"] = s.get("errors", {}).get("pressure_l2_relative", "")
+        row["probes"] = json.dumps(s["probes"])
+        row["load_average"] = common.load_average()
+        rows.append(row)
+        print(f"  {case:12s} shipped: dofs {row['dofs']:6d} steps {row['steps']:5d} wall {row['wall_time_s']:8.2f} s "
+              f"error {row['error']}", flush=True)
+    common.write_csv(os.path.join(out, "poro_shipped.csv"), rows)
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true", help="the three coarsest levels only")
@@ -84,8 +109,12 @@ def main():
     ap.add_argument("--exe", default=os.path.join(ROOT, "build", "poroheart"))
     ap.add_argument("--only", default="", help="case_method prefixes to run, comma separated (all by default)")
     ap.add_argument("--runs", default=None, help="run directories go under RUNS/runs (default: OUT)")
+    ap.add_argument("--shipped-only", action="store_true", help="only the shipped configs (poro_shipped.csv)")
     args = ap.parse_args()
     os.makedirs(args.out, exist_ok=True)
+    run_shipped(args.exe, args.runs or args.out)
+    if args.shipped_only:
+        return
     levels = {"terzaghi": range(3 if args.quick else 5), "mandel": range(3 if args.quick else 4)}
     rows = []
     for case, lv in levels.items():

@@ -29,15 +29,14 @@ DIR/mms_poro.csv and prints the observed orders; --check exits 1 when an order i
 expected range. Two mutants (the scene's kappa 5 % off, its fiber at 60 instead of 30 deg) must
 lose the pressure's order: the study can fail.
 """
-import argparse
-import csv
-import json
 import math
 import os
-import subprocess
 import sys
 
 import sympy as sp
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from mms_common import finish, mu_text, q, run_scene, study_parser  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 X = sp.symbols("x y z")
@@ -110,34 +109,6 @@ def derive(dim, time="sine"):
     return {"u": u, "grad": grad, "p": p, "b": b, "s": source, "J": J}
 
 
-class MuParserPrinter(sp.printing.str.StrPrinter):
-    """sympy -> muParser: ^ for powers, pi, full-precision numbers."""
-
-    def _print_Pow(self, e):
-        if e.exp == sp.Rational(1, 2):
-            return f"sqrt({self._print(e.base)})"
-        return f"({self._print(e.base)})^({self._print(e.exp)})"
-
-    def _print_Pi(self, e):
-        return "pi"
-
-    def _print_Float(self, e):
-        return repr(float(e))
-
-    def _print_Rational(self, e):
-        return f"({e.p}/{e.q})"
-
-    def _print_Exp1(self, e):
-        return "_e"
-
-
-def mu_text(e):
-    """One muParser expression; common subexpressions named first (c0 = ...; c1 = ...; value)."""
-    printer = MuParserPrinter()
-    parts, (value,) = sp.cse([e], symbols=sp.numbered_symbols("c"))
-    return "; ".join([f"{name} = {printer.doprint(v)}" for name, v in parts] + [printer.doprint(value)])
-
-
 def ranges(d, dim, n=21):  # for the docs: how far from linear the solution is
     """Largest strain |Grad u|, and the range of J and phi over a grid at t = 1."""
     fJ = sp.lambdify(X[:dim], d["J"].subs(T, 1))
@@ -163,10 +134,6 @@ def texts(dim, time):
                        "grad": [[mu_text(d["grad"][i, j]) for j in range(dim)] for i in range(dim)],
                        "b": [mu_text(c) for c in d["b"]], "s": mu_text(d["s"])}
     return _CACHE[dim, time]
-
-
-def q(s):
-    return json.dumps(s)  # a YAML double-quoted string
 
 
 def config(dim, n, order, dt, theta, time="sine"):
@@ -212,16 +179,7 @@ probes:
 
 def run(exe, out, name, text):
     """Runs one scene; returns its final errors, iterations and wall time."""
-    os.makedirs(out, exist_ok=True)
-    cfg = os.path.join(out, name + ".yaml")
-    with open(cfg, "w") as f:
-        f.write(text)
-    p = subprocess.run([exe, "run", cfg, "-o", os.path.join(out, name), "--quiet", "--overwrite"],
-                       capture_output=True, text=True, timeout=3000)
-    if p.returncode != 0:
-        sys.exit(f"FAIL {name}: exit {p.returncode}: {p.stderr.strip()[-3000:]}")
-    with open(os.path.join(out, name, "summary.json")) as f:
-        s = json.load(f)
+    s = run_scene(exe, out, name, text)
     return {"e_u_L2": s["probes"]["e_u_L2"], "e_u_H1": s["probes"]["e_u_H1"], "e_p_L2": s["probes"]["e_p_L2"],
             "newton_iterations": s["newton_iterations"], "wall_time_s": round(s["wall_time_s"], 3)}
 
@@ -322,32 +280,13 @@ def study(exe, out, quick, check, csv_path=None, mutants_only=False):
             print(f"{'ok  ' if ok else 'FAIL'} {what} (expected {e[0]}, asserted in [{e[1]:g}, {e[2]:g}])")
             if not ok:
                 problems.append(f"{kind} {dim}D order {order} theta {theta:g} {key}")
-    with open(csv_path or os.path.join(out, "mms_poro.csv"), "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
-        w.writeheader()
-        w.writerows(rows)
-    if problems:
-        print(f"{len(problems)} orders outside their range: " + "; ".join(problems))
-    return 1 if (check and problems) else 0
+    return finish(rows, csv_path or os.path.join(out, "mms_poro.csv"), problems, check)
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    sub = ap.add_subparsers(dest="cmd", required=True)
-    c = sub.add_parser("config")
-    c.add_argument("--dim", type=int, default=2)
-    c.add_argument("--n", type=int, default=8)
-    c.add_argument("--order", type=int, default=2)
-    c.add_argument("--dt", type=float, default=0.05)
-    c.add_argument("--theta", type=float, default=1.0)
+    ap, c, s = study_parser([("--dim", int, 2), ("--n", int, 8), ("--order", int, 2), ("--dt", float, 0.05),
+                             ("--theta", float, 1.0)])
     c.add_argument("--time", choices=["sine", "polynomial"], default="sine")
-    c.add_argument("-o", "--out", required=True)
-    s = sub.add_parser("study")
-    s.add_argument("exe")
-    s.add_argument("--out", required=True)
-    s.add_argument("--quick", action="store_true")
-    s.add_argument("--check", action="store_true")
-    s.add_argument("--csv", help="the table (default OUT/mms_poro.csv)")
     s.add_argument("--mutants-only", action="store_true", help="only the ladders of the changed models")
     args = ap.parse_args()
     if args.cmd == "config":

@@ -3,8 +3,9 @@
 //   field: displacement, norm: L2   ||u_h - u||  = (int |u_h - u|^2 dV)^1/2            (mm^4 -> mm^2.5)
 //   field: displacement, norm: H1   |u_h - u|_1  = (int |Grad u_h - Grad u|^2 dV)^1/2 (Frobenius)
 //   field: pressure,     norm: L2   ||p_h - p||  = (int (p_h - p)^2 dV)^1/2
-// `exact` gives u (one expression per component) or p; H1 also needs `gradient`, the rows
-// dU_i/dX_j of Grad u. The integrals use a quadrature of `degree` (default 6) on every cell,
+//   field: potential,    norm: L2   ||V_h - V||, or H1: |V_h - V|_1 (the monodomain's V, mV)
+// `exact` gives u (one expression per component), p or V; H1 also needs `gradient`, the rows
+// dU_i/dX_j of Grad u, or the components of Grad V. The integrals use a quadrature of `degree` (default 6) on every cell,
 // independent of the solver's rule.
 #include "fem/quadrature.hpp"
 #include "fem/reference_element.hpp"
@@ -19,11 +20,22 @@ class ErrorNorm : public Probe {
  public:
   explicit ErrorNorm(const Params&) {}
   void setup(const ConfigNode& block, const ProbeScene& scene) override {
-    require(scene.mechanics, block, "mechanics (a materials block)");
     dim_ = scene.mesh.dim;
-    pressure_ = block.choice("field", std::string("displacement"), {"displacement", "pressure"}) == "pressure";
+    const std::string field =
+        block.choice("field", std::string("displacement"), {"displacement", "pressure", "potential"});
+    pressure_ = field == "pressure";
+    potential_ = field == "potential";
     gradient_ = block.choice("norm", std::string("L2"), {"L2", "H1"}) == "H1";
     degree_ = block.integer("degree", 6, Range::closed(1, kMaxQuadratureDegree));
+    if (potential_) {
+      require(scene.electrophysiology, block, "electrophysiology");
+      if (gradient_)
+        exact_ = read_expressions(block.child("gradient"), dim_, "the exact potential gradient (mV/mm)");
+      else
+        exact_.push_back(std::make_shared<const Expression>(block.child("exact"), "the exact potential (mV)"));
+      return;
+    }
+    require(scene.mechanics, block, "mechanics (a materials block)");
     if (pressure_) {
       require(scene.pressure_field, block, "a pressure field (perfusion or the mixed formulation)");
       if (gradient_) block.child("norm").fail("the pressure's error is measured in L2 only");
@@ -45,6 +57,7 @@ class ErrorNorm : public Probe {
   }
 
   std::vector<double> evaluate(const ProbeInputs& in) const override {
+    if (potential_) return {std::sqrt(in.sum(potential_error(in)))};
     double sum = 0.0;
     GradientMatrix G;
     in.problem->visit_cells(in.mechanics->displacement(), in.t, [&](std::size_t, const SolidCellInput& c) {
@@ -80,19 +93,60 @@ class ErrorNorm : public Probe {
   }
 
  private:
+  // This rank's part of the squared norm of V_h - V over the monodomain's cells (P1 on corners).
+  double potential_error(const ProbeInputs& in) const {
+    const Mesh& mesh = in.mesh;
+    const auto& cells = in.ep->dofs().my_cells;
+    std::vector<std::int64_t> nodes;
+    for (auto c : cells)
+      for (auto n : mesh.cells.cell(c)) nodes.push_back(n);
+    std::vector<double> V, activation, tension;
+    in.ep->node_fields(nodes, V, activation, tension);
+    const Tabulation& tab = tabulate(mesh.cells.type, degree_);
+    const int nn = nodes_per_cell(mesh.cells.type);
+    NodeMatrix X(nn, 3);
+    Eigen::VectorXd Ve(nn);
+    GradientMatrix G;
+    double sum = 0.0;
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      const auto cell = mesh.cells.cell(cells[i]);
+      for (int a = 0; a < nn; ++a) {
+        X.row(a) = mesh.X[cell[a]].transpose();
+        Ve(a) = V[i * static_cast<std::size_t>(nn) + static_cast<std::size_t>(a)];
+      }
+      for (std::size_t q = 0; q < tab.rule->weights.size(); ++q) {
+        double detJ0 = 0.0;
+        reference_gradients(tab.dN[q], X, G, detJ0);
+        const double w = tab.rule->weights[q] * detJ0;
+        const Vec3 Xq = X.transpose() * tab.N[q];
+        if (!gradient_) {
+          const double e = Ve.dot(tab.N[q]) - (*exact_[0])(in.t, Xq);
+          sum += w * e * e;
+          continue;
+        }
+        const Vec3 grad_V = G.transpose() * Ve;
+        for (int j = 0; j < dim_; ++j) {
+          const double e = grad_V(j) - (*exact_[static_cast<std::size_t>(j)])(in.t, Xq);
+          sum += w * e * e;
+        }
+      }
+    }
+    return sum;
+  }
+
   int dim_ = 3, degree_ = 6;
-  bool pressure_ = false, gradient_ = false;
+  bool pressure_ = false, potential_ = false, gradient_ = false;
   std::vector<std::shared_ptr<const Expression>> exact_;
 };
 
 }  // namespace
 
 void register_error_norm(Registry<Probe>& r) {
-  r.add<ErrorNorm>("error_norm", "distance from an exact solution: L2 of u or p, or the H1 seminorm of u", {},
-                   {{"field", "displacement (default) | pressure"},
-                    {"norm", "L2 (default) | H1 (displacement: the seminorm of Grad u)"},
-                    {"exact", "the exact u (a list, one expression per component) or p, in x, y, z (mm), t (s)"},
-                    {"gradient", "H1: the exact Grad u, rows [dU_i/dX_1, ..]"},
+  r.add<ErrorNorm>("error_norm", "distance from an exact solution: L2 of u, p or V, or the H1 seminorm of u or V", {},
+                   {{"field", "displacement (default) | pressure | potential"},
+                    {"norm", "L2 (default) | H1 (the seminorm of Grad u or Grad V)"},
+                    {"exact", "the exact u (a list, one expression per component), p or V, in x, y, z (mm), t (s)"},
+                    {"gradient", "H1: the exact Grad u, rows [dU_i/dX_1, ..], or Grad V [dV/dX_1, ..]"},
                     {"degree", "quadrature degree of the integrals (default 6)"}});
 }
 
