@@ -2,8 +2,9 @@
 # The work-precision and stability suite: every case script of tools/bench/, then the report.
 #   tools/bench/run_all.sh [--quick] [--out DIR] [--exe PATH]
 # Full: writes into tools/bench/results/ (the committed figures, CSVs and REPORT.md; about 2 h 20 min
-#       of one core's time; the committed run of 2026-12-21 ran these steps by hand as two streams
-#       at once, one per core, in 1 h 16 min).
+#       of one core's time before the Niederer table and the incompressible and monodomain
+#       manufactured solutions were added (another 1 h 40 min or so); the committed run of
+#       2026-12-21 ran these steps by hand as two streams at once, one per core, in 1 h 16 min).
 # --quick: the coarse ends of the ladders and a corner of the stress matrix, into out/bench_quick/
 #          (about 25-35 min on 2 shared cores), so that the committed full results stay as they are.
 # Runs one poroheart process at a time. Does not build: uses build/poroheart (or --exe).
@@ -47,12 +48,21 @@ step single_cell $py "$root/tools/bench/single_cell.py" $quick --out "$out" --ru
 step poro        $py "$root/tools/bench/poro.py" $quick --out "$out" --runs "$runs/poro" --exe "$exe"
 step land        $py "$root/tools/bench/land.py" $quick --out "$out" --exe "$exe" --problems land_p1,land_p2,land_p3 --runs "$runs/land"
 step niederer    $py "$root/tools/bench/niederer.py" $quick --out "$out" --runs "$runs/niederer" --exe "$exe"
+# The nine-point Niederer table at dt 0.01 ms (about 1 h 15 min; dx 0.1 alone an hour; full runs only).
+if [ -z "$quick" ]; then
+  step niederer_table $py "$root/tools/bench/niederer_table.py" --out "$out" --runs "$runs/niederer_table" --exe "$exe"
+fi
 # Jacobian reuse on the shipped Land configs (about 9 min; full runs only).
 if [ -z "$quick" ]; then
   step newton_reuse $py "$root/tools/bench/newton_reuse.py" --exe "$exe" --out "$out/newton_reuse"
 fi
 step p1p1        $py "$root/tools/bench/p1p1_projection.py" --exe "$exe" --out "$out/p1p1_projection.csv"
 step mms_poro    $py "$root/tools/mms/poro_mms.py" study "$exe" --out "$runs/mms_poro" $quick --csv "$out/mms_poro.csv"
+step mms_incompressible $py "$root/tools/mms/incompressible_mms.py" study "$exe" --out "$runs/mms_incompressible" $quick --csv "$out/mms_incompressible.csv"
+step mms_monodomain $py "$root/tools/mms/monodomain_mms.py" study "$exe" --out "$runs/mms_monodomain" $quick --csv "$out/mms_monodomain.csv"
+step mms_plots   $py "$root/tools/mms/plot_mms.py" "$out"
+step check_logs  bash "$root/tools/bench/check_logs.sh" --out "$out/checks"
+step land_twitch $py "$root/tests/verification/land_twitch.py" "$exe" "$runs/land_twitch" --csv "$out/land_twitch.csv"
 step fluid_balance $py "$root/tests/verification/poroelastic.py" "$exe" "$runs/fluid_balance" "$root" balance --csv "$out/fluid_balance.csv"
 step heart_dt    $py "$root/tests/verification/heart_variants.py" "$exe" "$runs/heart_variants" "$root" --csv "$out/heart_dt_study.csv"
 step stress      $py "$root/tools/bench/stress.py" $quick --out "$out" --runs "$runs/stress" --exe "$exe"

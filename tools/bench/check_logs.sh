@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# The verification tests whose printed values the docs quote, run with their checks logged to
+# tools/bench/results/checks/NAME.txt (tests/verification/checks.py, POROHEART_CHECK_LOG): the
+# committed data behind those numbers. About 2 min on 2 cores; needs a built tree (build/).
+#   tools/bench/check_logs.sh [--out DIR]
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+out="$root/tools/bench/results/checks"
+if [ "${1:-}" = "--out" ]; then out="$2"; fi
+mkdir -p "$out"
+export POROHEART_CHECK_LOG="$out" OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1
+tests="poro_terzaghi|poro_mandel|poro_orders|poro_inflow|poro_balance|heart_variants|heart_dti|fibers_cli"
+tests="$tests|porous_heart_coarse|oscillator_dynamics|creep|activation_seed|activation_signal|stress_corner|uniaxial_patch"
+cd "$root/build"
+ctest -R "^($tests)\$" --output-on-failure
+echo "$(date -u '+%Y-%m-%d %H:%M UTC'), $(git -C "$root" rev-parse --short HEAD)" > "$out/RUN.txt"
+ls "$out"
