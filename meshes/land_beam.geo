@@ -1,6 +1,7 @@
 // Land et al. 2015 (Proc. R. Soc. A 471:20150641), benchmark Problem 1: bending beam.
-// The beam [0,10] x [0,1] x [0,1] mm, a structured tetrahedral mesh: a transfinite box with
-// N divisions along x and N/10 along y and z, each hexahedron of the grid split into 6 tets.
+// The beam [0,10] x [0,1] x [0,1] mm, a structured mesh: a transfinite box with N divisions
+// along x and N/10 along y and z, each hexahedron of the grid split into 6 tets (or kept as a
+// Hex8 with -setnumber hexahedra 1).
 //
 //   gmsh -3 -nt 1 -setnumber N 40 -order 2 -format msh41 land_beam.geo -o land_beam_N40_o2.msh
 //
@@ -10,7 +11,8 @@
 
 DefineConstant[
   N = {10, Min 10, Step 10, Name "Parameters/N (divisions along x)"},
-  order = {1, Choices{1, 2}, Name "Parameters/element order"}
+  order = {1, Choices{1, 2}, Name "Parameters/element order"},
+  hexahedra = {0, Choices{0, 1}, Name "Parameters/hexahedra"}
 ];
 L = 10;  W = 1;  H = 1;
 NW = Max(1, Round(N / 10));   // divisions along y and z
@@ -37,6 +39,10 @@ Transfinite Curve{cy()} = NW + 1;
 Transfinite Curve{cz()} = NW + 1;
 Transfinite Surface{:};
 Transfinite Volume{1};
+If (hexahedra)
+  Recombine Surface{:};
+  Recombine Volume{1};
+EndIf
 
 Physical Volume("tissue", 1) = {1};
 Physical Surface("x0", 2) = Surface In BoundingBox{-eps, -eps, -eps, eps, W + eps, H + eps};

@@ -35,7 +35,15 @@ add_test(NAME land_p3 COMMAND ${CHECK_RUN} expect $<TARGET_FILE:poroheart> ${BEN
 add_test(NAME land_p2_p1p1_coarse COMMAND ${CHECK_RUN} expect $<TARGET_FILE:poroheart> ${BENCH}/land_p2.yaml
          ${VOUT}/land_p2_p1p1_coarse --set mesh.parameters.h=1.0 --set mesh.order=1
          --expect apex_endo.z=-26.612:0.35 --expect apex_epi.z=-28.279:0.35)
-set_tests_properties(land_p1_coarse land_p2_coarse land_p3_coarse land_p2_p1p1_coarse PROPERTIES LABELS "coarse" TIMEOUT 600)
+# P1 on linear hexahedra: Q1-Q1 with the same projection at N = 80 (80 x 8 x 8 Hex8, 19 683
+# displacement dofs; 10 s), within the band of the converged codes in Land et al. 2015 (4.151-4.185,
+# ../shared/VERIFICATION.md); N = 40 (4.220) is outside it, and Hex8 with a volumetric penalty locks
+# (3.58 at N = 80; tools/bench/results/land.csv, methods q1q1 and hex_penalty).
+add_test(NAME land_p1_q1q1_coarse COMMAND ${CHECK_RUN} expect $<TARGET_FILE:poroheart> ${BENCH}/land_p1.yaml
+         ${VOUT}/land_p1_q1q1_coarse --set mesh.parameters.N=80 --set mesh.order=1 --set mesh.parameters.hexahedra=1
+         --expect tip.z=4.168:0.017)
+set_tests_properties(land_p1_coarse land_p2_coarse land_p3_coarse land_p2_p1p1_coarse land_p1_q1q1_coarse
+                     PROPERTIES LABELS "coarse" TIMEOUT 600)
 set_tests_properties(land_p1 land_p2 land_p3 PROPERTIES LABELS "verification" TIMEOUT 5400)
 
 # Parallel consistency: np = 1 and np = 2 agree on every probe to 1e-8 relative.
@@ -91,7 +99,7 @@ add_test(NAME mms_poro COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/mms/po
          $<TARGET_FILE:poroheart> --out ${VOUT}/mms_poro --quick --check)
 set_tests_properties(mms_poro PROPERTIES LABELS "coarse" TIMEOUT 900)
 # The mixed incompressible solid by a manufactured twist (det F = 1 exactly; tools/mms/
-# incompressible_mms.py): Taylor-Hood and P1-P1 orders in h in 2D, and a 5 % wrong c1 is caught.
+# incompressible_mms.py): Taylor-Hood, P1-P1 and Q1-Q1 orders in h in 2D, and a 5 % wrong c1 is caught.
 add_test(NAME mms_incompressible COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/mms/incompressible_mms.py study
          $<TARGET_FILE:poroheart> --out ${VOUT}/mms_incompressible --quick --check)
 set_tests_properties(mms_incompressible PROPERTIES LABELS "coarse" TIMEOUT 600)

@@ -13,4 +13,5 @@ export OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1
 # mpirun (Open MPI) refuses root unless told; CI runs as root.
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
 cd "$root/build"
-ctest --output-on-failure "${labels[@]}" "$@"
+# In parallel (the MPI tests ask for 2 slots each: PROCESSORS 2).
+ctest --output-on-failure -j "${POROHEART_JOBS:-$(nproc)}" "${labels[@]}" "$@"

@@ -1,6 +1,7 @@
 #include "mesh/read_mesh.hpp"
 
 #include <gmsh.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <sstream>
@@ -40,7 +41,9 @@ void generate_mesh(const std::filesystem::path& geo, const std::map<std::string,
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   std::filesystem::create_directories(out.parent_path(), ec);
-  const std::filesystem::path tmp = out.string() + ".tmp.msh";
+  // A name of this process's own: two runs (parallel tests) may mesh the same script at once;
+  // the rename below is atomic, so either finished file is whole.
+  const std::filesystem::path tmp = out.string() + ".tmp" + std::to_string(::getpid()) + ".msh";
   try {
     gmsh::initialize(static_cast<int>(argv.size()), argv.data(), false);
     gmsh::option::setNumber("General.Terminal", 0);

@@ -46,6 +46,14 @@ void solid_cell(const SolidCellInput& in, const DarcyCellInput* darcy, bool want
   DofVector dJ_du;
   CouplingBlock K_up;
   double J_n = 1.0, volume = 0.0;
+  // The pressure mass sums of the projection on cells that are not simplices (solid_terms.hpp).
+  const bool projected = mixed && in.pressure_projection > 0.0, summed = projected && !constant_geometry;
+  ProjectionMatrix M_pp, S_pp;
+  Eigen::VectorXd m_p;
+  if (summed) {
+    M_pp.setZero(np, np);
+    m_p.setZero(np);
+  }
   for (std::size_t q = 0; q < tab.rule->weights.size(); ++q) {
     if (q == 0 || !constant_geometry) {
       if (in.geometry) point_kinematics(*in.geometry, in.u, in.ncomp, needs, k);
@@ -59,6 +67,11 @@ void solid_cell(const SolidCellInput& in, const DarcyCellInput* darcy, bool want
     }
     const double w = tab.rule->weights[q] * k.detJ0;
     volume += w;
+    if (summed) {
+      const Eigen::VectorXd& Np = in.p_space->N[q];
+      M_pp.noalias() += w * Np * Np.transpose();
+      m_p.noalias() += w * Np;
+    }
     out.min_J = std::min(out.min_J, k.J);
     if (!(k.J > 0.0)) continue;  // reported through min_J; the caller rejects the state
 
@@ -86,8 +99,10 @@ void solid_cell(const SolidCellInput& in, const DarcyCellInput* darcy, bool want
     mb.p_n = darcy->p_n.dot(*mb.N);
     if (!mass_balance_point(*darcy, mb, want_tangent ? &dJ_du : nullptr, out)) out.porosity_ok = false;
   }
-  if (mixed && in.pressure_projection > 0.0)
-    pressure_projection(volume, cell_dimension(in.type), in.pressure_projection, in.p, want_tangent, out);
+  if (!projected) return;
+  if (summed) projection_from_sums(M_pp, m_p, volume, S_pp);
+  else simplex_projection(volume, cell_dimension(in.type), np, S_pp);
+  pressure_projection(S_pp, in.pressure_projection, in.p, want_tangent, out);
 }
 
 void mass_cell(const SolidCellInput& in, double density, ElementMatrix& M) {

@@ -89,20 +89,32 @@ inline void incompressibility(double J, const Eigen::VectorXd& N, double w, cons
   if (K_up) out.K.bottomLeftCorner(K_up->cols(), K_up->rows()) += K_up->transpose();
 }
 
-// Equal-order (P1-P1) stabilisation of the mixed formulation by polynomial pressure projection
-// (Dohrmann & Bochev, Int. J. Numer. Meth. Fluids 46 (2004) 183, eq. 12; at finite strain as in
-// the reference configuration): the cell's -(1/mu) int (p - Pi0 p)(q - Pi0 q) dV, Pi0 the cell
-// mean, mu the shear modulus. It vanishes for a pressure constant on the cell and fixes the
-// inf-sup deficit of linear u with linear p. On a simplex of dimension d and volume V the P1
-// integrals are exact: int N_a N_b = V (1 + delta_ab) / ((d + 1)(d + 2)), int N_a = V / (d + 1), so
-//   S_ab = V [(1 + delta_ab) / ((d + 1)(d + 2)) - 1 / (d + 1)^2],  R_p -= S p / mu,  K_pp -= S / mu.
-inline void pressure_projection(double volume, int dim, double inv_mu, const Eigen::VectorXd& p, bool tangent,
+// Equal-order (P1-P1, Q1-Q1) stabilisation of the mixed formulation by polynomial pressure
+// projection (Dohrmann & Bochev, Int. J. Numer. Meth. Fluids 46 (2004) 183, eq. 12, for both
+// element pairs; at finite strain as in the reference configuration): the cell's
+// -(1/mu) int (p - Pi0 p)(q - Pi0 q) dV, Pi0 the cell mean, mu the shear modulus. It vanishes for
+// a pressure constant on the cell and fixes the inf-sup deficit of linear u with linear p. With
+// M_ab = int N_a N_b and m_a = int N_a over the cell (volume V):
+//   S = M - m m^T / V,   R_p -= S p / mu,   K_pp -= S / mu.
+using ProjectionMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, 8, 8>;
+
+// S of a simplex of dimension d and volume V, where the P1 integrals are exact:
+// int N_a N_b = V (1 + delta_ab) / ((d + 1)(d + 2)), int N_a = V / (d + 1).
+inline void simplex_projection(double volume, int dim, int np, ProjectionMatrix& S) {
+  const double d1 = dim + 1.0, mass = volume / (d1 * (dim + 2.0)), mean = volume / (d1 * d1);
+  S = Eigen::MatrixXd::Constant(np, np, mass - mean);  // bounded: on the stack, no allocation per cell
+  S.diagonal().array() += mass;
+}
+
+// S of any cell from its quadrature sums M and m (Hex8, Quad4: the trilinear N_a N_b det J0).
+inline void projection_from_sums(const ProjectionMatrix& M, const Eigen::VectorXd& m, double volume,
+                                 ProjectionMatrix& S) {
+  S = M - m * m.transpose() / volume;
+}
+
+inline void pressure_projection(const ProjectionMatrix& S, double inv_mu, const Eigen::VectorXd& p, bool tangent,
                                 SolidCellOutput& out) {
   const int np = static_cast<int>(p.size());
-  const double d1 = dim + 1.0, mass = volume / (d1 * (dim + 2.0)), mean = volume / (d1 * d1);
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, 4, 4> S =
-      Eigen::MatrixXd::Constant(np, np, mass - mean);  // bounded: on the stack, no allocation per cell
-  S.diagonal().array() += mass;
   out.R.tail(np).noalias() -= inv_mu * (S * p);
   if (tangent) out.K.bottomRightCorner(np, np) -= inv_mu * S;
 }

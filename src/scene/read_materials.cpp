@@ -8,21 +8,15 @@
 
 namespace poroheart {
 
-void read_solid(const std::optional<ConfigNode>& solid, const Mesh& mesh, const std::string& mesh_file,
-                SolidOptions& options) {
+void read_solid(const std::optional<ConfigNode>& solid, const Mesh& mesh, SolidOptions& options) {
   const std::string formulation =
       solid ? solid->choice("formulation", "displacement", {"displacement", "mixed"}) : "displacement";
   options.mixed = formulation == "mixed";
   const CellType type = mesh.cells.type;
-  if (options.mixed && type != CellType::Tet10 && type != CellType::Tri6 && type != CellType::Tet4 &&
-      type != CellType::Tri3)
-    solid->child("formulation")
-        .fail("the mixed formulation needs simplices: Tet10 / Tri6 (Taylor-Hood) or Tet4 / Tri3 (P1-P1 with a "
-              "pressure projection); the mesh " + mesh_file + " has " + std::string(cell_name(type)) + " cells");
-  if (solid && solid->has("stabilization_modulus") && !(options.mixed && (type == CellType::Tet4 || type == CellType::Tri3)))
+  if (solid && solid->has("stabilization_modulus") && !(options.mixed && linear_type(type) == type))
     solid->child("stabilization_modulus")
-        .fail("the pressure projection's modulus belongs to the mixed formulation on linear cells (Tet4, Tri3); "
-              "Taylor-Hood needs none");
+        .fail("the pressure projection's modulus belongs to the mixed formulation on linear cells (Tet4, Tri3, "
+              "Hex8, Quad4); Taylor-Hood needs none");
   options.inertia = solid && solid->choice("dynamics", "quasi_static", {"quasi_static", "inertia"}) == "inertia";
   if (solid && solid->has("body_force"))
     options.sources.body_force = read_expressions(solid->child("body_force"), mesh.dim, "the body force (kPa/mm)");

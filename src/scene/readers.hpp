@@ -16,8 +16,7 @@ Mesh read_scene_mesh(const ConfigNode& node, std::string& mesh_file, MPI_Comm co
 // time: {t_end, dt, dt_initial, dt_min, cut_factor, growth, theta, cell_integrator, ...}
 TimeOptions read_time(const ConfigNode& node);
 // solid: {formulation: displacement | mixed, dynamics: quasi_static | inertia}
-void read_solid(const std::optional<ConfigNode>& node, const Mesh& mesh, const std::string& mesh_file,
-                SolidOptions& solid);
+void read_solid(const std::optional<ConfigNode>& node, const Mesh& mesh, SolidOptions& solid);
 // verification: {solution: terzaghi | mandel, parameters...}; the solution it names.
 VerificationSpec read_verification(const ConfigNode& node, std::shared_ptr<const AnalyticSolution>& analytic);
 // materials: one per region (or list of regions); every region of the mesh needs one.

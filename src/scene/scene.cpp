@@ -47,7 +47,7 @@ Scene build_scene(const Config& config, const SceneRegistries& registries, MPI_C
   Mesh& mesh = sc.mesh;
   sc.time = read_time(root.child("time"));  // first: ramps refer to t_end
   const auto solid = root.optional_child("solid");
-  read_solid(solid, mesh, sc.mesh_file, sc.solid);
+  read_solid(solid, mesh, sc.solid);
   std::shared_ptr<const AnalyticSolution> analytic;  // the solution a verification scene is compared with
   if (auto v = root.optional_child("verification")) sc.verification = read_verification(*v, analytic);
 
@@ -59,7 +59,7 @@ Scene build_scene(const Config& config, const SceneRegistries& registries, MPI_C
         root.child(key).fail(std::string("'") + key +
                              "' needs a materials block (without one the scene is electrophysiology only)");
   if (sc.mechanics) sc.materials = read_materials(root.child("materials"), mesh, models, comm);
-  if (sc.solid.mixed && (mesh.cells.type == CellType::Tet4 || mesh.cells.type == CellType::Tri3))
+  if (sc.solid.mixed && linear_type(mesh.cells.type) == mesh.cells.type)  // P1-P1, Q1-Q1
     sc.solid.projection_modulus = solid->number("stabilization_modulus", rest_shear_modulus(sc.materials, mesh.dim),
                                                 Range::positive());
   if (auto f = root.optional_child("fibers")) {

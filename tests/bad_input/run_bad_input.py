@@ -145,9 +145,6 @@ TET_NAMES = [(2, 2, "bottom"), (3, 1, "tissue")]
 ONE_TET = msh22(TET_NODES, [(2, 2, [1, 3, 2]), (4, 1, [1, 2, 3, 4])], TET_NAMES)
 # The same tetrahedron with two nodes swapped: negative volume.
 INVERTED_TET = msh22(TET_NODES, [(2, 2, [1, 3, 2]), (4, 1, [1, 3, 2, 4])], TET_NAMES)
-# One unit hexahedron (Gmsh element type 5) and its bottom face z = 0.
-ONE_HEX = msh22([(0, 0, 0), (1, 0, 0), (1, 1, 0), (0, 1, 0), (0, 0, 1), (1, 0, 1), (1, 1, 1), (0, 1, 1)],
-                [(3, 2, [1, 4, 3, 2]), (5, 1, [1, 2, 3, 4, 5, 6, 7, 8])], TET_NAMES)
 # A prism (Gmsh element type 6), which poroheart does not support.
 PRISM = msh22([(0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1), (1, 0, 1), (0, 1, 1)],
               [(2, 2, [1, 3, 2]), (6, 1, [1, 2, 3, 4, 5, 6])], TET_NAMES)
@@ -431,9 +428,9 @@ def make_cases(base, geo, order2_mesh):
              err=["no surface named 'X0'", "did you mean 'x0'"], at=("boundary_conditions[0].surface", r"surface: X0")))
     add(Case("control_mixed_tet4_check", edited(B, ("solid.formulation", "mixed")), cmd=CHECK, rc=0,
              out=["Tet4", "mixed"]))
-    add(Case("mixed_on_hex8", edited(B, ("mesh", {"file": "one_hex.msh"}), ("solid.formulation", "mixed")),
-             files={"one_hex.msh": ONE_HEX},
-             err=["the mixed formulation needs simplices", "Hex8 cells"], at=("solid.formulation", r"formulation: mixed")))
+    hex_beam = {"geo": geo, "parameters": {"N": 10, "hexahedra": 1}, "order": 1}
+    add(Case("control_mixed_hex8_check", edited(B, ("mesh", hex_beam), ("solid.formulation", "mixed")),
+             cmd=CHECK, rc=0, out=["Hex8", "mixed"]))
     add(Case("stabilization_modulus_without_mixed", edited(B, ("solid.stabilization_modulus", 5.0)),
              err=["belongs to the mixed formulation on linear cells"], at=("solid.stabilization_modulus", r"stabilization_modulus:")))
     add(Case("mixed_tet10_pressure_undetermined", edited(B, ("mesh", order2_mesh), ("solid.formulation", "mixed"),

@@ -109,6 +109,8 @@ CASES = [  # name, geo, parameters, order, dim, formulation
     ("Tet10", "unit_box.geo", {"n": 1, "hex": 0}, 2, 3, "displacement"),
     ("Tet10_mixed", "unit_box.geo", {"n": 1, "hex": 0}, 2, 3, "mixed"),
     ("Tet4_mixed", "unit_box.geo", {"n": 2, "hex": 0}, 1, 3, "mixed"),
+    ("Hex8_mixed", "unit_box.geo", {"n": 2, "hex": 1}, 1, 3, "mixed"),
+    ("Quad4_mixed", "unit_square.geo", {"n": 2, "quad": 1}, 1, 2, "mixed"),
     ("Tri3_mixed", "unit_square.geo", {"n": 2, "quad": 0}, 1, 2, "mixed"),
     ("Tri6_mixed", "unit_square.geo", {"n": 2, "quad": 0}, 2, 2, "mixed"),
     ("Quad4", "unit_square.geo", {"n": 2, "quad": 1}, 1, 2, "displacement"),

@@ -6,6 +6,8 @@ Runs each problem over a ladder of meshes for two formulations
   - mixed_q2: the same with the 4-point (degree 2) rule
   - penalty: Tet4 displacement-only with a volumetric penalty (nearly incompressible)
   - p1p1:    Tet4/Tet4 mixed with the Dohrmann-Bochev pressure projection (incompressible)
+  - q1q1:    Hex8/Hex8 mixed with the same projection (P1: the beam's grid kept as hexahedra)
+  - hex_penalty: Hex8 displacement-only with the volumetric penalty (P1)
 and writes OUT/land.csv (dofs, wall time, peak memory, result, error against the published
 reference and against the finest run of the ladder) and OUT/land_p1.png, OUT/land_p2.png
 (error against wall time, log-log, one line per formulation).
@@ -38,7 +40,7 @@ PENALTY = {
 
 FULL = {
     "land_p1": {"mixed": [10, 20, 40, 60, 80], "mixed_q2": [20, 40, 80], "penalty": [20, 40, 80, 120],
-                "p1p1": [20, 40, 80]},
+                "p1p1": [20, 40, 80, 120, 160], "q1q1": [20, 40, 80, 120], "hex_penalty": [20, 40, 80]},
     "land_p2": {"mixed": [4.0, 3.0, 2.0, 1.4, 1.0], "mixed_q2": [2.0, 1.4, 1.0], "penalty": [2.0, 1.4, 1.0, 0.7],
                 "p1p1": [2.0, 1.4, 1.0, 0.7, 0.5]},
     # P3: "mixed" refines the apex to h/4 within 2 mm (the config's default); "uniform" does not.
@@ -59,10 +61,12 @@ def run_case(exe, problem, method, level, out):
         sets += [f"solid.quadrature_degree={2 if method == 'mixed_q2' else 4}"]
     if problem == "land_p3":
         sets += [f"mesh.parameters.h_apex={level / 4 if method == 'mixed' else 0}"]
-    if method == "penalty":
+    if method in ("penalty", "hex_penalty"):
         sets += ["mesh.order=1", "solid.formulation=displacement", f"materials.0.tissue={PENALTY[problem]}"]
-    if method == "p1p1":  # the configs' mixed formulation on the linear mesh
+    if method in ("p1p1", "q1q1"):  # the configs' mixed formulation on the linear mesh
         sets += ["mesh.order=1"]
+    if method in ("q1q1", "hex_penalty"):
+        sets += ["mesh.parameters.hexahedra=1"]
     rundir = os.path.join(out, "runs", f"{problem}_{method}_{level}")
     res = common.run_poroheart(exe, config, rundir, sets)
     if res["rc"] != 0 or not res["summary"]:
@@ -82,7 +86,8 @@ def plot(rows, problem, out):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(6, 4.5))
-    for method, style in (("mixed", "o-"), ("mixed_q2", "^-"), ("uniform", "v-"), ("penalty", "s--"), ("p1p1", "d-")):
+    for method, style in (("mixed", "o-"), ("mixed_q2", "^-"), ("uniform", "v-"), ("penalty", "s--"), ("p1p1", "d-"),
+                          ("q1q1", "D-"), ("hex_penalty", "x--")):
         pts = [r for r in rows if r["problem"] == problem and r["method"] == method]
         if pts:
             ax.loglog([r["wall_time_s"] for r in pts], [max(r["error_ref"], 1e-6) for r in pts], style,
@@ -91,7 +96,9 @@ def plot(rows, problem, out):
                              "mixed_q2": "Taylor-Hood Tet10/Tet4, quadrature degree 2",
                              "uniform": "Taylor-Hood Tet10/Tet4, uniform mesh",
                              "penalty": "Tet4 + penalty",
-                             "p1p1": "Tet4/Tet4 P1-P1, pressure projection"}[method])
+                             "p1p1": "Tet4/Tet4 P1-P1, pressure projection",
+                             "q1q1": "Hex8/Hex8 Q1-Q1, pressure projection",
+                             "hex_penalty": "Hex8 + penalty"}[method])
             for r in pts:
                 ax.annotate(f"{r['dofs']}", (r["wall_time_s"], max(r["error_ref"], 1e-6)), fontsize=7)
     probe, comp, ref = REFERENCE[problem]

@@ -57,6 +57,8 @@ if [ -z "$quick" ]; then
   step newton_reuse $py "$root/tools/bench/newton_reuse.py" --exe "$exe" --out "$out/newton_reuse"
 fi
 step p1p1        $py "$root/tools/bench/p1p1_projection.py" --exe "$exe" --out "$out/p1p1_projection.csv"
+# The heart with incompressible tissue on Tet4 (about 7 min; quick: h 5 and 4 only).
+step heart_incompressible $py "$root/tools/bench/heart_incompressible.py" --exe "$exe" --out "$out/heart_incompressible.csv" ${quick:+--h 5,4}
 step mms_poro    $py "$root/tools/mms/poro_mms.py" study "$exe" --out "$runs/mms_poro" $quick --csv "$out/mms_poro.csv"
 step mms_incompressible $py "$root/tools/mms/incompressible_mms.py" study "$exe" --out "$runs/mms_incompressible" $quick --csv "$out/mms_incompressible.csv"
 step mms_monodomain $py "$root/tools/mms/monodomain_mms.py" study "$exe" --out "$runs/mms_monodomain" $quick --csv "$out/mms_monodomain.csv"

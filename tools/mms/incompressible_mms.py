@@ -2,7 +2,7 @@
 """A manufactured solution of the mixed incompressible solid (issue 18): a twist that keeps
 det F = 1 exactly, its body force derived here with sympy from the strain energy as the
 literature states it (not from poroheart's code), and the convergence study of poroheart's mixed
-formulation (Taylor-Hood P2/P1 and the stabilised P1-P1) against it.
+formulation (Taylor-Hood P2/P1 and the stabilised P1-P1 and Q1-Q1) against it.
 
 The equations (quasi-static, reference configuration; Holzapfel 2000, sec. 6.4): the mixed form
 Pi = W(F) - p (J - 1), so
@@ -22,10 +22,10 @@ rest is left free (traction-free, which also fixes the pressure's constant). (Th
 meeting at a corner of the box leave a Tet10 there whose nodes are all fixed: its corner pressure
 is then undetermined, and poroheart refuses the scene.)
 
-    incompressible_mms.py config --dim 2 --n 8 --order 2 -o scene.yaml
+    incompressible_mms.py config --dim 2 --n 8 --order 2 [--tensor 1] -o scene.yaml
     incompressible_mms.py study EXE --out DIR [--quick] [--check] [--csv FILE]
-The study runs h ladders for Taylor-Hood (order 2 cells) in 2D and 3D and for P1-P1 (order 1) in
-2D, writes DIR/mms_incompressible.csv and prints the observed orders; --check exits 1 when an
+The study runs h ladders for Taylor-Hood (order 2 cells), P1-P1 (order 1 triangles/tetrahedra)
+and Q1-Q1 (order 1 quadrilaterals/hexahedra, --tensor 1) in 2D and 3D, writes DIR/mms_incompressible.csv and prints the observed orders; --check exits 1 when an
 order is outside its expected range. A mutant (the scene's c1 5 % off) must lose the L2 order of u.
 The quick study (the ctest) leaves out 3D: its body force, a few hundred muParser statements per
 component at every quadrature point, makes a 3D Taylor-Hood run at n = 8 take more than a minute.
@@ -127,11 +127,12 @@ def texts(dim):
     return _CACHE[dim]
 
 
-def config(dim, n, order, c1=C1):
+def config(dim, n, order, c1=C1, tensor=False):
+    """tensor: Quad4 / Hex8 cells (order 1: Q1-Q1), else triangles / tetrahedra."""
     e = texts(dim)
     fixed = ["x0", "x1", "y0"] if dim == 2 else ["x0", "x1", "y0", "y1"]
     geo = "unit_square.geo" if dim == 2 else "unit_box.geo"
-    params = f"{{n: {n}, quad: 0}}" if dim == 2 else f"{{n: {n}, hex: 0}}"
+    params = f"{{n: {n}, quad: {int(tensor)}}}" if dim == 2 else f"{{n: {n}, hex: {int(tensor)}}}"
     bcs = "".join(f"  - {{surface: {s}, type: dirichlet}}\n" for s in fixed)
     return f"""# Manufactured solution of the mixed incompressible solid (tools/mms/incompressible_mms.py, generated).
 name: mms_incompressible_{dim}d
@@ -164,29 +165,33 @@ def run(exe, out, name, text):
 
 
 # Expected orders in h, the observed one asserted in [order - 0.25, order + 0.5]: Taylor-Hood
-# 3 (u L2), 2 (u H1), 2 (p L2); P1-P1 with the pressure projection 2 and 1 for u, and between 1
-# and 2 for p (the projection perturbs the pressure by O(h); the range asserted).
+# 3 (u L2), 2 (u H1), 2 (p L2); P1-P1 and Q1-Q1 with the pressure projection 2 and 1 for u, and
+# between 1 and 2 for p (the projection perturbs the pressure by O(h); the range asserted).
 EXPECTED = {(2, "e_u_L2"): (3, 2.75, 3.5), (2, "e_u_H1"): (2, 1.75, 2.5), (2, "e_p_L2"): (2, 1.75, 2.5),
             (1, "e_u_L2"): (2, 1.75, 2.5), (1, "e_u_H1"): (1, 0.75, 1.5), (1, "e_p_L2"): (1, 0.75, 2.5)}
 MUTANT_C1 = float(C1) * 1.05
 
 
 def ladders(quick):
-    """(dim, order, [n], mutant)"""
+    """(dim, order, tensor cells, [n], mutant)"""
     if quick:
-        return [(2, 2, [8, 16], False), (2, 1, [16, 32], False), (2, 2, [8, 16], True)]
-    return [(2, 2, [8, 16, 32, 64], False), (2, 1, [16, 32, 64, 128], False), (3, 2, [4, 8, 12], False),
-            (3, 1, [8, 16, 24], False), (2, 2, [8, 16, 32], True)]
+        return [(2, 2, False, [8, 16], False), (2, 1, False, [16, 32], False), (2, 1, True, [16, 32], False),
+                (2, 2, False, [8, 16], True)]
+    return [(2, 2, False, [8, 16, 32, 64], False), (2, 1, False, [16, 32, 64, 128], False),
+            (2, 1, True, [16, 32, 64, 128], False), (3, 2, False, [4, 8, 12], False),
+            (3, 1, False, [8, 16, 24], False), (3, 1, True, [8, 16, 24], False), (2, 2, False, [8, 16, 32], True)]
 
 
 def study(exe, out, quick, check, csv_path=None):
     rows, problems = [], []
-    for dim, order, ns, mutant in ladders(quick):
+    for dim, order, tensor, ns, mutant in ladders(quick):
         prev = None
+        cells = "tensor" if tensor else "simplex"
         for n in ns:
-            name = f"mms_inc_{dim}d_o{order}_n{n}" + ("_c1+5%" if mutant else "")
-            r = run(exe, out, name, config(dim, n, order, MUTANT_C1 if mutant else C1))
-            row = {"mutant": "c1+5%" if mutant else "", "dim": dim, "order": order, "n": n, "h": 1 / n, **r}
+            name = f"mms_inc_{dim}d_o{order}_{cells}_n{n}" + ("_c1+5%" if mutant else "")
+            r = run(exe, out, name, config(dim, n, order, MUTANT_C1 if mutant else C1, tensor))
+            row = {"mutant": "c1+5%" if mutant else "", "dim": dim, "order": order, "cells": cells, "n": n,
+                   "h": 1 / n, **r}
             for key in ("e_u_L2", "e_u_H1", "e_p_L2"):
                 row["order_" + key] = ("" if prev is None else
                                        round(math.log(prev[key] / row[key]) / math.log(prev["h"] / row["h"]), 3))
@@ -195,7 +200,7 @@ def study(exe, out, quick, check, csv_path=None):
             prev = row
         for key in ("e_u_L2", "e_u_H1", "e_p_L2"):
             got = prev["order_" + key]
-            what = f"{dim}D order {order}{' mutant c1+5%' if mutant else ''}: {key} order {got}"
+            what = f"{dim}D order {order} {cells}{' mutant c1+5%' if mutant else ''}: {key} order {got}"
             if mutant:  # the changed law must show in the displacement's L2 order
                 ok = key != "e_u_L2" or got < 1
                 print(f"{'ok  ' if ok else 'FAIL'} {what}" + (" (asserted < 1)" if key == "e_u_L2" else " (reported)"))
@@ -209,11 +214,11 @@ def study(exe, out, quick, check, csv_path=None):
 
 
 def main():
-    ap, _, _ = study_parser([("--dim", int, 2), ("--n", int, 8), ("--order", int, 2)])
+    ap, _, _ = study_parser([("--dim", int, 2), ("--n", int, 8), ("--order", int, 2), ("--tensor", int, 0)])
     args = ap.parse_args()
     if args.cmd == "config":
         with open(args.out, "w") as f:
-            f.write(config(args.dim, args.n, args.order))
+            f.write(config(args.dim, args.n, args.order, tensor=bool(args.tensor)))
         return 0
     return study(args.exe, args.out, args.quick, args.check, args.csv)
 

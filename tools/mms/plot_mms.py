@@ -25,7 +25,7 @@ def ladders(rows):
         kind = r.get("ladder", "h")
         parts = [kind, f"{r['dim']}D"]
         if "order" in r:
-            parts.append({"2": "Taylor-Hood", "1": "P1-P1"}[r["order"]])
+            parts.append("Q1-Q1" if r.get("cells") == "tensor" else {"2": "Taylor-Hood", "1": "P1-P1"}[r["order"]])
         if "theta" in r:
             parts.append(f"theta {r['theta']}")
         if r.get("mutant"):
