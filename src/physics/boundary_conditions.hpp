@@ -36,6 +36,7 @@ struct BoundaryCondition {
   double magnitude = 0.0;                             // pressure (kPa), spring stiffness (kPa/mm),
                                                       // fluid pressure (kPa) or inflow (mm/s)
   bool normal_only = false;                           // Spring: only along the reference normal
+  double damping = 0.0;                               // Spring: dashpot c (kPa s/mm), t = -k u - c v
   TimeFunction scale;
 };
 

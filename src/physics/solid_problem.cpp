@@ -181,6 +181,8 @@ SolidProblem::SolidProblem(const Mesh& mesh, const Topology& topo, const DofLayo
     PH_PETSC(VecZeroEntries(local_u_n_));
   }
   if (options.inertia) assemble_mass();
+  if (std::any_of(bcs_.begin(), bcs_.end(), [](const BoundaryCondition& bc) { return bc.damping > 0.0; }))
+    assemble_damping();
 }
 
 void SolidProblem::begin_step(const ThetaStep& step) {
@@ -188,6 +190,8 @@ void SolidProblem::begin_step(const ThetaStep& step) {
   theta_ = step.theta;
   inertia_shift_ = step.shift;
   inertia_history_ = step.a_hist;
+  velocity_shift_ = step.v_shift;
+  velocity_history_ = step.v_hist;
   if (!local_u_n_) return;  // the fluid mass balance starts from U_n
   PH_PETSC(VecCopy(step.U_n, local_u_n_));
   PH_PETSC(VecGhostUpdateBegin(local_u_n_, INSERT_VALUES, SCATTER_FORWARD));
@@ -307,6 +311,34 @@ void SolidProblem::assemble_mass() {
     for (PetscInt row : f[1].rows) PH_PETSC(MatSetValue(mass_, row, row, 0.0, ADD_VALUES));
   PH_PETSC(MatAssemblyBegin(mass_, MAT_FINAL_ASSEMBLY));
   PH_PETSC(MatAssemblyEnd(mass_, MAT_FINAL_ASSEMBLY));
+}
+
+void SolidProblem::assemble_damping() {
+  damping_.reset(create_matrix());
+  velocity_.reset(create_vector());
+  FacetInput fin;
+  fin.type = mesh_.facets.type;
+  fin.ncomp = dofs_.ncomp;
+  fin.space = facet_space_;
+  const int nf = nodes_per_cell(mesh_.facets.type);
+  fin.X.resize(nf, 3);
+  fin.u = NodeMatrix::Zero(nf, 3);
+  SolidCellOutput out;
+  std::vector<PetscInt> idx;
+  for (const auto& bc : bcs_) {
+    if (bc.kind != BcKind::Spring || bc.damping <= 0.0) continue;
+    for (auto k : dofs_.my_facets) {
+      if (mesh_.facets.tags[k] != bc.tag) continue;
+      const auto f = mesh_.facets.cell(k);
+      for (int a = 0; a < nf; ++a) fin.X.row(a) = mesh_.X[f[a]].transpose();
+      spring(fin, bc.damping, bc.normal_only, true, out);  // linear in u: its tangent is C's block
+      facet_dofs(k, idx);
+      const PetscInt n = static_cast<PetscInt>(idx.size());
+      PH_PETSC(MatSetValues(damping_, n, idx.data(), n, idx.data(), out.K.data(), ADD_VALUES));
+    }
+  }
+  PH_PETSC(MatAssemblyBegin(damping_, MAT_FINAL_ASSEMBLY));
+  PH_PETSC(MatAssemblyEnd(damping_, MAT_FINAL_ASSEMBLY));
 }
 
 void SolidProblem::initial_acceleration(Vec U, double t, Vec A) {
@@ -511,6 +543,10 @@ bool SolidProblem::assemble_residual(Vec U, double t, Vec R, bool raw) {
     PH_PETSC(VecWAXPY(acceleration_, inertia_shift_, U, inertia_history_));
     PH_PETSC(MatMultAdd(mass_, acceleration_, R, R));
   }
+  if (damping_ && velocity_history_) {  // + C v, v = v_shift U + v_hist
+    PH_PETSC(VecWAXPY(velocity_, velocity_shift_, U, velocity_history_));
+    PH_PETSC(MatMultAdd(damping_, velocity_, R, R));
+  }
   if (!raw && !dirichlet_rows_.empty()) {
     const PetscScalar* u;
     PetscScalar* r;
@@ -542,6 +578,7 @@ void SolidProblem::jacobian(Vec U, double t, Mat J) {
   PH_PETSC(MatAssemblyEnd(J, MAT_FINAL_ASSEMBLY));
   // The mass matrix couples displacements only: its pattern is a subset of the Jacobian's.
   if (mass_ && inertia_history_) PH_PETSC(MatAXPY(J, inertia_shift_, mass_, SUBSET_NONZERO_PATTERN));
+  if (damping_ && velocity_history_) PH_PETSC(MatAXPY(J, velocity_shift_, damping_, SUBSET_NONZERO_PATTERN));
   PH_PETSC(MatZeroRowsColumns(J, static_cast<PetscInt>(dirichlet_rows_.size()), dirichlet_rows_.data(), 1.0,
                            nullptr, nullptr));
   timings_.jacobian_s += seconds_since(t0);

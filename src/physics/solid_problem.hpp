@@ -64,7 +64,8 @@ class SolidProblem : public ImplicitProblem {
   bool second_order() const override { return options_.inertia; }
   // The step of the coming evaluations: dt for the models with history (rates (x - x_n) / dt),
   // U_n and theta for the fluid mass balance, and with inertia the acceleration a = shift U +
-  // a_hist, so that the residual gains M a and the Jacobian shift M.
+  // a_hist, so that the residual gains M a and the Jacobian shift M (with dashpots also C v,
+  // v = v_shift U + v_hist, and v_shift C).
   void begin_step(const ThetaStep& step) override;
   // After an accepted step: its point history becomes the committed one.
   void commit_history() { state_n_ = state_; }
@@ -158,6 +159,10 @@ class SolidProblem : public ImplicitProblem {
   PetscHandle<Vec> acceleration_;
   double inertia_shift_ = 0.0;
   Vec inertia_history_ = nullptr;          // not owned
+  PetscHandle<Mat> damping_;               // the dashpots' C (springs with damping)
+  PetscHandle<Vec> velocity_;
+  double velocity_shift_ = 0.0;
+  Vec velocity_history_ = nullptr;         // not owned
   std::int64_t worst_cell_ = -1;
   double worst_J_ = 1.0;
   AssemblyTimings timings_;
@@ -178,6 +183,9 @@ class SolidProblem : public ImplicitProblem {
   const Material& material_of_cell(std::size_t cell) const;
   bool assemble_residual(Vec U, double t, Vec R, bool raw);
   void assemble_mass();
+  // C of the springs' dashpots, c int N_a N_b dA (I or N N^T) on the reference facets: constant,
+  // assembled once like the mass.
+  void assemble_damping();
   template <class Sink>
   void assemble(Vec U, double t, bool want_tangent, Sink&& sink);
   template <class Sink>

@@ -98,6 +98,9 @@ std::vector<BoundaryCondition> read_boundary_conditions(const ConfigNode& node, 
       bc.kind = BcKind::Spring;
       bc.magnitude = b.number("stiffness", Range::non_negative());
       bc.normal_only = b.choice("direction", "all", {"all", "normal"}) == "normal";
+      bc.damping = b.number("damping", 0.0, Range::non_negative());
+      if (bc.damping > 0.0 && !scene.solid.inertia)
+        b.child("damping").fail("a dashpot acts on the velocity, which only solid.dynamics: inertia computes");
     }
     bc.scale = read_scale(b, scene.time.t_end, analytic);
     bcs.push_back(std::move(bc));

@@ -7,6 +7,7 @@
 //     theta Q(U) + (1 - theta) Q(U_n) (the conservative form: m is a nonlinear function of U, so
 //     the rate is not a linear combination of dof rates; darcy_element.hpp);
 //   second order (inertia): M a with a = shift U + a_hist, and the Jacobian gains shift M;
+//     a dashpot C v with v = v_shift U + v_hist, and the Jacobian gains v_shift C;
 //   point history (viscous rates): (x - x_n) / dt, backward Euler (docs/architecture.md says why).
 #include "io/checkpoint.hpp"
 #include "solve/nonlinear_problem.hpp"
@@ -21,6 +22,9 @@ struct ThetaStep {
   // Second order, the endpoint form of the acceleration: a = shift U + a_hist (else 0, null).
   double shift = 0.0;
   Vec a_hist = nullptr;
+  // and of the velocity: v = v_shift U + v_hist.
+  double v_shift = 0.0;
+  Vec v_hist = nullptr;
 };
 
 class ImplicitProblem : public NonlinearProblem {

@@ -27,7 +27,7 @@ ThetaStepper::ThetaStepper(ImplicitProblem& problem, NewtonSolver& newton, doubl
     U_older_.reset(problem.create_vector());
     return;
   }
-  for (PetscHandle<Vec>* v : {&V_, &A_, &V_n_, &A_n_, &A_hist_}) {
+  for (PetscHandle<Vec>* v : {&V_, &A_, &V_n_, &A_n_, &A_hist_, &V_hist_}) {
     v->reset(problem.create_vector());
     PH_PETSC(VecZeroEntries(*v));
   }
@@ -45,6 +45,10 @@ NewtonResult ThetaStepper::step(double t, double dt) {
     PH_PETSC(VecAXPY(A_hist_, -(1.0 - theta_) / theta_, A_n_));
     s.shift = shift_;
     s.a_hist = A_hist_;
+    // v = (U - U_n) / (theta dt) - (1 - theta) / theta v_n, as the step's velocity below.
+    PH_PETSC(VecAXPBYPCZ(V_hist_, -1.0 / (theta_ * dt), -(1.0 - theta_) / theta_, 0.0, U_n_, V_n_));
+    s.v_shift = 1.0 / (theta_ * dt);
+    s.v_hist = V_hist_;
   }
   problem_.begin_step(s);
   if (U_older_ && dt_last_ > 0.0) {

@@ -38,7 +38,7 @@ class ThetaStepper {
   PetscHandle<Vec> U_, U_n_, R_;
   PetscHandle<Vec> U_older_;  // u_{n-1}, for the first-order predictor
   double dt_last_ = 0.0;
-  PetscHandle<Vec> V_, A_, V_n_, A_n_, A_hist_;  // second order
+  PetscHandle<Vec> V_, A_, V_n_, A_n_, A_hist_, V_hist_;  // second order
   double shift_ = 0.0;
 };
 

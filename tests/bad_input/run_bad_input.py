@@ -453,6 +453,14 @@ def make_cases(base, geo, order2_mesh):
     add(Case("bc_unknown_type", edited(B, ("boundary_conditions.0.type", "fixed")),
              err=["unknown value 'fixed'", "expected one of: dirichlet, pressure, traction, spring"],
              at=("boundary_conditions[0].type", r"type: fixed")))
+    add(Case("bc_dashpot_without_inertia", edited(B, ("boundary_conditions.1", {"surface": "z0", "type": "spring",
+                                                                              "stiffness": 1.0, "damping": 0.1})),
+             err=["a dashpot acts on the velocity", "solid.dynamics: inertia"],
+             at=("boundary_conditions[1].damping", r"damping:")))
+    add(Case("bc_dashpot_negative", edited(B, ("solid.dynamics", "inertia"), ("materials.0.density", 1e-6),
+                                           ("boundary_conditions.1", {"surface": "z0", "type": "spring",
+                                                                      "stiffness": 1.0, "damping": -0.1})),
+             err=["damping", ">= 0"], at=("boundary_conditions[1].damping", r"damping:")))
     add(Case("bc_component_w", edited(B, ("boundary_conditions.0.components", ["x", "w"])),
              err=["unknown value 'w'", "expected one of: x, y, z"],
              at=("boundary_conditions[0].components[1]", r"components:")))
