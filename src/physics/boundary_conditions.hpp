@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "models/tissue_model.hpp"
+#include "physics/facet_terms.hpp"
 
 namespace poroheart {
 
@@ -22,7 +23,7 @@ enum class BcKind {
   Dirichlet,  // prescribed displacement components
   Pressure,   // follower pressure on the deformed surface: t = -p n da
   Traction,   // dead traction per reference area
-  Spring,     // Robin: t = -k u (all components) or -k (u.N) N (normal only)
+  Spring,     // Robin: t = -k P u - c P v, P = I (all), N N^T (normal) or I - N N^T (tangential)
   FluidPressure,  // prescribed pore pressure (kPa) on the surface's pressure nodes
   FluidInflow,    // prescribed inflow of fluid volume per reference area (mm/s), -Q.N
 };
@@ -35,7 +36,7 @@ struct BoundaryCondition {
   Vec3 value = Vec3::Zero();                          // Dirichlet displacement / traction vector
   double magnitude = 0.0;                             // pressure (kPa), spring stiffness (kPa/mm),
                                                       // fluid pressure (kPa) or inflow (mm/s)
-  bool normal_only = false;                           // Spring: only along the reference normal
+  SpringDirection direction = SpringDirection::All;   // Spring: P of the reference normal N
   double damping = 0.0;                               // Spring: dashpot c (kPa s/mm), t = -k u - c v
   TimeFunction scale;
 };

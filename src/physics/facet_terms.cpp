@@ -84,7 +84,7 @@ void dead_traction(const FacetInput& in, const Vec3& t0, bool want_tangent, Soli
   }
 }
 
-void spring(const FacetInput& in, double k, bool normal_only, bool want_tangent, SolidCellOutput& out) {
+void spring(const FacetInput& in, double k, SpringDirection direction, bool want_tangent, SolidCellOutput& out) {
   const Tabulation& tab = *in.space;
   const int n = static_cast<int>(in.X.rows()), nc = in.ncomp;
   const bool line = cell_dimension(in.type) == 1;
@@ -94,7 +94,10 @@ void spring(const FacetInput& in, double k, bool normal_only, bool want_tangent,
     double dA;
     Eigen::Vector3d N0;
     reference_measure(in, q, line, dA, N0);
-    const Mat3 P = normal_only ? Mat3(N0 * N0.transpose()) : Mat3::Identity();
+    const Mat3 NN = N0 * N0.transpose();
+    const Mat3 P = direction == SpringDirection::All      ? Mat3::Identity()
+                   : direction == SpringDirection::Normal ? NN
+                                                          : Mat3(Mat3::Identity() - NN);
     const Eigen::VectorXd& N = tab.N[q];
     const Eigen::Vector3d uq = in.u.transpose() * N;
     const double w = tab.rule->weights[q] * dA * k;

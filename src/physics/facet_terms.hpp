@@ -6,6 +6,9 @@
 
 namespace poroheart {
 
+// Which part of u a spring (and its dashpot) resists, by the facet's reference normal N.
+enum class SpringDirection { All, Normal, Tangential };
+
 struct FacetInput {
   CellType type = CellType::Tri3;
   int ncomp = 3;
@@ -19,8 +22,8 @@ Eigen::Vector3d facet_area_normal(const Eigen::MatrixXd& dN, const NodeMatrix& X
 void follower_pressure(const FacetInput& in, double p, bool want_tangent, SolidCellOutput& out);
 // Dead traction t0 per reference area: R_a -= int N_a t0 dA (its tangent is zero).
 void dead_traction(const FacetInput& in, const Vec3& t0, bool want_tangent, SolidCellOutput& out);
-// Robin spring: R_a += k int N_a u dA (or k (u.N) N for normal_only).
-void spring(const FacetInput& in, double k, bool normal_only, bool want_tangent, SolidCellOutput& out);
+// Robin spring: R_a += k int N_a P u dA, P = I, N N^T or I - N N^T (N the reference normal).
+void spring(const FacetInput& in, double k, SpringDirection direction, bool want_tangent, SolidCellOutput& out);
 // Prescribed fluid inflow qbar (volume per reference area and time) over a step: R_a += dt int N_a
 // qbar dA on the facet's corner (pressure) nodes; `in` uses the linear facet. Its tangent is zero
 // (K set only when want_tangent).

@@ -331,7 +331,7 @@ void SolidProblem::assemble_damping() {
       if (mesh_.facets.tags[k] != bc.tag) continue;
       const auto f = mesh_.facets.cell(k);
       for (int a = 0; a < nf; ++a) fin.X.row(a) = mesh_.X[f[a]].transpose();
-      spring(fin, bc.damping, bc.normal_only, true, out);  // linear in u: its tangent is C's block
+      spring(fin, bc.damping, bc.direction, true, out);  // linear in u: its tangent is C's block
       facet_dofs(k, idx);
       const PetscInt n = static_cast<PetscInt>(idx.size());
       PH_PETSC(MatSetValues(damping_, n, idx.data(), n, idx.data(), out.K.data(), ADD_VALUES));
@@ -521,7 +521,7 @@ void SolidProblem::assemble(Vec U, double t, bool want_tangent, Sink&& sink) {
       switch (bc.kind) {
         case BcKind::Pressure: follower_pressure(fin, s * bc.magnitude, want_tangent, out); break;
         case BcKind::Traction: dead_traction(fin, s * bc.value, want_tangent, out); break;
-        case BcKind::Spring: spring(fin, s * bc.magnitude, bc.normal_only, want_tangent, out); break;
+        case BcKind::Spring: spring(fin, s * bc.magnitude, bc.direction, want_tangent, out); break;
         default: break;
       }
       facet_dofs(k, idx);

@@ -97,7 +97,10 @@ std::vector<BoundaryCondition> read_boundary_conditions(const ConfigNode& node, 
     } else {
       bc.kind = BcKind::Spring;
       bc.magnitude = b.number("stiffness", Range::non_negative());
-      bc.normal_only = b.choice("direction", "all", {"all", "normal"}) == "normal";
+      const std::string direction = b.choice("direction", "all", {"all", "normal", "tangential"});
+      bc.direction = direction == "all"      ? SpringDirection::All
+                     : direction == "normal" ? SpringDirection::Normal
+                                             : SpringDirection::Tangential;
       bc.damping = b.number("damping", 0.0, Range::non_negative());
       if (bc.damping > 0.0 && !scene.solid.inertia)
         b.child("damping").fail("a dashpot acts on the velocity, which only solid.dynamics: inertia computes");

@@ -488,13 +488,43 @@ TEST(SolidKernels, FollowerPressureTangentMatchesFiniteDifferences) {
 
 TEST(SolidKernels, SpringTangentMatchesFiniteDifferences) {
   std::mt19937 rng(202);
-  for (const bool normal_only : {false, true}) {
+  for (const auto direction : {SpringDirection::All, SpringDirection::Normal, SpringDirection::Tangential}) {
     for (const auto& c : facet_cases(rng)) {
-      SCOPED_TRACE(c.name + (normal_only ? " normal only" : " all components"));
+      SCOPED_TRACE(c.name + " direction " + std::to_string(static_cast<int>(direction)));
       check_facet_tangent(
-          c, [&](const FacetInput& in, bool t, SolidCellOutput& o) { spring(in, 3.5, normal_only, t, o); }, true);
+          c, [&](const FacetInput& in, bool t, SolidCellOutput& o) { spring(in, 3.5, direction, t, o); }, true);
     }
   }
+}
+
+// A rigid translation along the normal of a flat facet stretches only the normal spring, one in
+// its plane only the tangential one; the normal and tangential springs add up to the full one.
+TEST(SolidKernels, SpringDirectionsSplitTheDisplacement) {
+  FacetInput in;
+  in.type = CellType::Tri3;
+  in.space = &tabulate(CellType::Tri3, 2);
+  in.X.resize(3, 3);
+  in.X << 0, 0, 0, 2, 0, 0, 0, 1, 0;  // in z = 0, area 1, normal +z
+  in.u.resize(3, 3);
+  SolidCellOutput all, normal, tangential;
+  auto force = [&](SpringDirection d, const Vec3& u, SolidCellOutput& out) {
+    for (int a = 0; a < 3; ++a) in.u.row(a) = u.transpose();
+    spring(in, 2.0, d, true, out);
+  };
+  const Vec3 ez(0, 0, 1), ex(1, 0, 0);
+  force(SpringDirection::Normal, ez, normal);
+  force(SpringDirection::Tangential, ez, tangential);
+  EXPECT_NEAR(normal.R.sum(), 2.0, 1e-14);  // k u A in z
+  EXPECT_NEAR(tangential.R.norm(), 0.0, 1e-14);
+  force(SpringDirection::Normal, ex, normal);
+  force(SpringDirection::Tangential, ex, tangential);
+  EXPECT_NEAR(normal.R.norm(), 0.0, 1e-14);
+  EXPECT_NEAR(tangential.R.sum(), 2.0, 1e-14);
+  force(SpringDirection::All, Vec3(0.3, -0.2, 0.7), all);
+  force(SpringDirection::Normal, Vec3(0.3, -0.2, 0.7), normal);
+  force(SpringDirection::Tangential, Vec3(0.3, -0.2, 0.7), tangential);
+  EXPECT_NEAR((all.R - normal.R - tangential.R).norm(), 0.0, 1e-14);
+  EXPECT_NEAR((all.K - normal.K - tangential.K).norm(), 0.0, 1e-13);
 }
 
 TEST(SolidKernels, DeadTractionHasNoTangent) {
@@ -530,7 +560,7 @@ TEST(SolidKernels, FacetTotalLoads) {
     EXPECT_LT((total(out.R) - expected).norm(), 1e-12) << total(out.R).transpose();
 
     for (Eigen::Index a = 0; a < c.in.X.rows(); ++a) c.in.u.row(a).head(nc) = d.head(nc).transpose();
-    spring(c.in, k, false, false, out);
+    spring(c.in, k, SpringDirection::All, false, out);
     expected.setZero();
     expected.head(nc) = k * A * d.head(nc);
     EXPECT_LT((total(out.R) - expected).norm(), 1e-12);
@@ -542,14 +572,14 @@ TEST(SolidKernels, FacetTotalLoads) {
   const double A = 0.5 * e1.cross(e2).norm();
   for (Eigen::Index a = 0; a < 3; ++a) c.in.u.row(a) = d.transpose();
   SolidCellOutput out;
-  spring(c.in, k, true, false, out);
+  spring(c.in, k, SpringDirection::Normal, false, out);
   Vec3 s = Vec3::Zero();
   for (Eigen::Index a = 0; a < 3; ++a) s += out.R.segment<3>(a * 3);
   EXPECT_LT((s - k * A * d.dot(N) * N).norm(), 1e-12);
   // A tangential displacement gives no force.
   const Vec3 tangential = d - d.dot(N) * N;
   for (Eigen::Index a = 0; a < 3; ++a) c.in.u.row(a) = tangential.transpose();
-  spring(c.in, k, true, false, out);
+  spring(c.in, k, SpringDirection::Normal, false, out);
   EXPECT_LT(out.R.norm(), 1e-14);
 }
 
