@@ -9,9 +9,10 @@ labels=(-LE verification)
 if [ "${1:-}" = "--verification" ]; then labels=(-L verification); shift; fi
 [ "${1:-}" = "--" ] && shift
 bash "$root/tools/build.sh"
+jobs="${POROHEART_JOBS:-$(nproc)}"  # before OMP_NUM_THREADS=1, which nproc obeys
 export OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1
 # mpirun (Open MPI) refuses root unless told; CI runs as root.
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
 cd "$root/build"
 # In parallel (the MPI tests ask for 2 slots each: PROCESSORS 2).
-ctest --output-on-failure -j "${POROHEART_JOBS:-$(nproc)}" "${labels[@]}" "$@"
+ctest --output-on-failure -j "$jobs" "${labels[@]}" "$@"
