@@ -59,6 +59,11 @@ set_tests_properties(land_p1_mpi land_p2_mpi PROPERTIES LABELS "mpi" TIMEOUT 900
 add_test(NAME uniaxial_patch COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verification/uniaxial.py
          $<TARGET_FILE:poroheart> ${VOUT}/uniaxial ${CMAKE_SOURCE_DIR})
 set_tests_properties(uniaxial_patch PROPERTIES LABELS "coarse" TIMEOUT 300)
+# A displacement given as expressions of t and x on the whole boundary: the homogeneous motion
+# u = sin(pi t/2) G X at interior points and its stored energy (Hex8, Tet4, Tet10).
+add_test(NAME prescribed_motion COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verification/prescribed_motion.py
+         $<TARGET_FILE:poroheart> ${VOUT}/prescribed_motion ${CMAKE_SOURCE_DIR})
+set_tests_properties(prescribed_motion PROPERTIES LABELS "coarse" TIMEOUT 300)
 
 # Dynamics: a mass on a spring under a suddenly applied load, against x(t) = T/k (1 - cos wt):
 # second-order convergence with theta = 0.5, numerical damping with theta = 1.

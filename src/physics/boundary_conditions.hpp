@@ -2,10 +2,12 @@
 // Boundary conditions of the solid, on tagged surfaces, each scaled by a time function.
 #include <array>
 #include <functional>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "core/expression.hpp"
 #include "models/tissue_model.hpp"
 #include "physics/facet_terms.hpp"
 
@@ -34,6 +36,9 @@ struct BoundaryCondition {
   int tag = 0;
   std::array<bool, 3> components{true, true, true};  // Dirichlet: which are prescribed
   Vec3 value = Vec3::Zero();                          // Dirichlet displacement / traction vector
+  // Dirichlet: the displacement as expressions of t and the reference position, one per component
+  // (instead of `value`; still times the scale).
+  std::vector<std::shared_ptr<const Expression>> value_expressions;
   double magnitude = 0.0;                             // pressure (kPa), spring stiffness (kPa/mm),
                                                       // fluid pressure (kPa) or inflow (mm/s)
   SpringDirection direction = SpringDirection::All;   // Spring: P of the reference normal N

@@ -155,24 +155,23 @@ SolidProblem::SolidProblem(const Mesh& mesh, const Topology& topo, const DofLayo
       history_order_.index.push_back(static_cast<PetscInt>(mesh.global_cell[c]) * per_cell + j);
 
   // Dirichlet rows owned here (a later condition on the same dof overrides an earlier one).
-  std::map<PetscInt, std::pair<double, int>> prescribed;
+  std::map<PetscInt, PrescribedDof> prescribed;
   for (std::size_t b = 0; b < bcs_.size(); ++b) {
     const BoundaryCondition& bc = bcs_[b];
     if (bc.kind != BcKind::Dirichlet && bc.kind != BcKind::FluidPressure) continue;
     for (auto n : surface_nodes(mesh, bc.tag)) {
       if (dofs.node_owner[n] != dofs.rank) continue;
       if (bc.kind == BcKind::FluidPressure) {
-        if (dofs.p_dof[n] >= 0) prescribed[dofs.p_dof[n]] = {bc.magnitude, static_cast<int>(b)};
+        if (dofs.p_dof[n] >= 0) prescribed[dofs.p_dof[n]] = {bc.magnitude, static_cast<int>(b), n, -1};
         continue;
       }
       for (int k = 0; k < dofs.ncomp; ++k)
-        if (bc.components[k]) prescribed[dofs.u_dof[n] + k] = {bc.value[k], static_cast<int>(b)};
+        if (bc.components[k]) prescribed[dofs.u_dof[n] + k] = {bc.value[k], static_cast<int>(b), n, k};
     }
   }
   for (const auto& [row, v] : prescribed) {
     dirichlet_rows_.push_back(row);
-    dirichlet_value_.push_back(v.first);
-    dirichlet_bc_.push_back(v.second);
+    dirichlet_.push_back(v);
   }
   PH_PETSC(VecCreateGhost(dofs_.comm, dofs.n_owned, PETSC_DECIDE, static_cast<PetscInt>(dofs.ghosts.size()),
                        dofs.ghosts.data(), local_u_.out()));
@@ -554,7 +553,7 @@ bool SolidProblem::assemble_residual(Vec U, double t, Vec R, bool raw) {
     PH_PETSC(VecGetArray(R, &r));
     for (std::size_t i = 0; i < dirichlet_rows_.size(); ++i) {
       const PetscInt row = dirichlet_rows_[i] - dofs_.first_owned;
-      r[row] = u[row] - dirichlet_value_[i] * bcs_[dirichlet_bc_[i]].scale(t);
+      r[row] = u[row] - prescribed_value(i, t);
     }
     PH_PETSC(VecRestoreArray(R, &r));
     PH_PETSC(VecRestoreArrayRead(U, &u));
@@ -589,8 +588,17 @@ void SolidProblem::apply_dirichlet(Vec U, double t) const {
   PetscScalar* u;
   PH_PETSC(VecGetArray(U, &u));
   for (std::size_t i = 0; i < dirichlet_rows_.size(); ++i)
-    u[dirichlet_rows_[i] - dofs_.first_owned] = dirichlet_value_[i] * bcs_[dirichlet_bc_[i]].scale(t);
+    u[dirichlet_rows_[i] - dofs_.first_owned] = prescribed_value(i, t);
   PH_PETSC(VecRestoreArray(U, &u));
+}
+
+double SolidProblem::prescribed_value(std::size_t i, double t) const {
+  const PrescribedDof& d = dirichlet_[i];
+  const BoundaryCondition& bc = bcs_[d.bc];
+  const double value = d.component >= 0 && !bc.value_expressions.empty()
+                           ? (*bc.value_expressions[d.component])(t, mesh_.X[d.node])
+                           : d.value;
+  return value * bc.scale(t);
 }
 
 std::vector<FieldRows> SolidProblem::fields() const {

@@ -151,9 +151,17 @@ class SolidProblem : public ImplicitProblem {
   const Tabulation* p_space_ = nullptr;
   const Tabulation* facet_space_ = nullptr;
   const Tabulation* facet_p_space_ = nullptr;  // linear facet, for fluid inflow (perfusion)
-  std::vector<PetscInt> dirichlet_rows_;   // owned rows with a prescribed value
-  std::vector<double> dirichlet_value_;    // value at scale 1
-  std::vector<int> dirichlet_bc_;          // which bc scales it
+  // An owned row with a prescribed value: the value at scale 1 (unless the condition gives it
+  // as expressions of t and X), the condition, the node and the displacement component (-1: p).
+  struct PrescribedDof {
+    double value = 0.0;
+    int bc = 0;
+    std::int64_t node = 0;  // local, as surface_nodes gives it
+    int component = -1;
+  };
+  std::vector<PetscInt> dirichlet_rows_;
+  std::vector<PrescribedDof> dirichlet_;
+  double prescribed_value(std::size_t i, double t) const;  // of row dirichlet_rows_[i] at t
   PetscHandle<Vec> local_u_;               // ghosted copy of U
   PetscHandle<Mat> mass_;                  // consistent mass matrix (inertia only)
   PetscHandle<Vec> acceleration_;

@@ -1,5 +1,6 @@
 // The `boundary_conditions` block of a scene: conditions on named surfaces, each scaled in time.
 #include <cmath>
+#include <cstdlib>
 
 #include "core/errors.hpp"
 #include "mesh/topology.hpp"
@@ -54,6 +55,18 @@ std::array<bool, 3> read_components(const ConfigNode& bc, int dim) {
   return c;
 }
 
+// A list of plain numbers (as opposed to expressions of t, x, y, z).
+bool numbers_only(const ConfigNode& node) {
+  if (!node.is_sequence()) return false;
+  for (const auto& item : node.items()) {
+    const std::string s = item.as_string();
+    char* end = nullptr;
+    std::strtod(s.c_str(), &end);
+    if (s.empty() || *end != '\0') return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 Vec3 read_vector(const ConfigNode& node, int dim) {
@@ -87,7 +100,10 @@ std::vector<BoundaryCondition> read_boundary_conditions(const ConfigNode& node, 
     } else if (type == "dirichlet") {
       bc.kind = BcKind::Dirichlet;
       bc.components = read_components(b, mesh.dim);
-      if (auto v = b.optional_child("value")) bc.value = read_vector(*v, mesh.dim);
+      if (auto v = b.optional_child("value")) {
+        if (numbers_only(*v)) bc.value = read_vector(*v, mesh.dim);
+        else bc.value_expressions = read_expressions(*v, mesh.dim, "the prescribed displacement (mm)");
+      }
     } else if (type == "pressure") {
       bc.kind = BcKind::Pressure;
       bc.magnitude = b.number("value");

@@ -453,6 +453,11 @@ def make_cases(base, geo, order2_mesh):
     add(Case("bc_unknown_type", edited(B, ("boundary_conditions.0.type", "fixed")),
              err=["unknown value 'fixed'", "expected one of: dirichlet, pressure, traction, spring"],
              at=("boundary_conditions[0].type", r"type: fixed")))
+    add(Case("bc_dirichlet_expression_unknown_variable",
+             edited(B, ("boundary_conditions.0.value", ["0", "0.1*t*w", "0"])),
+             err=["boundary_conditions[0].value[1]", "'w'"], at=("boundary_conditions[0].value[1]", r"value:")))
+    add(Case("bc_dirichlet_expression_count", edited(B, ("boundary_conditions.0.value", ["0", "0.1*t"])),
+             err=["expected a list of 3 expressions"], at=("boundary_conditions[0].value", r"value:")))
     add(Case("bc_dashpot_without_inertia", edited(B, ("boundary_conditions.1", {"surface": "z0", "type": "spring",
                                                                               "stiffness": 1.0, "damping": 0.1})),
              err=["a dashpot acts on the velocity", "solid.dynamics: inertia"],
