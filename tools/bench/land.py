@@ -43,8 +43,8 @@ FULL = {
                 "p1p1": [20, 40, 80, 120, 160], "q1q1": [20, 40, 80, 120], "hex_penalty": [20, 40, 80]},
     "land_p2": {"mixed": [4.0, 3.0, 2.0, 1.4, 1.0], "mixed_q2": [2.0, 1.4, 1.0], "penalty": [2.0, 1.4, 1.0, 0.7],
                 "p1p1": [2.0, 1.4, 1.0, 0.7, 0.5]},
-    # P3: "mixed" refines the apex to h/4 within 2 mm (the config's default); "uniform" does not.
-    "land_p3": {"mixed": [3.0, 2.5, 2.0, 1.5], "uniform": [3.0, 2.0, 1.4]},
+    # P3: "mixed" and "p1p1" refine the apex to h/4 within 2 mm (the config's default); "uniform" does not.
+    "land_p3": {"mixed": [3.0, 2.5, 2.0, 1.5], "uniform": [3.0, 2.0, 1.4], "p1p1": [2.0, 1.4, 1.0, 0.7]},
 }
 QUICK = {
     "land_p1": {"mixed": [10, 20, 40], "penalty": [20, 40]},
@@ -60,7 +60,7 @@ def run_case(exe, problem, method, level, out):
     if method in ("mixed", "mixed_q2"):  # explicit: land_p1.yaml uses degree 2, the others the Tet10 default 4
         sets += [f"solid.quadrature_degree={2 if method == 'mixed_q2' else 4}"]
     if problem == "land_p3":
-        sets += [f"mesh.parameters.h_apex={level / 4 if method == 'mixed' else 0}"]
+        sets += [f"mesh.parameters.h_apex={level / 4 if method in ('mixed', 'p1p1') else 0}"]
     if method in ("penalty", "hex_penalty"):
         sets += ["mesh.order=1", "solid.formulation=displacement", f"materials.0.tissue={PENALTY[problem]}"]
     if method in ("p1p1", "q1q1"):  # the configs' mixed formulation on the linear mesh
