@@ -214,6 +214,16 @@ SolidCellInput SolidProblem::cell_input(double t) const {
   return in;
 }
 
+FacetInput SolidProblem::facet_input() const {
+  FacetInput in;
+  in.type = mesh_.facets.type;
+  in.ncomp = dofs_.ncomp;
+  in.space = facet_space_;
+  in.X.resize(nodes_per_cell(in.type), 3);
+  in.u.resize(nodes_per_cell(in.type), 3);
+  return in;
+}
+
 DarcyCellInput SolidProblem::darcy_input() const {
   DarcyCellInput in;
   in.perfusion = options_.perfusion.get();
@@ -315,13 +325,9 @@ void SolidProblem::assemble_mass() {
 void SolidProblem::assemble_damping() {
   damping_.reset(create_matrix());
   velocity_.reset(create_vector());
-  FacetInput fin;
-  fin.type = mesh_.facets.type;
-  fin.ncomp = dofs_.ncomp;
-  fin.space = facet_space_;
-  const int nf = nodes_per_cell(mesh_.facets.type);
-  fin.X.resize(nf, 3);
-  fin.u = NodeMatrix::Zero(nf, 3);
+  FacetInput fin = facet_input();
+  const int nf = static_cast<int>(fin.X.rows());
+  fin.u.setZero();
   SolidCellOutput out;
   std::vector<PetscInt> idx;
   for (const auto& bc : bcs_) {
@@ -495,13 +501,8 @@ void SolidProblem::assemble(Vec U, double t, bool want_tangent, Sink&& sink) {
     PH_PETSC(VecGhostRestoreLocalForm(local_u_n_, &loc_n));
   }
 
-  FacetInput fin;
-  fin.type = mesh_.facets.type;
-  fin.ncomp = dofs_.ncomp;
-  fin.space = facet_space_;
-  const int nf = nodes_per_cell(mesh_.facets.type);
-  fin.X.resize(nf, 3);
-  fin.u.resize(nf, 3);
+  FacetInput fin = facet_input();
+  const int nf = static_cast<int>(fin.X.rows());
   for (const auto& bc : bcs_) {
     if (bc.kind == BcKind::Dirichlet || bc.kind == BcKind::FluidPressure) continue;
     if (bc.kind == BcKind::FluidInflow) {

@@ -200,6 +200,7 @@ class SolidProblem : public ImplicitProblem {
   void assemble_inflow(const BoundaryCondition& bc, double t, bool want_tangent, Sink&& sink);
   SolidCellInput cell_input(double t) const;  // sized for this mesh, no cell yet
   DarcyCellInput darcy_input() const;         // the same, for the Darcy term (perfusion only)
+  FacetInput facet_input() const;            // the same, for the boundary terms
   // Reads cell's coordinates, displacement and pressure; value(g) is the value of global dof g.
   template <class Value>
   void gather_cell(std::size_t cell, Value&& value, SolidCellInput& in) const;

@@ -37,7 +37,8 @@ import sys
 import sympy as sp
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from mms_common import MuParserPrinter, finish, q, run_scene, study_parser  # noqa: E402
+from mms_common import (MuParserPrinter, check_mutant_order, check_order, error_probes, finish, q,  # noqa: E402
+                        run_scene, study_parser)
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 X = sp.symbols("x y z")
@@ -150,11 +151,7 @@ solver:
   linear: {{type: direct}}
 output: {{vtu: false}}
 probes:
-  - {{name: e_u_L2, type: error_norm, field: displacement, norm: L2, exact: [{", ".join(q(c) for c in e["u"])}]}}
-  - {{name: e_u_H1, type: error_norm, field: displacement, norm: H1,
-     gradient: [{", ".join("[" + ", ".join(q(c) for c in row) + "]" for row in e["grad"])}]}}
-  - {{name: e_p_L2, type: error_norm, field: pressure, norm: L2, exact: {q(e["p"])}}}
-"""
+{error_probes(e)}"""
 
 
 def run(exe, out, name, text):
@@ -202,14 +199,9 @@ def study(exe, out, quick, check, csv_path=None):
             got = prev["order_" + key]
             what = f"{dim}D order {order} {cells}{' mutant c1+5%' if mutant else ''}: {key} order {got}"
             if mutant:  # the changed law must show in the displacement's L2 order
-                ok = key != "e_u_L2" or got < 1
-                print(f"{'ok  ' if ok else 'FAIL'} {what}" + (" (asserted < 1)" if key == "e_u_L2" else " (reported)"))
+                check_mutant_order(what, got, key == "e_u_L2", problems)
             else:
-                want, lo, hi = EXPECTED[order, key]
-                ok = lo <= got <= hi
-                print(f"{'ok  ' if ok else 'FAIL'} {what} (expected {want}, asserted in [{lo:g}, {hi:g}])")
-            if not ok:
-                problems.append(what)
+                check_order(what, got, EXPECTED[order, key], problems)
     return finish(rows, csv_path or os.path.join(out, "mms_incompressible.csv"), problems, check)
 
 

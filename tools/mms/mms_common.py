@@ -56,6 +56,35 @@ def run_scene(exe, out, name, text):
         return json.load(f)
 
 
+def error_probes(e):
+    """The probes of the L2 and H1 errors of u and the L2 error of p against e's muParser texts
+    (e["u"], e["grad"], e["p"])."""
+    u = ", ".join(q(c) for c in e["u"])
+    grad = ", ".join("[" + ", ".join(q(c) for c in row) + "]" for row in e["grad"])
+    return f"""  - {{name: e_u_L2, type: error_norm, field: displacement, norm: L2, exact: [{u}]}}
+  - {{name: e_u_H1, type: error_norm, field: displacement, norm: H1,
+     gradient: [{grad}]}}
+  - {{name: e_p_L2, type: error_norm, field: pressure, norm: L2, exact: {q(e["p"])}}}
+"""
+
+
+def check_order(what, got, expected, problems):
+    """Prints whether the observed order `got` lies in expected = (order, lo, hi); a miss joins problems."""
+    want, lo, hi = expected
+    ok = lo <= got <= hi
+    print(f"{'ok  ' if ok else 'FAIL'} {what} (expected {want}, asserted in [{lo:g}, {hi:g}])")
+    if not ok:
+        problems.append(what)
+
+
+def check_mutant_order(what, got, asserted, problems):
+    """A mutant's order: where asserted, it must have dropped below 1 (else it is reported)."""
+    ok = not asserted or got < 1
+    print(f"{'ok  ' if ok else 'FAIL'} {what}" + (" (asserted < 1)" if asserted else " (reported)"))
+    if not ok:
+        problems.append(what)
+
+
 def finish(rows, csv_path, problems, check):
     """Writes the study's table, names the orders outside their range; the exit code."""
     with open(csv_path, "w", newline="") as f:

@@ -34,7 +34,7 @@ import sys
 import sympy as sp
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from mms_common import finish, mu_text, q, run_scene, study_parser  # noqa: E402
+from mms_common import check_mutant_order, check_order, finish, mu_text, q, run_scene, study_parser  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 X = sp.symbols("x y z")
@@ -142,17 +142,11 @@ def study(exe, out, quick, check, csv_path=None):
             got = prev["order_" + key]
             what = f"{kind} {dim}D{' mutant c1+10%' if mutant else ''}: {key} order {got}"
             if mutant:  # the changed membrane must show in the L2 order
-                ok = key != "e_V_L2" or got < 1
-                print(f"{'ok  ' if ok else 'FAIL'} {what}" + (" (asserted < 1)" if key == "e_V_L2" else " (reported)"))
+                check_mutant_order(what, got, key == "e_V_L2", problems)
             elif (kind, key) not in EXPECTED:
-                ok = True
                 print(f"     {what} (reported: the space error of the mesh is reached first)")
             else:
-                want, lo, hi = EXPECTED[kind, key]
-                ok = lo <= got <= hi
-                print(f"{'ok  ' if ok else 'FAIL'} {what} (expected {want}, asserted in [{lo:g}, {hi:g}])")
-            if not ok:
-                problems.append(what)
+                check_order(what, got, EXPECTED[kind, key], problems)
     return finish(rows, csv_path or os.path.join(out, "mms_monodomain.csv"), problems, check)
 
 

@@ -36,7 +36,7 @@ import sys
 import sympy as sp
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from mms_common import finish, mu_text, q, run_scene, study_parser  # noqa: E402
+from mms_common import error_probes, finish, mu_text, q, run_scene, study_parser  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 X = sp.symbols("x y z")
@@ -170,11 +170,7 @@ solver:
   linear: {{type: direct}}
 output: {{vtu: false}}
 probes:
-  - {{name: e_u_L2, type: error_norm, field: displacement, norm: L2, exact: [{", ".join(q(c) for c in e["u"])}]}}
-  - {{name: e_u_H1, type: error_norm, field: displacement, norm: H1,
-     gradient: [{", ".join("[" + ", ".join(q(c) for c in row) + "]" for row in e["grad"])}]}}
-  - {{name: e_p_L2, type: error_norm, field: pressure, norm: L2, exact: {q(e["p"])}}}
-"""
+{error_probes(e)}"""
 
 
 def run(exe, out, name, text):
