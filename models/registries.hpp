@@ -2,6 +2,7 @@
 // All model registries, owned by main (not a singleton), so tests build their own.
 #include "core/registry.hpp"
 #include "models/activation_model.hpp"
+#include "models/circulation_model.hpp"
 #include "models/perfusion_model.hpp"
 #include "models/tissue_model.hpp"
 
@@ -12,6 +13,7 @@ struct Registries {
   Registry<PorosityLaw> porosity{"porosity"};
   Registry<PermeabilityLaw> permeability{"permeability"};
   Registry<ActivationModel> activation{"activation"};
+  Registry<CirculationModel> circulation{"circulation"};
 };
 
 // Registers every built-in model of every family (PETSc TSRegisterAll).

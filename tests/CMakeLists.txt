@@ -54,6 +54,19 @@ add_test(NAME land_p2_mpi COMMAND ${CHECK_RUN} parallel $<TARGET_FILE:poroheart>
 set_tests_properties(land_p1_mpi land_p2_mpi PROPERTIES LABELS "mpi" TIMEOUT 900 PROCESSORS 2
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMP_NUM_THREADS=1")
 
+# 3D-0D: a thick-walled neo-Hookean sphere filled through a two-element Windkessel against its
+# closed-form p(V) ODE (tests/verification/sphere_windkessel.py); np = 2 equals np = 1.
+add_test(NAME sphere_windkessel COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verification/sphere_windkessel.py
+         $<TARGET_FILE:poroheart> ${VOUT}/sphere_windkessel ${CMAKE_SOURCE_DIR} 3 2)
+set_tests_properties(sphere_windkessel PROPERTIES LABELS "coarse" TIMEOUT 600)
+add_test(NAME sphere_windkessel_fine COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verification/sphere_windkessel.py
+         $<TARGET_FILE:poroheart> ${VOUT}/sphere_windkessel_fine ${CMAKE_SOURCE_DIR} 3 2 1.5 1.2)
+set_tests_properties(sphere_windkessel_fine PROPERTIES LABELS "verification" TIMEOUT 3600)
+add_test(NAME sphere_windkessel_mpi COMMAND ${CHECK_RUN} parallel $<TARGET_FILE:poroheart> ${BENCH}/sphere_windkessel.yaml
+         ${VOUT}/sphere_windkessel_mpi --set mesh.parameters.h=3 --np 2 --rtol 1e-8)
+set_tests_properties(sphere_windkessel_mpi PROPERTIES LABELS "mpi" TIMEOUT 900 PROCESSORS 2
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMP_NUM_THREADS=1")
+
 # Homogeneous uniaxial tension against the analytic stretches, for every element type
 # (Hex8, Tet4, Tet10, Tet10 mixed, and 2D plane strain Quad4 and Tri3).
 add_test(NAME uniaxial_patch COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verification/uniaxial.py

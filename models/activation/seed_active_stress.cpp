@@ -7,6 +7,7 @@
 // u_max = 5 1/s, u_min = -30 1/s, sigma_0 = 400 kPa. The tension is sigma_a; the ODE is linear
 // in sigma_a, so its Jacobian is -|u(t)|. The key `signal` replaces the curve by a table u(t) or
 // an expression u(t, X) in time and the reference position (models/activation/activation_signal.hpp).
+// With a period T > 0 the curve repeats every T (f(t mod T)): one contraction per heartbeat.
 #include <cmath>
 #include <memory>
 
@@ -20,7 +21,10 @@ class SeedActiveStress : public ActivationModel {
  public:
   SeedActiveStress(const Params& p, const ConfigNode* block)
       : sigma0_(p["sigma0"]), u_max_(p["u_max"]), u_min_(p["u_min"]), t_up_(p["t_up"]), t_rise_(p["t_rise"]),
-        t_decay_(p["t_decay"]) {
+        t_decay_(p["t_decay"]), period_(p["period"]) {
+    if (period_ > 0.0 && period_ < 1.2 * t_decay_)
+      throw InputError("seed_active_stress: period " + std::to_string(period_) + " s is shorter than the active phase "
+                       "(1.2 t_decay = " + std::to_string(1.2 * t_decay_) + " s): the next beat would start in systole");
     if (!block) return;
     if (auto s = block->optional_child("signal")) signal_ = read_activation_signal(*s);
   }
@@ -41,12 +45,13 @@ class SeedActiveStress : public ActivationModel {
   // u(t, X) (1/s): the given signal, else the seed's curve, eq. 4.195-4.196.
   double signal(double t, const Eigen::Vector3d& X) const {
     if (signal_) return signal_->value(t, X);
+    if (period_ > 0.0 && t > 0.0) t = std::fmod(t, period_);  // one curve per heartbeat
     const double f = (0.5 * std::tanh(t / t_up_) + 0.5) * std::tanh(t / t_rise_) * std::exp(-std::pow(t / t_decay_, 20));
     return u_min_ + (u_max_ - u_min_) * f;
   }
 
  private:
-  double sigma0_, u_max_, u_min_, t_up_, t_rise_, t_decay_;
+  double sigma0_, u_max_, u_min_, t_up_, t_rise_, t_decay_, period_;
   std::unique_ptr<const ActivationSignal> signal_;  // null: the seed's curve
 };
 
@@ -61,7 +66,8 @@ void register_seed_active_stress(Registry<ActivationModel>& r) {
        {"u_min", "1/s", -30.0, {-1e300, 0.0, false, true}, "deactivation rate (negative)"},
        {"t_up", "s", 1.0e-5, Range::positive(), "onset time scale"},
        {"t_rise", "s", 0.1, Range::positive(), "rise time scale"},
-       {"t_decay", "s", 0.54, Range::positive(), "end of the active phase"}},
+       {"t_decay", "s", 0.54, Range::positive(), "end of the active phase"},
+       {"period", "s", 0.0, Range::non_negative(), "heartbeat period: the curve repeats (0: one beat)"}},
       {{"signal", "optional: u instead of the curve (u_max, u_min, t_* unused): {table: FILE.csv} with a header and "
                   "columns t (s), u (1/s), linear between rows; or {expression: \"...\"}, muParser in t (s) and "
                   "the reference position x, y, z (mm), e.g. \"-30 + 35*(t > 0.01*x/10)\""}});

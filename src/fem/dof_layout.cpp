@@ -9,7 +9,7 @@ namespace poroheart {
 
 namespace {
 
-DofLayout build_layout(const Mesh& mesh, int ncomp, bool with_pressure, MPI_Comm comm) {
+DofLayout build_layout(const Mesh& mesh, int ncomp, bool with_pressure, MPI_Comm comm, int globals) {
   if (mesh.cell_rank.size() != mesh.cells.size())
     throw std::logic_error("build_dof_layout: the mesh is not distributed (distribute_mesh)");
   DofLayout d;
@@ -35,7 +35,8 @@ DofLayout build_layout(const Mesh& mesh, int ncomp, bool with_pressure, MPI_Comm
       ++owned_nodes;
       owned_p += is_p_node[n];
     }
-  d.n_owned = owned_nodes * ncomp + owned_p;
+  d.n_globals = globals;
+  d.n_owned = owned_nodes * ncomp + owned_p + (d.rank == d.ranks - 1 ? globals : 0);
   MPI_Exscan(&d.n_owned, &d.first_owned, 1, MPIU_INT, MPI_SUM, comm);
   if (d.rank == 0) d.first_owned = 0;
   d.rank_start.resize(d.ranks + 1);
@@ -68,6 +69,8 @@ DofLayout build_layout(const Mesh& mesh, int ncomp, bool with_pressure, MPI_Comm
       for (int k = 0; k < d.ncomp; ++k) d.ghosts.push_back(d.u_dof[n] + k);
       if (d.p_dof[n] >= 0) d.ghosts.push_back(d.p_dof[n]);
     }
+  if (d.rank != d.ranks - 1)
+    for (int i = 0; i < globals; ++i) d.ghosts.push_back(d.global_row(i));
   std::sort(d.ghosts.begin(), d.ghosts.end());
   d.ghosts.erase(std::unique(d.ghosts.begin(), d.ghosts.end()), d.ghosts.end());
   return d;
@@ -81,14 +84,15 @@ PetscInt DofLayout::local(PetscInt global) const {
   return it != ghosts.end() && *it == global ? n_owned + static_cast<PetscInt>(it - ghosts.begin()) : -1;
 }
 
-DofLayout build_dof_layout(const Mesh& mesh, const Topology& topo, bool with_pressure, MPI_Comm comm) {
-  DofLayout d = build_layout(mesh, mesh.dim, with_pressure, comm);
+DofLayout build_dof_layout(const Mesh& mesh, const Topology& topo, bool with_pressure, MPI_Comm comm,
+                           int globals) {
+  DofLayout d = build_layout(mesh, mesh.dim, with_pressure, comm, globals);
   for (std::size_t k = 0; k < mesh.facets.size(); ++k)
     if (mesh.cell_rank[topo.facet_cell[k]] == d.rank) d.my_facets.push_back(k);
   return d;
 }
 
-DofLayout build_scalar_layout(const Mesh& mesh, MPI_Comm comm) { return build_layout(mesh, 0, true, comm); }
+DofLayout build_scalar_layout(const Mesh& mesh, MPI_Comm comm) { return build_layout(mesh, 0, true, comm, 0); }
 
 void count_nonzeros(const Mesh& mesh, const DofLayout& d, std::vector<PetscInt>& d_nnz, std::vector<PetscInt>& o_nnz) {
   d_nnz.assign(d.n_owned, 0);
@@ -127,6 +131,8 @@ void count_nonzeros(const Mesh& mesh, const DofLayout& d, std::vector<PetscInt>&
       o_nnz[d.p_dof[n] - lo] = out;
     }
   }
+  if (d.rank == d.ranks - 1)  // the global unknowns: their diagonal
+    for (int i = 0; i < d.n_globals; ++i) d_nnz[d.global_row(i) - lo] = 1;
 }
 
 }  // namespace poroheart

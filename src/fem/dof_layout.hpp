@@ -2,7 +2,9 @@
 // Global numbering of the unknowns of a distributed mesh (mesh/distribute.hpp) and who owns them.
 // Each rank numbers the nodes it owns, contiguously after the ranks below it:
 //   [displacement dofs of its nodes (ncomp per node, interlaced)] [pressure dofs of its nodes],
-// and learns the numbers of the other nodes of its part from their owners. Linear algebra
+// and learns the numbers of the other nodes of its part from their owners. A scene's global
+// unknowns (the states of a 0D circulation, the cavity pressures among them) are the last rows:
+// the last rank owns them, every other rank holds them as ghosts. Linear algebra
 // (vectors, matrices, solvers) is distributed through PETSc.
 #include <petscsys.h>
 
@@ -24,15 +26,18 @@ struct DofLayout {
   std::vector<PetscInt> rank_start;       // first global row of each rank (+ total at the end)
   PetscInt n_global = 0, n_owned = 0, first_owned = 0;
   PetscInt n_u_global = 0, n_p_global = 0;
+  int n_globals = 0;                      // global unknowns, rows n_global - n_globals ... n_global - 1
   std::vector<PetscInt> ghosts;           // global dofs my cells touch that others own, sorted
   std::vector<std::size_t> my_cells;      // cells assembled here
   std::vector<std::size_t> my_facets;     // facets assembled here (their cell is mine)
 
   // Index of global dof g in my ghosted local vector (owned rows, then ghosts); -1 if absent.
   PetscInt local(PetscInt global) const;
+  PetscInt global_row(int i) const { return n_global - n_globals + i; }  // of global unknown i
 };
 
-DofLayout build_dof_layout(const Mesh& mesh, const Topology& topo, bool with_pressure, MPI_Comm comm);
+DofLayout build_dof_layout(const Mesh& mesh, const Topology& topo, bool with_pressure, MPI_Comm comm,
+                           int globals = 0);
 
 // One scalar unknown per corner node (the P1 field of electrophysiology, the fibers' Laplace
 // problems), numbered like the pressure of build_dof_layout (p_dof) with no displacement
@@ -40,7 +45,8 @@ DofLayout build_dof_layout(const Mesh& mesh, const Topology& topo, bool with_pre
 DofLayout build_scalar_layout(const Mesh& mesh, MPI_Comm comm);
 
 // Preallocation for an MPIAIJ matrix over this layout: nonzeros per owned row in the
-// diagonal (owned columns) and off-diagonal blocks.
+// diagonal (owned columns) and off-diagonal blocks, of the cells' couplings (the global
+// unknowns: their diagonal only; who couples to them adds the rest).
 void count_nonzeros(const Mesh& mesh, const DofLayout& dofs, std::vector<PetscInt>& d_nnz,
                     std::vector<PetscInt>& o_nnz);
 

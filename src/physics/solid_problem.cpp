@@ -140,7 +140,7 @@ SolidProblem::SolidProblem(const Mesh& mesh, const Topology& topo, const DofLayo
   // The partition-independent order of checkpoints: rows by node id (its displacement
   // components, then its pressure), history by cell id.
   const PetscInt width = dofs.ncomp + (dofs.has_pressure ? 1 : 0);
-  row_order_.size = static_cast<PetscInt>(mesh.global_nodes) * width;
+  row_order_.size = static_cast<PetscInt>(mesh.global_nodes) * width + dofs.n_globals;
   row_order_.index.assign(static_cast<std::size_t>(dofs.n_owned), -1);
   for (std::size_t n = 0; n < mesh.X.size(); ++n) {
     if (dofs.node_owner[n] != dofs.rank) continue;
@@ -148,6 +148,9 @@ SolidProblem::SolidProblem(const Mesh& mesh, const Topology& topo, const DofLayo
     for (int k = 0; k < dofs.ncomp; ++k) row_order_.index[dofs.u_dof[n] + k - dofs.first_owned] = at + k;
     if (dofs.p_dof[n] >= 0) row_order_.index[dofs.p_dof[n] - dofs.first_owned] = at + dofs.ncomp;
   }
+  if (dofs.rank == dofs.ranks - 1)  // the global unknowns, after every node's
+    for (int i = 0; i < dofs.n_globals; ++i)
+      row_order_.index[dofs.global_row(i) - dofs.first_owned] = static_cast<PetscInt>(mesh.global_nodes) * width + i;
   const auto per_cell = static_cast<PetscInt>(cell_state_size());
   history_order_.size = static_cast<PetscInt>(mesh.global_cells) * per_cell;
   for (auto c : dofs.my_cells)
@@ -314,10 +317,10 @@ void SolidProblem::assemble_mass() {
     const PetscInt n = nn * dofs_.ncomp;  // displacement dofs come first
     PH_PETSC(MatSetValues(mass_, n, idx.data(), n, idx.data(), M.data(), ADD_VALUES));
   }
-  // Explicit zeros on the pressure diagonal: initial_acceleration puts identity rows there.
+  // Explicit zeros on the pressure and global diagonal: initial_acceleration puts identity rows there.
   const std::vector<FieldRows> f = fields();
-  if (f.size() > 1)
-    for (PetscInt row : f[1].rows) PH_PETSC(MatSetValue(mass_, row, row, 0.0, ADD_VALUES));
+  for (std::size_t k = 1; k < f.size(); ++k)
+    for (PetscInt row : f[k].rows) PH_PETSC(MatSetValue(mass_, row, row, 0.0, ADD_VALUES));
   PH_PETSC(MatAssemblyBegin(mass_, MAT_FINAL_ASSEMBLY));
   PH_PETSC(MatAssemblyEnd(mass_, MAT_FINAL_ASSEMBLY));
 }
@@ -355,10 +358,10 @@ void SolidProblem::initial_acceleration(Vec U, double t, Vec A) {
   raw_residual(U, t, rhs);
   inertia_history_ = saved;
   PH_PETSC(VecScale(rhs, -1.0));
-  // Prescribed and pressure dofs get a = 0: identity rows, zero right-hand side.
+  // Prescribed, pressure and global dofs get a = 0: identity rows, zero right-hand side.
   std::vector<PetscInt> fixed = dirichlet_rows_;
   const std::vector<FieldRows> f = fields();
-  if (f.size() > 1) fixed.insert(fixed.end(), f[1].rows.begin(), f[1].rows.end());
+  for (std::size_t k = 1; k < f.size(); ++k) fixed.insert(fixed.end(), f[k].rows.begin(), f[k].rows.end());
   PH_PETSC(MatZeroRowsColumns(M, static_cast<PetscInt>(fixed.size()), fixed.data(), 1.0, nullptr, nullptr));
   for (PetscInt row : fixed) PH_PETSC(VecSetValue(rhs, row, 0.0, INSERT_VALUES));
   PH_PETSC(VecAssemblyBegin(rhs));
@@ -567,13 +570,14 @@ bool SolidProblem::assemble_residual(Vec U, double t, Vec R, bool raw) {
   return global_min > options_.min_jacobian;
 }
 
-void SolidProblem::jacobian(Vec U, double t, Mat J) {
+void SolidProblem::jacobian(Vec U, double t, Mat J, const std::function<void(Mat)>& couple) {
   const auto t0 = std::chrono::steady_clock::now();
   PH_PETSC(MatZeroEntries(J));
   assemble(U, t, true, [&](const std::vector<PetscInt>& idx, const SolidCellOutput& out) {
     const PetscInt n = static_cast<PetscInt>(idx.size());
     PH_PETSC(MatSetValues(J, n, idx.data(), n, idx.data(), out.K.data(), ADD_VALUES));
   });
+  if (couple) couple(J);
   PH_PETSC(MatAssemblyBegin(J, MAT_FINAL_ASSEMBLY));
   PH_PETSC(MatAssemblyEnd(J, MAT_FINAL_ASSEMBLY));
   // The mass matrix couples displacements only: its pattern is a subset of the Jacobian's.
@@ -611,8 +615,15 @@ std::vector<FieldRows> SolidProblem::fields() const {
   }
   std::sort(u.rows.begin(), u.rows.end());
   std::sort(p.rows.begin(), p.rows.end());
-  if (!options_.has_pressure()) return {u};
-  return {u, p};
+  std::vector<FieldRows> out{u};
+  if (options_.has_pressure()) out.push_back(p);
+  if (dofs_.n_globals > 0) {
+    FieldRows g{"globals", {}};
+    if (dofs_.rank == dofs_.ranks - 1)
+      for (int i = 0; i < dofs_.n_globals; ++i) g.rows.push_back(dofs_.global_row(i));
+    out.push_back(g);
+  }
+  return out;
 }
 
 // Rigid-body modes of the displacement dofs (the near-nullspace of elasticity for AMG):

@@ -56,9 +56,13 @@ class SolidProblem : public ImplicitProblem {
   bool residual(Vec U, double t, Vec R) override { return assemble_residual(U, t, R, false); }
   // The assembled f_int - f_ext in every row, Dirichlet rows too (for reaction forces).
   bool raw_residual(Vec U, double t, Vec R) { return assemble_residual(U, t, R, true); }
-  void jacobian(Vec U, double t, Mat J) override;
+  void jacobian(Vec U, double t, Mat J) override { jacobian(U, t, J, {}); }
+  // The same, with entries of a coupled block added (ADD_VALUES) by `couple` before the
+  // assembly, so that the Dirichlet rows and columns are eliminated from them too.
+  void jacobian(Vec U, double t, Mat J, const std::function<void(Mat)>& couple);
   double jacobian_parameter() const override { return inertia_shift_; }
-  std::vector<FieldRows> fields() const override;  // "u", and "p" with a pressure field
+  // "u", "p" with a pressure field, "globals" with global unknowns (dofs().n_globals)
+  std::vector<FieldRows> fields() const override;
   MatNullSpace near_null_space() const override;   // rigid-body modes of the displacement dofs
   double assembly_seconds() const override { return timings_.residual_s + timings_.jacobian_s; }
   bool second_order() const override { return options_.inertia; }
@@ -75,6 +79,11 @@ class SolidProblem : public ImplicitProblem {
   const NaturalOrder& history_order() const { return history_order_; }
   const NaturalOrder& natural_order() const override { return row_order_; }  // by node id
   void restore_history(const std::vector<double>& h) { state_n_ = state_ = h; }
+  // The magnitude (kPa) of pressure condition `bc` (an index into bcs()) for the coming
+  // evaluations: a cavity's pressure, when a 0D circulation sets it.
+  void set_pressure(std::size_t bc, double p) { bcs_.at(bc).magnitude = p; }
+  // The prescribed rows this rank owns, sorted.
+  const std::vector<PetscInt>& dirichlet_rows() const { return dirichlet_rows_; }
   // The active tension (kPa) of the cells of region `tag` for the coming evaluations.
   void set_active_tension(int tag, double Ta) { tension_of_tag_.at(static_cast<std::size_t>(tag)) = Ta; }
   // Active tension per cell assembled here (dofs.my_cells order), from electrophysiology; it

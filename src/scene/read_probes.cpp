@@ -16,7 +16,8 @@ std::vector<std::shared_ptr<Probe>> read_probes(const ConfigNode& node, const Sc
                          scene.mechanics && scene.solid.has_pressure(),
                          scene.solid.perfusion != nullptr,
                          scene.solid.inertia,
-                         scene.materials};
+                         scene.materials,
+                         scene.circulation ? scene.circulation->model.get() : nullptr};
   std::vector<std::shared_ptr<Probe>> probes;
   std::set<std::string> names;
   for (const auto& p : node.items()) {

@@ -28,6 +28,9 @@ std::shared_ptr<const Perfusion> read_perfusion(const ConfigNode& node, const Me
 // boundary_conditions: on named surfaces; `scale` may follow the analytic solution.
 std::vector<BoundaryCondition> read_boundary_conditions(const ConfigNode& node, const Mesh& mesh, const Scene& scene,
                                                         const std::shared_ptr<const AnalyticSolution>& analytic);
+// circulation: {model: {type, parameters...}, cavities: {NAME: {surface, origin}}}: the 0D model
+// and the wall of each of its cavities, on which it appends a pressure condition to scene.bcs.
+Scene::Circulation read_circulation(const ConfigNode& node, Scene& scene, const Registries& registries);
 // solver: {newton: {...}, linear: {type, rtol, petsc_options}, min_jacobian}
 void read_solver(const ConfigNode& node, Scene& scene);
 // output: {directory, every, vtu, compression, fields}; the fields default to all the scene has.

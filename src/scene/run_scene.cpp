@@ -28,20 +28,27 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options, MPI_Comm com
   const Topology topo = build_topology(mesh);
   std::unique_ptr<DofLayout> dofs;
   std::unique_ptr<SolidProblem> problem;
+  std::unique_ptr<CirculationProblem> circulation;
   std::unique_ptr<NewtonSolver> newton;
   std::unique_ptr<ActivationStage> activation;
   std::unique_ptr<MechanicsStage> mechanics;
   if (scene.mechanics) {
-    dofs = std::make_unique<DofLayout>(build_dof_layout(mesh, topo, scene.solid.has_pressure(), comm));
+    const int globals = scene.circulation ? static_cast<int>(scene.circulation->model->states().size()) : 0;
+    dofs = std::make_unique<DofLayout>(build_dof_layout(mesh, topo, scene.solid.has_pressure(), comm, globals));
     problem = std::make_unique<SolidProblem>(mesh, topo, *dofs, scene.materials, scene.bcs, scene.solid);
-    newton = std::make_unique<NewtonSolver>(*problem, scene.newton, scene.linear);
+    if (scene.circulation)
+      circulation =
+          std::make_unique<CirculationProblem>(*problem, scene.circulation->model, scene.circulation->cavities);
+    newton = std::make_unique<NewtonSolver>(circulation ? static_cast<NonlinearProblem&>(*circulation) : *problem,
+                                            scene.newton, scene.linear);
     activation = std::make_unique<ActivationStage>(*problem, scene.time.cell);
-    mechanics = std::make_unique<MechanicsStage>(*problem, *newton, scene.time.theta);
+    mechanics = std::make_unique<MechanicsStage>(*problem, *newton, scene.time.theta, circulation.get());
     s.dofs_total = dofs->n_global;
     s.dofs_displacement = dofs->n_u_global;
     s.dofs_pressure = dofs->n_p_global;
     s.fields = {"displacement"};
     if (scene.solid.has_pressure()) s.fields.push_back(scene.solid.perfusion ? "pore_pressure" : "pressure");
+    if (circulation) s.fields.push_back("circulation_0d");
   }
   std::unique_ptr<Monodomain> ep;
   std::unique_ptr<MonodomainStage> electrophysiology;

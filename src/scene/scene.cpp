@@ -23,7 +23,8 @@ std::vector<std::string> stage_names(const Scene& scene) {
                                                                : "cell_ode+monodomain_diffusion");
   if (scene.mechanics) {
     const std::string solid = scene.solid.inertia ? "solid_dynamic_theta" : "solid_quasi_static";
-    stages.push_back(scene.solid.perfusion ? solid + "+darcy_theta" : solid);
+    const std::string with_fluid = scene.solid.perfusion ? solid + "+darcy_theta" : solid;
+    stages.push_back(scene.circulation ? with_fluid + "+circulation_0d" : with_fluid);
   }
   stages.emplace_back("output");
   return stages;
@@ -91,6 +92,7 @@ Scene build_scene(const Config& config, const SceneRegistries& registries, MPI_C
   build_topology(mesh);
   if (auto bcs = root.optional_child("boundary_conditions"))
     sc.bcs = read_boundary_conditions(*bcs, mesh, sc, analytic);
+  if (auto c = root.optional_child("circulation")) sc.circulation = read_circulation(*c, sc, models);
   if (auto s = root.optional_child("solver")) read_solver(*s, sc);
   sc.output = read_output(root.optional_child("output"), sc);
   if (auto probes = root.optional_child("probes")) sc.probes = read_probes(*probes, sc, registries.probes, comm);

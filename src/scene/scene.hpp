@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/config.hpp"
+#include "coupling/circulation_problem.hpp"
 #include "fibers/fiber_source.hpp"
 #include "models/registries.hpp"
 #include "mesh/mesh.hpp"
@@ -39,6 +40,12 @@ struct Scene {
   std::vector<std::shared_ptr<Probe>> probes;  // in the order of the probes block
   std::optional<VerificationSpec> verification;
   std::optional<ElectrophysiologyOptions> electrophysiology;  // monodomain EP, if the config has it
+  // A 0D circulation coupled to cavities of the solid (their walls' pressure conditions are in bcs).
+  struct Circulation {
+    std::shared_ptr<const CirculationModel> model;
+    std::vector<CavityLink> cavities;
+  };
+  std::optional<Circulation> circulation;
   int checkpoint_every = 0;  // write a checkpoint every N accepted steps (0: never)
   // Stop with a checkpoint before the next step would pass this wall time (s; run --max-wall-time).
   std::optional<double> max_wall_time_s;
@@ -57,7 +64,7 @@ std::vector<std::string> stage_names(const Scene& scene);
 // Every registry a scene draws its objects from: owned by main (not a singleton), so tests build
 // their own.
 struct SceneRegistries {
-  Registries models;  // tissue, porosity, permeability, activation
+  Registries models;  // tissue, porosity, permeability, activation, circulation
   Registry<Probe> probes{"probe"};
   Registry<FiberSource> fibers{"fiber_source"};
 };

@@ -9,6 +9,7 @@
 //   second order (inertia): M a with a = shift U + a_hist, and the Jacobian gains shift M;
 //     a dashpot C v with v = v_shift U + v_hist, and the Jacobian gains v_shift C;
 //   point history (viscous rates): (x - x_n) / dt, backward Euler (docs/architecture.md says why).
+#include "core/petsc_error.hpp"
 #include "io/checkpoint.hpp"
 #include "solve/nonlinear_problem.hpp"
 
@@ -35,6 +36,9 @@ class ImplicitProblem : public NonlinearProblem {
   virtual void begin_step(const ThetaStep& step) = 0;
   // Writes the prescribed values at time t into U.
   virtual void apply_dirichlet(Vec U, double t) const = 0;
+  // The state the run starts from (before the prescribed values): zero, unless the problem's
+  // unknowns start elsewhere (a 0D circulation's initial pressures).
+  virtual void initial_state(Vec U) const { PH_PETSC(VecZeroEntries(U)); }
   // Second order: the acceleration in equilibrium with the loads at t, M A = -R_static(U, t),
   // A = 0 on prescribed and algebraic (pressure) dofs: a consistent start for the theta scheme.
   virtual void initial_acceleration(Vec U, double t, Vec A) = 0;

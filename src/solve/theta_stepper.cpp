@@ -22,7 +22,7 @@ ThetaStepper::ThetaStepper(ImplicitProblem& problem, NewtonSolver& newton, doubl
       U_(problem.create_vector()),
       U_n_(problem.create_vector()),
       R_(problem.create_vector()) {
-  PH_PETSC(VecZeroEntries(U_));
+  problem.initial_state(U_);
   if (!problem.second_order()) {
     U_older_.reset(problem.create_vector());
     return;

@@ -5,12 +5,17 @@
 
 namespace poroheart {
 
-MechanicsStage::MechanicsStage(SolidProblem& problem, NewtonSolver& newton, double theta)
-    : problem_(problem), newton_(newton), stepper_(problem, newton, theta) {}
+MechanicsStage::MechanicsStage(SolidProblem& problem, NewtonSolver& newton, double theta,
+                               CirculationProblem* circulation)
+    : problem_(problem),
+      circulation_(circulation),
+      newton_(newton),
+      stepper_(circulation ? static_cast<ImplicitProblem&>(*circulation) : problem, newton, theta) {}
 
 std::string MechanicsStage::name() const {
   const std::string solid = problem_.options().inertia ? "solid_dynamic_theta" : "solid_quasi_static";
-  return problem_.options().perfusion ? solid + "+darcy_theta" : solid;  // one monolithic solve
+  const std::string with_fluid = problem_.options().perfusion ? solid + "+darcy_theta" : solid;
+  return circulation_ ? with_fluid + "+circulation_0d" : with_fluid;  // one monolithic solve
 }
 
 StageStep MechanicsStage::advance(double t, double dt) {

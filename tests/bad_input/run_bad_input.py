@@ -180,7 +180,7 @@ class Case:
 CHECK = ("check", "{cfg}")
 
 
-def make_cases(base, geo, order2_mesh):
+def make_cases(base, geo, order2_mesh, sphere_geo):
     B = base
     c = []
     add = c.append
@@ -466,6 +466,36 @@ def make_cases(base, geo, order2_mesh):
                                            ("boundary_conditions.1", {"surface": "z0", "type": "spring",
                                                                       "stiffness": 1.0, "damping": -0.1})),
              err=["damping", ">= 0"], at=("boundary_conditions[1].damping", r"damping:")))
+    # -- Circulation (0D models coupled to cavity volumes).
+    wk = {"model": {"type": "windkessel2", "R": 1e-3, "C": 100.0}, "cavities": {"cavity": {"surface": "z0"}}}
+    add(Case("circulation_negative_compliance",
+             edited(B, ("circulation", edited(wk, ("model.C", -100.0)))),
+             err=["circulation.model.C", "> 0"], at=("circulation.model.C", r"C: -100")))
+    add(Case("circulation_negative_resistance",
+             edited(B, ("circulation", edited(wk, ("model.R", -1e-3)))),
+             err=["circulation.model.R", "> 0"], at=("circulation.model.R", r"R: -0.001")))
+    add(Case("circulation_unknown_model", edited(B, ("circulation", edited(wk, ("model.type", "windkesel2")))),
+             err=["unknown circulation model 'windkesel2'", "did you mean 'windkessel2'"],
+             at=("circulation.model.type", r"type: windkesel2")))
+    add(Case("circulation_unknown_cavity",
+             edited(B, ("circulation", edited(wk, ("cavities", {"lv": {"surface": "z0"}})))),
+             err=["has no cavity 'lv'", "its cavities: cavity"], at=("circulation.cavities.lv", r"^      surface: z0")))
+    add(Case("circulation_unknown_surface",
+             edited(B, ("circulation", edited(wk, ("cavities.cavity.surface", "endo")))),
+             err=["endo"], at=("circulation.cavities.cavity.surface", r"surface: endo")))
+    add(Case("circulation_open_rim_not_flat",
+             edited(B, ("mesh", {"geo": sphere_geo, "parameters": {"h": 6}, "order": 1}),
+                    ("materials.0.region", "wall"),
+                    ("boundary_conditions", [{"surface": "x0", "type": "dirichlet", "components": ["x"]}]),
+                    ("circulation", edited(wk, ("cavities.cavity.surface", "inner"))), ("probes", DELETE)),
+             err=["circulation.cavities.cavity: the wall 'inner' is open and its rim is not flat",
+                  "an origin on the planes that close it"]))
+    add(Case("circulation_probe_unknown_state",
+             edited(B, ("circulation", wk), ("probes.0", {"name": "p", "type": "circulation_state", "state": "p_lv"})),
+             err=["no state 'p_lv'", "its states: p_cavity"], at=("probes[0].state", r"state: p_lv")))
+    add(Case("circulation_probe_without_circulation",
+             edited(B, ("probes.0", {"name": "p", "type": "circulation_state", "state": "p_lv"})),
+             err=["'circulation_state' needs a circulation block"], at=("probes[0].type", r"type: circulation_state")))
     add(Case("bc_component_w", edited(B, ("boundary_conditions.0.components", ["x", "w"])),
              err=["unknown value 'w'", "expected one of: x, y, z"],
              at=("boundary_conditions[0].components[1]", r"components:")))
@@ -996,7 +1026,9 @@ def main():
     except (OSError, subprocess.TimeoutExpired) as e:
         print(f"setup: poroheart check {setup} failed: {e}")
 
-    cases = make_cases(base, geo, beam2)
+    sphere_geo = os.path.join(scratch, "thick_sphere.geo")
+    shutil.copyfile(os.path.join(a.source_dir, "meshes", "thick_sphere.geo"), sphere_geo)
+    cases = make_cases(base, geo, beam2, sphere_geo)
     names = [c.name for c in cases]
     assert len(names) == len(set(names)), "duplicate case names"
     if a.only:

@@ -9,6 +9,8 @@
   X(point_pressure)          \
   X(reaction_force)          \
   X(cavity_volume)           \
+  X(circulation_state)       \
+  X(blood_volume)            \
   X(fluid_mass)              \
   X(fluid_outflow)           \
   X(darcy_outflow)           \
