@@ -67,6 +67,17 @@ add_test(NAME sphere_windkessel_mpi COMMAND ${CHECK_RUN} parallel $<TARGET_FILE:
 set_tests_properties(sphere_windkessel_mpi PROPERTIES LABELS "mpi" TIMEOUT 900 PROCESSORS 2
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMP_NUM_THREADS=1")
 
+# The biventricle in the closed-loop circulation, one beat at h = 5: blood volume conserved, both
+# ventricles eject, isovolumic phases hold the volume; np = 2 equals np = 1 over the first 0.3 s.
+add_test(NAME heart_circulation COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verification/heart_circulation.py
+         $<TARGET_FILE:poroheart> ${VOUT}/heart_circulation ${CMAKE_SOURCE_DIR})
+set_tests_properties(heart_circulation PROPERTIES LABELS "coarse" TIMEOUT 1200)
+add_test(NAME heart_circulation_mpi COMMAND ${CHECK_RUN} parallel $<TARGET_FILE:poroheart>
+         ${CMAKE_SOURCE_DIR}/configs/heart_circulation.yaml ${VOUT}/heart_circulation_mpi --set mesh.parameters.h=5
+         --set time.t_end=0.3 --set solver.newton.rtol=1e-9 --np 2 --rtol 1e-6)
+set_tests_properties(heart_circulation_mpi PROPERTIES LABELS "mpi" TIMEOUT 900 PROCESSORS 2
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMP_NUM_THREADS=1")
+
 # Homogeneous uniaxial tension against the analytic stretches, for every element type
 # (Hex8, Tet4, Tet10, Tet10 mixed, and 2D plane strain Quad4 and Tri3).
 add_test(NAME uniaxial_patch COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verification/uniaxial.py
@@ -298,8 +309,9 @@ add_test(NAME heart_variants COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR
 set_tests_properties(heart_variants PROPERTIES LABELS "coarse" TIMEOUT 1800)
 
 # The tests that run the heart configs (porous_heart.yaml, heart_no_perfusion.yaml,
-# heart_electromechanics.yaml) load its DTI fibers: they need the volume first.
+# heart_electromechanics.yaml, heart_circulation.yaml) load its DTI fibers: they need the volume first.
 set_tests_properties(porous_heart_coarse heart_dti heart_variants activation_signal_mpi stress_corner restart
+  heart_circulation heart_circulation_mpi
   interrupt_signals interrupt_mpi interrupt_disk interrupt_slurm probe_regression
   PROPERTIES FIXTURES_REQUIRED heart_dti_volume)
 
@@ -310,7 +322,8 @@ set(LAYER_CHECKS
   "core:models/registries.hpp:fails" "models:mesh/mesh.hpp:fails" "mesh:fem/quadrature.hpp:fails"
   "io:physics/solid_problem.hpp:fails" "physics:time/stop_control.hpp:fails"
   "solve:physics/solid_problem.hpp:fails" "time:scene/scene.hpp:fails" "output:scene/summary.hpp:fails"
-  "verification:scene/scene.hpp:fails" "physics:mesh/mesh.hpp:compiles" "physics:solve/nonlinear_problem.hpp:compiles")
+  "verification:scene/scene.hpp:fails" "coupling:time/stage.hpp:fails" "physics:coupling/cavity.hpp:fails"
+  "physics:mesh/mesh.hpp:compiles" "physics:solve/nonlinear_problem.hpp:compiles")
 foreach(check ${LAYER_CHECKS})
   string(REPLACE ":" ";" parts ${check})
   list(GET parts 0 layer)

@@ -247,6 +247,7 @@ int models(const std::vector<std::string>& args, const SceneRegistries& reg) {
     f(m.porosity);
     f(m.permeability);
     f(m.activation);
+    f(m.circulation);
     f(reg.probes);
     f(reg.fibers);
   };

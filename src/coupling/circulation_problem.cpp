@@ -9,8 +9,8 @@
 namespace poroheart {
 
 CirculationProblem::CirculationProblem(SolidProblem& solid, std::shared_ptr<const CirculationModel> model,
-                                       const std::vector<CavityLink>& cavities)
-    : solid_(solid), model_(std::move(model)), links_(cavities), step_(*model_) {
+                                       const std::vector<CavityLink>& cavities, Preload preload)
+    : solid_(solid), model_(std::move(model)), links_(cavities), step_(*model_), preload_(std::move(preload)) {
   const DofLayout& d = solid.dofs();
   if (d.n_globals != static_cast<int>(model_->states().size()))
     throw std::logic_error("CirculationProblem: the layout's global unknowns are not the model's states");
@@ -97,15 +97,33 @@ void CirculationProblem::set_pressures(const Eigen::VectorXd& y) {
 
 void CirculationProblem::begin_step(const ThetaStep& step) {
   solid_.begin_step(step);
-  step_.begin(step.t - step.dt, step.dt, step.theta, states(step.U_n), volumes(step.U_n));
+  y_n_ = states(step.U_n);
+  step_.begin(step.t - step.dt, step.dt, step.theta, y_n_, volumes(step.U_n));
+  preloading_ = step.t <= preload_.duration * (1.0 + 1e-12);
+}
+
+CirculationResidual CirculationProblem::zero_d_residual(const Eigen::VectorXd& y, const Eigen::VectorXd& V,
+                                                        double t) const {
+  CirculationResidual res;
+  if (!preloading_) {
+    step_.residual(y, V, res);
+    return res;
+  }
+  // y_i = its target: the cavities' pressures on their ramp, the rest held.
+  Eigen::VectorXd target = y_n_;
+  for (std::size_t c = 0; c < links_.size(); ++c)
+    target(pressure_of_cavity_[c]) = preload_.pressures[c] * t / preload_.duration;
+  res.r = y - target;
+  res.dr_dy = Eigen::MatrixXd::Identity(y.size(), y.size());
+  res.dr_dV = Eigen::MatrixXd::Zero(y.size(), V.size());
+  return res;
 }
 
 bool CirculationProblem::residual(Vec U, double t, Vec R) {
   const Eigen::VectorXd y = states(U);
   set_pressures(y);
   const bool ok = solid_.residual(U, t, R);
-  CirculationResidual res;
-  step_.residual(y, volumes(U), res);
+  const CirculationResidual res = zero_d_residual(y, volumes(U), t);
   const DofLayout& d = solid_.dofs();
   if (d.rank == d.ranks - 1) {
     PetscScalar* r;
@@ -119,8 +137,7 @@ bool CirculationProblem::residual(Vec U, double t, Vec R) {
 void CirculationProblem::jacobian(Vec U, double t, Mat J) {
   const Eigen::VectorXd y = states(U);
   set_pressures(y);
-  CirculationResidual res;
-  step_.residual(y, volumes(U), res);
+  const CirculationResidual res = zero_d_residual(y, volumes(U), t);
   const DofLayout& d = solid_.dofs();
   const bool last = d.rank == d.ranks - 1;
   std::vector<PetscInt> globals(static_cast<std::size_t>(d.n_globals));

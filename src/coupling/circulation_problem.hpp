@@ -28,11 +28,20 @@ struct CavityLink {
   std::size_t pressure_bc = 0;
 };
 
+// A passive filling before the circulation starts: over [0, duration] the cavities' pressures
+// rise linearly from 0 to their end-diastolic values (kPa, per cavity) and the model's other
+// states are held; from then on the model runs from the filled state (its compartments did not
+// give the blood the cavities took in).
+struct Preload {
+  double duration = 0.0;              // s; 0: no preload
+  std::vector<double> pressures;      // per cavity, in the order of the links
+};
+
 class CirculationProblem : public ImplicitProblem {
  public:
   // The solid's layout must hold model.states().size() global unknowns; collective.
   CirculationProblem(SolidProblem& solid, std::shared_ptr<const CirculationModel> model,
-                     const std::vector<CavityLink>& cavities);
+                     const std::vector<CavityLink>& cavities, Preload preload = {});
 
   MPI_Comm comm() const override { return solid_.comm(); }
   Vec create_vector() const override { return solid_.create_vector(); }
@@ -65,6 +74,11 @@ class CirculationProblem : public ImplicitProblem {
   std::vector<int> pressure_of_cavity_;           // index in y of each cavity's pressure
   std::vector<std::vector<PetscInt>> wall_rows_;  // per cavity: the owned rows of its wall
   CirculationStep step_;
+  Preload preload_;
+  bool preloading_ = false;  // the coming step ends within the preload
+  Eigen::VectorXd y_n_;      // the states at the step's start
+  // The 0D rows of the coming step at (y, V): the model's theta-step, or the preload's.
+  CirculationResidual zero_d_residual(const Eigen::VectorXd& y, const Eigen::VectorXd& V, double t) const;
   PetscHandle<Vec> work_;                         // dV/du or dR/dp of one cavity
   void set_pressures(const Eigen::VectorXd& y);
 };

@@ -6,6 +6,7 @@
 //     model: {type: windkessel2, R: 1.0e-4, C: 1.0e4}
 //     cavities:
 //       cavity: {surface: endocardium}          # origin: [x, y, z] for walls cut by several planes
+//     preload: {duration: 0.1, pressures: {cavity: 1.0}}   # optional: fill to these pressures (kPa) first
 #include "core/suggest.hpp"
 #include "mesh/topology.hpp"
 #include "scene/readers.hpp"
@@ -44,6 +45,20 @@ Scene::Circulation read_circulation(const ConfigNode& node, Scene& scene, const 
     link.pressure_bc = scene.bcs.size();
     scene.bcs.push_back(load);
     c.cavities.push_back(link);
+  }
+  if (auto pre = node.optional_child("preload")) {
+    c.preload.duration = pre->number("duration", Range::positive());
+    if (c.preload.duration >= scene.time.t_end) pre->child("duration").fail("the preload must end before time.t_end");
+    const ConfigNode pressures = pre->child("pressures");
+    for (const auto& name : pressures.keys())
+      if (std::find(needed.begin(), needed.end(), name) == needed.end())
+        pressures.child(name).fail("the circulation has no cavity '" + name + "'" + did_you_mean(name, needed) +
+                                   "; its cavities: " + join(needed));
+    for (const auto& link : c.cavities) {
+      if (!pressures.has(link.name))
+        pressures.fail("give the end-diastolic pressure (kPa) of every cavity: '" + link.name + "' is missing");
+      c.preload.pressures.push_back(pressures.number(link.name));
+    }
   }
   return c;
 }

@@ -38,7 +38,8 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options, MPI_Comm com
     problem = std::make_unique<SolidProblem>(mesh, topo, *dofs, scene.materials, scene.bcs, scene.solid);
     if (scene.circulation)
       circulation =
-          std::make_unique<CirculationProblem>(*problem, scene.circulation->model, scene.circulation->cavities);
+          std::make_unique<CirculationProblem>(*problem, scene.circulation->model, scene.circulation->cavities,
+                                               scene.circulation->preload);
     newton = std::make_unique<NewtonSolver>(circulation ? static_cast<NonlinearProblem&>(*circulation) : *problem,
                                             scene.newton, scene.linear);
     activation = std::make_unique<ActivationStage>(*problem, scene.time.cell);

@@ -44,6 +44,7 @@ struct Scene {
   struct Circulation {
     std::shared_ptr<const CirculationModel> model;
     std::vector<CavityLink> cavities;
+    Preload preload;
   };
   std::optional<Circulation> circulation;
   int checkpoint_every = 0;  // write a checkpoint every N accepted steps (0: never)

@@ -490,6 +490,12 @@ def make_cases(base, geo, order2_mesh, sphere_geo):
                     ("circulation", edited(wk, ("cavities.cavity.surface", "inner"))), ("probes", DELETE)),
              err=["circulation.cavities.cavity: the wall 'inner' is open and its rim is not flat",
                   "an origin on the planes that close it"]))
+    add(Case("circulation_preload_missing_cavity",
+             edited(B, ("circulation", edited(wk, ("preload", {"duration": 0.2, "pressures": {}})))),
+             err=["end-diastolic pressure", "'cavity' is missing"], at=("circulation.preload.pressures", r"pressures:")))
+    add(Case("circulation_preload_too_long",
+             edited(B, ("circulation", edited(wk, ("preload", {"duration": 2.0, "pressures": {"cavity": 1.0}})))),
+             err=["the preload must end before time.t_end"], at=("circulation.preload.duration", r"duration: 2.0")))
     add(Case("circulation_probe_unknown_state",
              edited(B, ("circulation", wk), ("probes.0", {"name": "p", "type": "circulation_state", "state": "p_lv"})),
              err=["no state 'p_lv'", "its states: p_cavity"], at=("probes[0].state", r"state: p_lv")))

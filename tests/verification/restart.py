@@ -5,7 +5,8 @@ exactly where the uninterrupted run ends.
   restart.py EXE OUTDIR ROOT
 
 For each case (the coarse porous heart: inertia, viscous history, the seed's activation ODE and
-Darcy flow; the Niederer slab: monodomain EP with ionic cells; the porous heart on 2 MPI ranks):
+Darcy flow; the Niederer slab: monodomain EP with ionic cells; the porous heart on 2 MPI ranks; the
+heart in the closed-loop circulation, killed on 1 rank and restarted on 2):
   1. the uninterrupted reference run, with checkpoints;
   2. the same run killed with SIGKILL as soon as a checkpoint half-way exists: every VTU it left
      must be readable by VTK and the .pvd index must be valid XML naming existing files
@@ -159,6 +160,9 @@ def main():
     newton = heart_sets + ["solver.newton.jacobian_reuse=0"]
     checks += case(exe, out, "porous_heart_1to2", heart, newton, "checkpoint_000100.h5", np=2, np_killed=1)
     checks += case(exe, out, "porous_heart_2to1", heart, newton, "checkpoint_000100.h5", np=1, np_killed=2)
+    # The closed-loop circulation: its 0D states are rows of the checkpointed state (after the preload).
+    circulation = os.path.join(root, "configs", "heart_circulation.yaml")
+    checks += case(exe, out, "heart_circulation_1to2", circulation, newton, "checkpoint_000100.h5", np=2, np_killed=1)
     # CG to 1e-12, as niederer_mpi: at its default tolerance the partitions' solves differ by 1e-10.
     checks += case(exe, out, "niederer_2to3", niederer, ep_sets + ["electrophysiology.linear_rtol=1e-12"],
                    "checkpoint_000200.h5", np=3, np_killed=2)

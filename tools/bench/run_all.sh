@@ -67,6 +67,10 @@ step check_logs  bash "$root/tools/bench/check_logs.sh" --out "$out/checks"
 step land_twitch $py "$root/tests/verification/land_twitch.py" "$exe" "$runs/land_twitch" --csv "$out/land_twitch.csv"
 step fluid_balance $py "$root/tests/verification/poroelastic.py" "$exe" "$runs/fluid_balance" "$root" balance --csv "$out/fluid_balance.csv"
 step heart_dt    $py "$root/tests/verification/heart_variants.py" "$exe" "$runs/heart_variants" "$root" --csv "$out/heart_dt_study.csv"
+# The 3D-0D coupling (issue 21): the sphere and Windkessel over h and dt (about 15 min; quick: 4 runs),
+# and the heart in the closed-loop circulation with its variants (about 12 min; quick: 2 beats, no variants).
+step sphere_windkessel $py "$root/tools/bench/sphere_windkessel.py" $quick --out "$out" --runs "$runs/sphere" --exe "$exe"
+step heart_circulation $py "$root/tools/bench/heart_circulation.py" $quick --out "$out" --runs "$runs/heart_circulation" --exe "$exe"
 step stress      $py "$root/tools/bench/stress.py" $quick --out "$out" --runs "$runs/stress" --exe "$exe"
 # The profile covers the rise of the activation (from 0.128 s) to 0.3 s. Full: the scene's own mesh
 # (h 1.6, 88 382 Tet4) with the direct and fieldsplit solves (about 14 min); quick: the coarse heart

@@ -1,0 +1,56 @@
+# The electromechanics variant of configs/heart_circulation.yaml: the same biventricle, soft
+# incompressible tissue and closed-loop circulation (one beat), with the tension from the
+# monodomain instead of the seed's activation law: the Bueno-Orovio cell model and the
+# Nash-Panfilov tension of configs/heart_electromechanics.yaml (its conductivities scaled up, as
+# there, so that the 4 mm mesh resolves the front), stimulated at the apex at 0.15 s, after the
+# preload.
+name: heart_circulation_electromechanics
+mesh:
+  geo: ../meshes/biventricle.geo
+  parameters: {h: 4.0}
+  order: 1
+materials:
+  - region: [myocardium, septum]
+    density: 1.0e-6
+    tissue:
+      - {type: mooney_rivlin_isochoric, c1: 10.0, c2: 0.0}
+      - {type: viscous, eta: 0.035}
+      - {type: active_fiber_stress}         # S = Ta f0 (x) f0, Ta from the electrophysiology
+fibers: {dti: ../meshes/generated/heart_dti_tensor.nii.gz, fa: ../meshes/generated/heart_dti_FA.nii.gz, fa_min: 0.1}
+electrophysiology:
+  cell_model: {type: bueno_orovio}
+  tension_model: {type: nash_panfilov_tension, k_Ta: 100.0, V_rest: -84.0, V_peak: 1.7}
+  conductivity: {fiber: 1.334, sheet: 0.176, normal: 0.176}
+  surface_to_volume: 140
+  capacitance: 1.0
+  dt: 1.0e-4
+  stimuli:
+    - {box: {min: [-30, -30, -50], max: [30, 30, -36]}, start: 0.15, duration: 0.002, current: 50000}
+solid:
+  formulation: mixed
+  dynamics: inertia
+boundary_conditions:
+  - {surface: epi, type: spring, stiffness: 1.0}
+circulation:
+  model: {type: closed_loop_regazzoni, T_HB: 0.8}
+  cavities:
+    lv: {surface: lv_endo}
+    rv: {surface: rv_endo}
+  preload: {duration: 0.1, pressures: {lv: 1.0, rv: 0.5}}
+time: {t_end: 0.8, dt: 0.001, theta: 1.0, cell_integrator: forward_euler}
+solver:
+  newton: {rtol: 1.0e-6, atol: 1.0e-8, max_iterations: 20, jacobian_reuse: 0.1}
+  linear: {type: direct}
+output:
+  directory: out/heart_circulation_electromechanics
+  every: 20
+  compression: lz4
+  fields: [displacement, fibers, potential, activation_time, active_tension]
+probes:
+  - {name: p_lv, type: circulation_state, state: p_lv}
+  - {name: p_rv, type: circulation_state, state: p_rv}
+  - {name: V_lv, type: cavity_volume, surface: lv_endo}
+  - {name: V_rv, type: cavity_volume, surface: rv_endo}
+  - {name: p_ar_sys, type: circulation_state, state: p_ar_sys}
+  - {name: p_ar_pul, type: circulation_state, state: p_ar_pul}
+  - {name: blood, type: blood_volume}
