@@ -2,7 +2,8 @@
 // (coupling/circulation_step.hpp): every registered model's derivatives against differences of
 // q and f; a two-element Windkessel's discharge at a fixed cavity volume against its exponential
 // p_ref + (p0 - p_ref) exp(-t / (R C)), first order in dt with theta = 1 and second with 1/2;
-// the three-element Windkessel's distal pressure under a constant outflow against its closed form;
+// the three-element Windkessel's distal pressure under a constant outflow and the four-element one's
+// pressures under a rising outflow against their closed forms;
 // the valves closing (isovolumic: the volume held) and opening.
 #include <gtest/gtest.h>
 
@@ -121,6 +122,37 @@ TEST(CirculationModels, ThreeElementWindkesselUnderConstantOutflow) {
   std::printf("three-element Windkessel: errors %.3e %.3e, order %.3f\n", e1, e2, std::log2(e1 / e2));
   EXPECT_LT(e2, 1e-3);
   EXPECT_NEAR(std::log2(e1 / e2), 1.0, 0.05);
+}
+
+// An outflow rising linearly, Q = a t (V = V_0 - a t^2 / 2), into the four-element Windkessel:
+// the compliance follows C dp_c/dt + (p_c - p_ref)/R_p = a t, so with tau = R_p C
+//   p_c(t) = p_ref + R_p a (t - tau + tau exp(-t / tau)),
+// and the cavity pressure carries the impedance and the inertance, p = p_c + Z_c a t + L a.
+// theta = 1 (the volume prescribed: p algebraic); first order. The error is taken over [tau/2, 2 tau]:
+// the first step's flow (V_1 - V_0)/dt = a dt/2 jumps from q(0) = 0, which puts L a/2 into that
+// step's pressure whatever dt.
+double four_element_error(double dt) {
+  const double Z = 1e-5, L = 2e-6, Rp = 1e-4, C = 1e4, p_ref = 0.5, a = 4.0e4, tau = Rp * C;
+  const auto model = make("windkessel4", "Z_c: 1.0e-5, L: 2.0e-6, R_p: 1.0e-4, C: 1.0e4, p_ref: 0.5, p0: 0.5");
+  Eigen::VectorXd y = initial_states(*model), V(1), V_next(1);
+  double err = 0.0;
+  const int steps = static_cast<int>(std::lround(2 * tau / dt));
+  for (int n = 0; n < steps; ++n) {
+    const double t0 = n * dt, t1 = (n + 1) * dt;
+    V << 1.0e5 - a * t0 * t0 / 2;
+    V_next << 1.0e5 - a * t1 * t1 / 2;
+    EXPECT_TRUE(advance_alone(*model, t0, dt, 1.0, V, V_next, y));
+    const double pc = p_ref + Rp * a * (t1 - tau + tau * std::exp(-t1 / tau));
+    if (t1 >= tau / 2) err = std::max({err, std::abs(y(1) - pc), std::abs(y(0) - (pc + Z * a * t1 + L * a))});
+  }
+  return err / (Rp * a * tau);
+}
+
+TEST(CirculationModels, FourElementWindkesselUnderARampOutflow) {
+  const double e1 = four_element_error(2e-3), e2 = four_element_error(1e-3);
+  std::printf("four-element Windkessel: errors %.3e %.3e, order %.3f\n", e1, e2, std::log2(e1 / e2));
+  EXPECT_LT(e2, 2e-3);
+  EXPECT_NEAR(std::log2(e1 / e2), 1.0, 0.1);
 }
 
 // A ventricle at a constant volume between closed valves holds it (isovolumic); above the
