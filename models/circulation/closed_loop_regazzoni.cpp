@@ -1,5 +1,6 @@
-// Closed-loop lumped circulation of Regazzoni et al., J Comput Phys 457 (2022) 111083 (sec. 2.3,
-// eqs. 4-6; parameters from its Table 3, converted from mmHg, mL, s to kPa, mm^3, s): the two
+// Closed-loop lumped circulation of Regazzoni et al., J Comput Phys 457 (2022) 111083 (its
+// circulation model and the parameters of its reference case, converted from mmHg, mL, s to kPa,
+// mm^3, s; the same values are the defaults of fenicsx-pulse's `circulation` package): the two
 // ventricles are the 3D model's cavities (lv, rv), the atria are time-varying elastances, the
 // systemic and pulmonary circulations are each an arterial and a venous R-L-C compartment, and
 // the four valves are diodes (SmoothDiode: mitral MV, aortic AV, tricuspid TV, pulmonary PV).
@@ -13,7 +14,7 @@
 //   Q_ven_sys (to p_ra), Q_ar_pul (to p_ven_pul), Q_ven_pul (to p_la),
 // with p_la = E_la(t) (V_la - V0_la), p_ra = E_ra(t) (V_ra - V0_ra), E(t) = E_B + E_A phi(t) and
 // the atrial activation phi(t) = (1 - cos(pi s / T_C)) / 2 for s = (t - t_C) mod T_HB in [0, T_C),
-// (1 + cos(pi s / T_R)) / 2 for s = (t - t_C - T_C) mod T_HB in [0, T_R), else 0 (eq. 7).
+// (1 + cos(pi s / T_R)) / 2 for s = (t - t_C - T_C) mod T_HB in [0, T_R), else 0.
 // The blood volume V_lv + V_rv + V_la + V_ra + sum C p is conserved: the flows cancel in the sum.
 #include <cmath>
 #include <numbers>
@@ -26,7 +27,7 @@ namespace {
 constexpr double mmHg = 0.1333224;  // kPa
 constexpr double mL = 1000.0;       // mm^3
 
-// The atrial activation of Regazzoni et al. 2022, eq. 7: contraction over T_C from t_C, then
+// The atrial activation of Regazzoni et al. 2022: contraction over T_C from t_C, then
 // relaxation over T_R, every heartbeat T_HB.
 double atrial_activation(double t, double t_C, double T_C, double T_R, double T_HB) {
   const double s_c = std::fmod(std::fmod(t - t_C, T_HB) + T_HB, T_HB);

@@ -1,7 +1,7 @@
 // One ventricle between a prescribed atrial pressure and a two-element Windkessel, through two
 // valves (the four phases of a beat: filling, isovolumic contraction, ejection, isovolumic
 // relaxation, as in the single-ventricle models of Kerckhoffs et al., Ann Biomed Eng 35 (2007)
-// 1, and the valves of Regazzoni et al., J Comput Phys 457 (2022) 111083, eq. 2, smoothed).
+// 1, and the valves of Regazzoni et al., J Comput Phys 457 (2022) 111083, smoothed).
 // The mitral valve passes Q_mv = G_mv(p_at - p) (p_at - p) into the cavity, the aortic valve
 // Q_av = G_av(p - p_ar) (p - p_ar) into the arterial compliance C, which drains through R_p to
 // p_ref (SmoothDiode, models/circulation/ad_terms.hpp). States: the cavity pressure p and p_ar:

@@ -1,5 +1,5 @@
-// Two-element Windkessel (Frank 1899; Westerhof et al., Med Biol Eng Comput 47 (2009) 131,
-// eq. 1): the cavity ejects Q = -dV/dt into a compliance C in parallel with a peripheral
+// Two-element Windkessel (Frank 1899; reviewed by Westerhof et al., Med Biol Eng Comput 47 (2009)
+// 131): the cavity ejects Q = -dV/dt into a compliance C in parallel with a peripheral
 // resistance R to the reference pressure p_ref, and the cavity's pressure is the compliance's:
 //   C dp/dt + (p - p_ref) / R = -dV/dt,   i.e.   d/dt (C p + V) + (p - p_ref) / R = 0.
 #include "models/circulation/register.hpp"

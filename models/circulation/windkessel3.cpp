@@ -1,4 +1,4 @@
-// Three-element Windkessel (Westerhof et al., Med Biol Eng Comput 47 (2009) 131, fig. 3): the
+// Three-element Windkessel (Westerhof et al., Med Biol Eng Comput 47 (2009) 131): the
 // cavity ejects Q = -dV/dt through the characteristic impedance Z_c into a compliance C in
 // parallel with the peripheral resistance R_p to p_ref. States: the cavity pressure p and the
 // compliance's pressure p_c; the resistor's Q = (p - p_c)/Z_c is a flow of both balances:
