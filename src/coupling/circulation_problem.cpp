@@ -46,12 +46,7 @@ Mat CirculationProblem::create_matrix() const {
       d_nnz[d.global_row(i) - d.first_owned] = d.n_globals + mine;
       o_nnz[d.global_row(i) - d.first_owned] = on_others;
     }
-  Mat A;
-  PH_PETSC(MatCreate(d.comm, &A));
-  PH_PETSC(MatSetSizes(A, d.n_owned, d.n_owned, d.n_global, d.n_global));
-  PH_PETSC(MatSetType(A, MATAIJ));
-  PH_PETSC(MatSeqAIJSetPreallocation(A, 0, d_nnz.data()));
-  PH_PETSC(MatMPIAIJSetPreallocation(A, 0, d_nnz.data(), 0, o_nnz.data()));
+  Mat A = create_aij_matrix(d, d_nnz, o_nnz);
   PH_PETSC(MatSetOption(A, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE));
   return A;
 }
@@ -137,7 +132,7 @@ bool CirculationProblem::residual(Vec U, double t, Vec R) {
 void CirculationProblem::jacobian(Vec U, double t, Mat J) {
   const Eigen::VectorXd y = states(U);
   set_pressures(y);
-  const CirculationResidual res = zero_d_residual(y, volumes(U), t);
+  CirculationResidual res;
   const DofLayout& d = solid_.dofs();
   const bool last = d.rank == d.ranks - 1;
   std::vector<PetscInt> globals(static_cast<std::size_t>(d.n_globals));
@@ -156,7 +151,8 @@ void CirculationProblem::jacobian(Vec U, double t, Mat J) {
   SolidCellOutput out;
   std::vector<PetscInt> idx;
   {
-    SolidProblem::LocalValues u(solid_, U);
+    SolidProblem::LocalValues u(solid_, U);  // one ghost update for the volumes and their derivatives
+    res = zero_d_residual(y, volumes(u), t);
     for (std::size_t c = 0; c < walls_.size(); ++c) {
       auto owned_values = [&](std::vector<double>& into) {
         PH_PETSC(VecAssemblyBegin(work_));

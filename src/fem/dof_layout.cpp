@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "core/petsc_error.hpp"
 #include "mesh/node_exchange.hpp"
 
 namespace poroheart {
@@ -133,6 +134,16 @@ void count_nonzeros(const Mesh& mesh, const DofLayout& d, std::vector<PetscInt>&
   }
   if (d.rank == d.ranks - 1)  // the global unknowns: their diagonal
     for (int i = 0; i < d.n_globals; ++i) d_nnz[d.global_row(i) - lo] = 1;
+}
+
+Mat create_aij_matrix(const DofLayout& d, const std::vector<PetscInt>& d_nnz, const std::vector<PetscInt>& o_nnz) {
+  Mat A;
+  PH_PETSC(MatCreate(d.comm, &A));
+  PH_PETSC(MatSetSizes(A, d.n_owned, d.n_owned, d.n_global, d.n_global));
+  PH_PETSC(MatSetType(A, MATAIJ));
+  PH_PETSC(MatSeqAIJSetPreallocation(A, 0, d_nnz.data()));
+  PH_PETSC(MatMPIAIJSetPreallocation(A, 0, d_nnz.data(), 0, o_nnz.data()));
+  return A;
 }
 
 }  // namespace poroheart

@@ -6,6 +6,7 @@
 // unknowns (the states of a 0D circulation, the cavity pressures among them) are the last rows:
 // the last rank owns them, every other rank holds them as ghosts. Linear algebra
 // (vectors, matrices, solvers) is distributed through PETSc.
+#include <petscmat.h>
 #include <petscsys.h>
 
 #include <vector>
@@ -49,5 +50,9 @@ DofLayout build_scalar_layout(const Mesh& mesh, MPI_Comm comm);
 // unknowns: their diagonal only; who couples to them adds the rest).
 void count_nonzeros(const Mesh& mesh, const DofLayout& dofs, std::vector<PetscInt>& d_nnz,
                     std::vector<PetscInt>& o_nnz);
+
+// An AIJ matrix over this layout (square, distributed like its rows), preallocated with d_nnz /
+// o_nnz per owned row (count_nonzeros, plus what a coupling adds). The caller destroys it.
+Mat create_aij_matrix(const DofLayout& dofs, const std::vector<PetscInt>& d_nnz, const std::vector<PetscInt>& o_nnz);
 
 }  // namespace poroheart

@@ -71,16 +71,8 @@ Monodomain::Monodomain(const Mesh& mesh, ElectrophysiologyOptions options, MPI_C
   // M and K over this rank's cells: P1 on the corners, D = sum_i D_i a_i a_i^T in the fiber frame.
   std::vector<PetscInt> d_nnz, o_nnz;
   count_nonzeros(mesh, dofs_, d_nnz, o_nnz);
-  auto create = [&](PetscHandle<Mat>& handle) {
-    PH_PETSC(MatCreate(dofs_.comm, handle.out()));
-    Mat A = handle;
-    PH_PETSC(MatSetSizes(A, dofs_.n_owned, dofs_.n_owned, dofs_.n_global, dofs_.n_global));
-    PH_PETSC(MatSetType(A, MATAIJ));
-    PH_PETSC(MatSeqAIJSetPreallocation(A, 0, d_nnz.data()));
-    PH_PETSC(MatMPIAIJSetPreallocation(A, 0, d_nnz.data(), 0, o_nnz.data()));
-  };
-  create(M_);
-  create(K_);
+  M_.reset(create_aij_matrix(dofs_, d_nnz, o_nnz));
+  K_.reset(create_aij_matrix(dofs_, d_nnz, o_nnz));
   const Tabulation& tab = tabulate(mesh.cells.type, 2);
   const int nn = nodes_per_cell(mesh.cells.type), dim = mesh.dim;
   Eigen::MatrixXd Me(nn, nn), Ke(nn, nn), Xe(nn, dim), G(nn, dim);

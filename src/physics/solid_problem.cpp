@@ -389,12 +389,7 @@ Vec SolidProblem::create_vector() const {
 Mat SolidProblem::create_matrix() const {
   std::vector<PetscInt> d_nnz, o_nnz;
   count_nonzeros(mesh_, dofs_, d_nnz, o_nnz);
-  Mat A;
-  PH_PETSC(MatCreate(dofs_.comm, &A));
-  PH_PETSC(MatSetSizes(A, dofs_.n_owned, dofs_.n_owned, dofs_.n_global, dofs_.n_global));
-  PH_PETSC(MatSetType(A, MATAIJ));
-  PH_PETSC(MatSeqAIJSetPreallocation(A, 0, d_nnz.data()));
-  PH_PETSC(MatMPIAIJSetPreallocation(A, 0, d_nnz.data(), 0, o_nnz.data()));
+  Mat A = create_aij_matrix(dofs_, d_nnz, o_nnz);
   PH_PETSC(MatSetOption(A, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE));
   return A;
 }
