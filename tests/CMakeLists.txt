@@ -56,6 +56,11 @@ set_tests_properties(land_p1_mpi land_p2_mpi PROPERTIES LABELS "mpi" TIMEOUT 900
 
 # 3D-0D: a thick-walled neo-Hookean sphere filled through a two-element Windkessel against its
 # closed-form p(V) ODE (tests/verification/sphere_windkessel.py); np = 2 equals np = 1.
+# Mortar mesh tying (issue 19): the seed's patch tests (solid–porous 3D/2D, porous–porous, Hex8/Quad4 and
+# Tet4/Tri3, np = 2) exact to 1e-10, and the tie on matching meshes equal to one conforming mesh.
+add_test(NAME mesh_tying_patch COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verification/mesh_tying_patch.py
+         $<TARGET_FILE:poroheart> ${VOUT}/mesh_tying_patch ${CMAKE_SOURCE_DIR})
+set_tests_properties(mesh_tying_patch PROPERTIES LABELS "coarse" TIMEOUT 600 PROCESSORS 2)
 add_test(NAME sphere_windkessel COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verification/sphere_windkessel.py
          $<TARGET_FILE:poroheart> ${VOUT}/sphere_windkessel ${CMAKE_SOURCE_DIR} 3 2)
 set_tests_properties(sphere_windkessel PROPERTIES LABELS "coarse" TIMEOUT 600)

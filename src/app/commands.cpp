@@ -152,7 +152,8 @@ int check(const std::vector<std::string>& args, const SceneRegistries& reg) {
   const SceneArgs a = parse_scene_args(args, false);
   Scene scene = load_scene(a, reg);
   const Topology topo = build_topology(scene.mesh);
-  const DofLayout d = scene.mechanics ? build_dof_layout(scene.mesh, topo, scene.solid.has_pressure(), PETSC_COMM_WORLD)
+  const DofLayout d = scene.mechanics ? build_dof_layout(scene.mesh, topo, scene.solid.has_pressure(), PETSC_COMM_WORLD, 0,
+                                                        pressure_cells(scene.mesh, scene.materials, scene.solid))
                                       : build_scalar_layout(scene.mesh, PETSC_COMM_WORLD);
   long long facets = 0;  // each counted on the rank that assembles its cell
   for (std::size_t k = 0; k < scene.mesh.facets.size(); ++k) facets += scene.mesh.cell_rank[topo.facet_cell[k]] == d.rank;

@@ -10,7 +10,8 @@ namespace poroheart {
 
 namespace {
 
-DofLayout build_layout(const Mesh& mesh, int ncomp, bool with_pressure, MPI_Comm comm, int globals) {
+DofLayout build_layout(const Mesh& mesh, int ncomp, bool with_pressure, MPI_Comm comm, int globals,
+                       const std::vector<char>& pressure_cells) {
   if (mesh.cell_rank.size() != mesh.cells.size())
     throw std::logic_error("build_dof_layout: the mesh is not distributed (distribute_mesh)");
   DofLayout d;
@@ -25,6 +26,7 @@ DofLayout build_layout(const Mesh& mesh, int ncomp, bool with_pressure, MPI_Comm
   if (with_pressure) {
     const int nc = corner_count(mesh.cells.type);
     for (std::size_t i = 0; i < mesh.cells.size(); ++i) {
+      if (!pressure_cells.empty() && !pressure_cells[i]) continue;
       const auto c = mesh.cells.cell(i);
       for (int a = 0; a < nc; ++a) is_p_node[c[a]] = 1;
     }
@@ -86,14 +88,14 @@ PetscInt DofLayout::local(PetscInt global) const {
 }
 
 DofLayout build_dof_layout(const Mesh& mesh, const Topology& topo, bool with_pressure, MPI_Comm comm,
-                           int globals) {
-  DofLayout d = build_layout(mesh, mesh.dim, with_pressure, comm, globals);
+                           int globals, const std::vector<char>& pressure_cells) {
+  DofLayout d = build_layout(mesh, mesh.dim, with_pressure, comm, globals, pressure_cells);
   for (std::size_t k = 0; k < mesh.facets.size(); ++k)
     if (mesh.cell_rank[topo.facet_cell[k]] == d.rank) d.my_facets.push_back(k);
   return d;
 }
 
-DofLayout build_scalar_layout(const Mesh& mesh, MPI_Comm comm) { return build_layout(mesh, 0, true, comm, 0); }
+DofLayout build_scalar_layout(const Mesh& mesh, MPI_Comm comm) { return build_layout(mesh, 0, true, comm, 0, {}); }
 
 void count_nonzeros(const Mesh& mesh, const DofLayout& d, std::vector<PetscInt>& d_nnz, std::vector<PetscInt>& o_nnz) {
   d_nnz.assign(d.n_owned, 0);

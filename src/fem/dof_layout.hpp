@@ -37,8 +37,10 @@ struct DofLayout {
   PetscInt global_row(int i) const { return n_global - n_globals + i; }  // of global unknown i
 };
 
+// With `pressure_cells` (one flag per cell of the part), only the corners of the flagged cells
+// carry a pressure (the porous bodies of a scene beside impervious ones); empty: every cell's.
 DofLayout build_dof_layout(const Mesh& mesh, const Topology& topo, bool with_pressure, MPI_Comm comm,
-                           int globals = 0);
+                           int globals = 0, const std::vector<char>& pressure_cells = {});
 
 // One scalar unknown per corner node (the P1 field of electrophysiology, the fibers' Laplace
 // problems), numbered like the pressure of build_dof_layout (p_dof) with no displacement

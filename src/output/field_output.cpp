@@ -14,8 +14,8 @@
 namespace poroheart {
 
 FieldOutput::FieldOutput(std::string name, const Mesh& mesh, const OutputOptions& options, SolidProblem* problem,
-                         const Monodomain* ep, double resume_at)
-    : name_(std::move(name)), mesh_(mesh), options_(options), problem_(problem), ep_(ep),
+                         const Monodomain* ep, double resume_at, TiedProblem* tying)
+    : name_(std::move(name)), mesh_(mesh), options_(options), problem_(problem), ep_(ep), tying_(tying),
       dofs_(problem ? problem->dofs() : ep->dofs()), dir_(options.directory) {
   const auto& my_cells = dofs_.my_cells;
   for (auto c : my_cells)
@@ -51,6 +51,7 @@ void FieldOutput::write_mechanics(double t, Vec U, io::VtuPiece& piece) {
     if (fields.count("fluid_content")) piece.cell_data.push_back({"fluid_content J*phi", 1, content});
     if (fields.count("darcy_flux")) piece.cell_data.push_back({"darcy_flux [mm/s]", 3, flux});
   }
+  if (fields.count("interface_traction") && tying_) write_multipliers(t, U, piece);
   if (fields.count("active_tension") && !ep_)  // the materials' activation (per cell)
     piece.cell_data.push_back({"active_tension [kPa]", 1, active_tensions(*problem_)});
   if (fields.count("fibers")) {  // per cell: the mean frame over its quadrature points
@@ -64,6 +65,26 @@ void FieldOutput::write_mechanics(double t, Vec U, io::VtuPiece& piece) {
     piece.cell_data.push_back(std::move(s));
     piece.cell_data.push_back(std::move(n));
   }
+}
+
+// The interfaces' multipliers at the slave nodes (zero elsewhere): the traction the master side
+// exerts and, where the pore pressure is tied, the fluid volume per area entering over the step.
+void FieldOutput::write_multipliers(double t, Vec U, io::VtuPiece& piece) {
+  PetscHandle<Vec> lambda;
+  lambda.reset(problem_->create_vector());
+  tying_->multipliers(U, t, lambda);
+  const bool flux = std::any_of(tying_->interfaces().begin(), tying_->interfaces().end(),
+                                [](const TieInterface& i) { return i.pressure; });
+  std::vector<double> traction, volume;
+  {
+    const SolidProblem::LocalValues values(*problem_, lambda);
+    for (auto n : nodes_) {
+      for (int k = 0; k < 3; ++k) traction.push_back(k < dofs_.ncomp ? values(dofs_.u_dof[n] + k) : 0.0);
+      if (flux) volume.push_back(dofs_.p_dof[n] >= 0 ? values(dofs_.p_dof[n]) : 0.0);
+    }
+  }
+  piece.point_data.push_back({"interface_traction [kPa]", 3, traction});
+  if (flux) piece.point_data.push_back({"interface_flux [mm]", 1, volume});
 }
 
 void FieldOutput::write(int step, double t, Vec U) {

@@ -25,6 +25,7 @@ struct OutputSources {
   const ActivationStage* activation = nullptr;
   Monodomain* ep = nullptr;
   const AnalyticSolution* analytic = nullptr;
+  TiedProblem* tying = nullptr;  // bodies tied on interfaces, if any
 };
 
 class OutputStage : public Stage {

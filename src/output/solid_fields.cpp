@@ -31,7 +31,7 @@ void node_fields(SolidProblem& problem, Vec U, const std::vector<std::int64_t>& 
     const auto c = mesh.cells.cell(problem.dofs().my_cells[i]);
     for (std::size_t a = 0; a < c.size(); ++a)
       for (int k = 0; k < 3; ++k) node_u[3 * c[a] + k] = in.u(static_cast<int>(a), k);
-    if (!has_p) return;
+    if (in.p.size() == 0) return;  // no pressure in this cell (or none at all)
     for (int a = 0; a < corners; ++a) node_p[c[a]] = in.p(a);
     for (std::size_t e = 0; e < edges.size(); ++e)
       node_p[c[static_cast<std::size_t>(corners) + e]] = 0.5 * (in.p(edges[e][0]) + in.p(edges[e][1]));
@@ -63,10 +63,10 @@ void perfusion_fields(SolidProblem& problem, Vec U, std::vector<double>& phi, st
   phi.assign(n, 0.0);
   content.assign(n, 0.0);
   flux.assign(3 * n, 0.0);
-  const Perfusion& perfusion = *problem.options().perfusion;
   PerfusionCellFields f;
   problem.visit_cells(U, 0.0, [&](std::size_t i, const SolidCellInput& in) {
-    perfusion_cell_fields(in, perfusion, f);
+    if (!in.material->perfusion) return;  // impervious: no porosity, no flux
+    perfusion_cell_fields(in, *in.material->perfusion, f);
     phi[i] = f.porosity;
     content[i] = f.fluid_content;
     for (int k = 0; k < 3; ++k) flux[3 * i + k] = f.flux[k];
@@ -129,13 +129,13 @@ double kinetic_energy(const SolidProblem& problem, Vec V) {
   return 0.5 * vMv;
 }
 
-double fluid_volume(SolidProblem& problem, Vec U) {
-  const Perfusion& perfusion = *problem.options().perfusion;
+double fluid_mass(SolidProblem& problem, Vec U) {
   PerfusionCellFields f;
   double local = 0.0;
   problem.visit_cells(U, 0.0, [&](std::size_t, const SolidCellInput& in) {
-    perfusion_cell_fields(in, perfusion, f);
-    local += f.content;
+    if (!in.material->perfusion) return;
+    perfusion_cell_fields(in, *in.material->perfusion, f);
+    local += in.material->perfusion->density * f.content;
   });
   return sum_over_ranks(problem, local);
 }
@@ -150,11 +150,11 @@ double darcy_outflow(SolidProblem& problem, Vec U, int tag) {
   double local = 0.0;
   problem.visit_cells(U, 0.0, [&](std::size_t i, const SolidCellInput& in) {
     const auto facets = surface_facets.find(problem.dofs().my_cells[i]);
-    if (facets == surface_facets.end()) return;
+    if (facets == surface_facets.end() || !in.material->perfusion) return;
     for (auto k : facets->second) {
       const auto f = mesh.facets.cell(k);
       for (std::size_t a = 0; a < f.size(); ++a) Xf.row(static_cast<Eigen::Index>(a)) = mesh.X[f[a]].transpose();
-      local += facet_outflow(in, *problem.options().perfusion, mesh.facets.type, Xf,
+      local += facet_outflow(in, *in.material->perfusion, mesh.facets.type, Xf,
                              problem.options().facet_quadrature_degree);
     }
   });

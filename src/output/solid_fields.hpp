@@ -28,8 +28,8 @@ std::vector<FiberFrame> cell_frames(SolidProblem& problem);
 double strain_energy(SolidProblem& problem, Vec U, double t);
 // Collective: the kinetic energy V^T M V / 2 (kg mm^2/s^2 = uJ) at velocity V (inertia only).
 double kinetic_energy(const SolidProblem& problem, Vec V);
-// Collective: the fluid volume int J phi dV (mm^3) in the whole domain.
-double fluid_volume(SolidProblem& problem, Vec U);
+// Collective: the fluid mass int rho_f J phi dV (kg) in the porous regions.
+double fluid_mass(SolidProblem& problem, Vec U);
 // Collective: the fluid volume rate (mm^3/s) out through surface `tag` at U, from the Darcy flux of
 // the solution at the surface's quadrature points (cell_fields.hpp, facet_outflow).
 double darcy_outflow(SolidProblem& problem, Vec U, int tag);

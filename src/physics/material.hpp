@@ -10,6 +10,8 @@
 
 namespace poroheart {
 
+struct Perfusion;
+
 struct Material {
   std::string region;
   int tag = 0;
@@ -20,6 +22,9 @@ struct Material {
   // The region's activation model (its tension Ta reaches the active tissue parts), or none.
   std::shared_ptr<const ActivationModel> activation;
   std::string activation_name;
+  // The region's Darcy flow (physics/perfusion.hpp), or none: an impervious region, no pore
+  // pressure at its nodes.
+  std::shared_ptr<const Perfusion> perfusion;
 
   // History values per point: the summands' states one after the other.
   int state_size() const {

@@ -65,6 +65,22 @@ void check_pressure_determined(const Mesh& mesh, const DofLayout& dofs, const st
 
 }  // namespace
 
+std::vector<char> pressure_cells(const Mesh& mesh, const std::vector<Material>& materials, const SolidOptions& options) {
+  if (options.mixed || !options.perfusion) return {};
+  std::vector<char> porous_tag;
+  for (const auto& m : materials) {
+    if (m.tag >= static_cast<int>(porous_tag.size())) porous_tag.resize(m.tag + 1, 0);
+    porous_tag[m.tag] = m.perfusion != nullptr;
+  }
+  if (std::all_of(materials.begin(), materials.end(), [](const Material& m) { return m.perfusion != nullptr; })) return {};
+  std::vector<char> flags(mesh.cells.size(), 0);
+  for (std::size_t c = 0; c < mesh.cells.size(); ++c) {
+    const int tag = mesh.cells.tags[c];
+    flags[c] = tag < static_cast<int>(porous_tag.size()) && porous_tag[tag];
+  }
+  return flags;
+}
+
 SolidProblem::SolidProblem(const Mesh& mesh, const Topology& topo, const DofLayout& dofs,
                            std::vector<Material> materials, std::vector<BoundaryCondition> bcs, SolidOptions options)
     : mesh_(mesh), topo_(topo), dofs_(dofs), materials_(std::move(materials)), bcs_(std::move(bcs)),
@@ -85,9 +101,11 @@ SolidProblem::SolidProblem(const Mesh& mesh, const Topology& topo, const DofLayo
     facet_p_space_ = &tabulate(linear_type(mesh.facets.type), options.facet_quadrature_degree);
     // Equal-order stabilisation: tau = h^2 / (4 M), h the longest edge between corners.
     tau_.assign(dofs.my_cells.size(), 0.0);
-    const double M = options.perfusion->stabilization_modulus;
     const int nc = corner_count(mesh.cells.type);
-    for (std::size_t i = 0; M > 0.0 && i < dofs.my_cells.size(); ++i) {
+    for (std::size_t i = 0; i < dofs.my_cells.size(); ++i) {
+      const Perfusion* own = material_of_cell(dofs.my_cells[i]).perfusion.get();
+      const double M = own ? own->stabilization_modulus : 0.0;
+      if (M <= 0.0) continue;
       const auto c = mesh.cells.cell(dofs.my_cells[i]);
       double h = 0.0;
       for (int a = 0; a < nc; ++a)
@@ -229,7 +247,6 @@ FacetInput SolidProblem::facet_input() const {
 
 DarcyCellInput SolidProblem::darcy_input() const {
   DarcyCellInput in;
-  in.perfusion = options_.perfusion.get();
   in.dt = dt_;
   in.theta = theta_;
   in.u_n.resize(nodes_per_cell(mesh_.cells.type), 3);
@@ -245,8 +262,11 @@ void SolidProblem::gather_cell(std::size_t cell, Value&& value, SolidCellInput& 
     in.X.row(a) = mesh_.X[c[a]].transpose();
     for (int k = 0; k < dofs_.ncomp; ++k) in.u(a, k) = value(dofs_.u_dof[c[a]] + k);
   }
-  for (int a = 0; a < in.p.size(); ++a) in.p(a) = value(dofs_.p_dof[c[a]]);
   in.material = &material_of_cell(cell);
+  const bool has_p = has_pressure(cell);
+  in.p_space = has_p ? p_space_ : nullptr;
+  in.p.resize(has_p ? corner_count(in.type) : 0);
+  for (int a = 0; a < in.p.size(); ++a) in.p(a) = value(dofs_.p_dof[c[a]]);
   in.geometry = geometry_.empty() ? nullptr : &geometry_[static_cast<std::size_t>(my_index_[cell])];
   in.Ta = tension_of_cell_.empty() ? tension_of_tag_[mesh_.cells.tags[cell]]
                                    : tension_of_cell_[static_cast<std::size_t>(my_index_[cell])];
@@ -398,12 +418,16 @@ const Material& SolidProblem::material_of_cell(std::size_t cell) const {
   return *material_of_tag_[mesh_.cells.tags[cell]];
 }
 
+bool SolidProblem::has_pressure(std::size_t cell) const {
+  return options_.mixed || (options_.perfusion && material_of_cell(cell).perfusion);
+}
+
 void SolidProblem::cell_dofs(std::size_t cell, std::vector<PetscInt>& idx) const {
   const auto c = mesh_.cells.cell(cell);
   idx.clear();
   for (auto n : c)
     for (int k = 0; k < dofs_.ncomp; ++k) idx.push_back(dofs_.u_dof[n] + k);
-  if (options_.has_pressure())
+  if (has_pressure(cell))
     for (int a = 0; a < corner_count(mesh_.cells.type); ++a) idx.push_back(dofs_.p_dof[c[a]]);
 }
 
@@ -481,13 +505,15 @@ void SolidProblem::assemble(Vec U, double t, bool want_tangent, Sink&& sink) {
   for (std::size_t i = 0; i < dofs_.my_cells.size(); ++i) {
     const std::size_t cell = dofs_.my_cells[i];
     gather_cell(cell, value, in);
-    if (lu_n) {
+    const bool porous = lu_n && in.material->perfusion;
+    if (porous) {
+      darcy.perfusion = in.material->perfusion.get();
       gather_previous(cell, value_n, darcy);
       darcy.tau = tau_[i];
     }
     in.state_n = std::span<const double>(state_n_).subspan(i * stride, stride);
     in.state = std::span<double>(state_).subspan(i * stride, stride);
-    solid_cell(in, lu_n ? &darcy : nullptr, want_tangent, out);
+    solid_cell(in, porous ? &darcy : nullptr, want_tangent, out);
     if (!options_.sources.empty()) add_volume_sources(in, options_.sources, dt_, theta_, out);
     if (out.min_J < worst_J_) worst_J_ = out.min_J, worst_cell_ = static_cast<std::int64_t>(cell);
     if (!out.porosity_ok) porosity_failed_ = true;
@@ -582,6 +608,19 @@ void SolidProblem::jacobian(Vec U, double t, Mat J, const std::function<void(Mat
                            nullptr, nullptr));
   timings_.jacobian_s += seconds_since(t0);
   ++timings_.jacobians;
+}
+
+void SolidProblem::insert_pattern(Mat J) const {
+  std::vector<PetscInt> idx;
+  std::vector<double> zeros;
+  for (auto cell : dofs_.my_cells) {
+    cell_dofs(cell, idx);
+    zeros.assign(idx.size() * idx.size(), 0.0);
+    const PetscInt n = static_cast<PetscInt>(idx.size());
+    PH_PETSC(MatSetValues(J, n, idx.data(), n, idx.data(), zeros.data(), ADD_VALUES));
+  }
+  PH_PETSC(MatAssemblyBegin(J, MAT_FINAL_ASSEMBLY));
+  PH_PETSC(MatAssemblyEnd(J, MAT_FINAL_ASSEMBLY));
 }
 
 void SolidProblem::apply_dirichlet(Vec U, double t) const {

@@ -29,7 +29,9 @@ struct SolidOptions {
   int quadrature_degree = 2;     // cells
   int facet_quadrature_degree = 4;
   double min_jacobian = 1e-3;    // det F below this rejects a Newton iterate (inverted element)
-  std::shared_ptr<const Perfusion> perfusion;  // Darcy flow in the tissue (pore pressure field)
+  // Darcy flow in the tissue (a pore pressure field): the scene's first perfusion block; each
+  // region has its own (Material::perfusion, none in an impervious region).
+  std::shared_ptr<const Perfusion> perfusion;
   std::shared_ptr<const FiberField> fibers;    // fiber frames of the mesh (else each material's own)
   VolumeSources sources;                       // body force, fluid source (e.g. manufactured solutions)
   bool has_pressure() const { return mixed || perfusion != nullptr; }
@@ -39,6 +41,10 @@ struct AssemblyTimings {
   double residual_s = 0.0, jacobian_s = 0.0;
   long long residuals = 0, jacobians = 0;  // how many of each were assembled
 };
+
+// Which cells of the mesh carry a pressure (build_dof_layout's pressure_cells): all with the mixed
+// formulation, else those of the regions with perfusion; empty when every cell does.
+std::vector<char> pressure_cells(const Mesh& mesh, const std::vector<Material>& materials, const SolidOptions& options);
 
 class SolidProblem : public ImplicitProblem {
  public:
@@ -61,6 +67,9 @@ class SolidProblem : public ImplicitProblem {
   // assembly, so that the Dirichlet rows and columns are eliminated from them too.
   void jacobian(Vec U, double t, Mat J, const std::function<void(Mat)>& couple);
   double jacobian_parameter() const override { return inertia_shift_; }
+  // Explicit zeros at every coupling of the cells assembled here, then assembled: the Jacobian's
+  // nonzero pattern, for products formed from it before its first assembly (coupling/tied_problem).
+  void insert_pattern(Mat J) const;
   // "u", "p" with a pressure field, "globals" with global unknowns (dofs().n_globals)
   std::vector<FieldRows> fields() const override;
   MatNullSpace near_null_space() const override;   // rigid-body modes of the displacement dofs
@@ -198,6 +207,7 @@ class SolidProblem : public ImplicitProblem {
   void release_local_u(Vec loc, const double* values);
 
   const Material& material_of_cell(std::size_t cell) const;
+  bool has_pressure(std::size_t cell) const;  // mixed, or a porous region's cell
   bool assemble_residual(Vec U, double t, Vec R, bool raw);
   void assemble_mass();
   // C of the springs' dashpots, c int N_a N_b dA (I or N N^T) on the reference facets: constant,

@@ -22,9 +22,13 @@ VerificationSpec read_verification(const ConfigNode& node, std::shared_ptr<const
 // materials: one per region (or list of regions); every region of the mesh needs one.
 std::vector<Material> read_materials(const ConfigNode& node, const Mesh& mesh, const Registries& registries,
                                      MPI_Comm comm);
-// perfusion: {porosity, permeability, fluid: {viscosity, density}, stabilization, ...}
+// perfusion: {porosity, permeability, fluid: {viscosity, density}, stabilization, ...}, or a list
+// of such blocks each with `regions: [NAME, ...]`: sets each material's perfusion (a region in
+// no block stays impervious) and returns the first block's.
 std::shared_ptr<const Perfusion> read_perfusion(const ConfigNode& node, const Mesh& mesh,
-                                                const std::vector<Material>& materials, const Registries& registries);
+                                                std::vector<Material>& materials, const Registries& registries);
+// interfaces: [{name, kind: tie, slave, master, pore_pressure}, ...] (after materials, perfusion).
+std::vector<TieInterface> read_interfaces(const ConfigNode& node, Scene& scene, MPI_Comm comm);
 // boundary_conditions: on named surfaces; `scale` may follow the analytic solution.
 std::vector<BoundaryCondition> read_boundary_conditions(const ConfigNode& node, const Mesh& mesh, const Scene& scene,
                                                         const std::shared_ptr<const AnalyticSolution>& analytic);

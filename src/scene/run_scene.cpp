@@ -29,21 +29,26 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options, MPI_Comm com
   std::unique_ptr<DofLayout> dofs;
   std::unique_ptr<SolidProblem> problem;
   std::unique_ptr<CirculationProblem> circulation;
+  std::unique_ptr<TiedProblem> tying;
   std::unique_ptr<NewtonSolver> newton;
   std::unique_ptr<ActivationStage> activation;
   std::unique_ptr<MechanicsStage> mechanics;
   if (scene.mechanics) {
     const int globals = scene.circulation ? static_cast<int>(scene.circulation->model->states().size()) : 0;
-    dofs = std::make_unique<DofLayout>(build_dof_layout(mesh, topo, scene.solid.has_pressure(), comm, globals));
+    dofs = std::make_unique<DofLayout>(build_dof_layout(mesh, topo, scene.solid.has_pressure(), comm, globals,
+                                                       pressure_cells(mesh, scene.materials, scene.solid)));
     problem = std::make_unique<SolidProblem>(mesh, topo, *dofs, scene.materials, scene.bcs, scene.solid);
     if (scene.circulation)
       circulation =
           std::make_unique<CirculationProblem>(*problem, scene.circulation->model, scene.circulation->cavities,
                                                scene.circulation->preload);
-    newton = std::make_unique<NewtonSolver>(circulation ? static_cast<NonlinearProblem&>(*circulation) : *problem,
-                                            scene.newton, scene.linear);
+    if (!scene.interfaces.empty()) tying = std::make_unique<TiedProblem>(*problem, scene.interfaces);
+    NonlinearProblem& solved = circulation ? static_cast<NonlinearProblem&>(*circulation)
+                               : tying     ? static_cast<NonlinearProblem&>(*tying)
+                                           : *problem;
+    newton = std::make_unique<NewtonSolver>(solved, scene.newton, scene.linear);
     activation = std::make_unique<ActivationStage>(*problem, scene.time.cell);
-    mechanics = std::make_unique<MechanicsStage>(*problem, *newton, scene.time.theta, circulation.get());
+    mechanics = std::make_unique<MechanicsStage>(*problem, *newton, scene.time.theta, circulation.get(), tying.get());
     s.dofs_total = dofs->n_global;
     s.dofs_displacement = dofs->n_u_global;
     s.dofs_pressure = dofs->n_p_global;
@@ -74,7 +79,8 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options, MPI_Comm com
     resume_at = restart->read_scalar("t");
   }
   OutputStage output(scene.name, scene.output, scene.probes,
-                     {comm, &mesh, problem.get(), mechanics.get(), activation.get(), ep.get(), analytic.get()}, resume_at);
+                     {comm, &mesh, problem.get(), mechanics.get(), activation.get(), ep.get(), analytic.get(), tying.get()},
+                     resume_at);
 
   // Operator splitting, in this order: activation, electrophysiology, mechanics; then the output.
   std::vector<Stage*> stages;

@@ -24,7 +24,10 @@ std::vector<std::string> stage_names(const Scene& scene) {
   if (scene.mechanics) {
     const std::string solid = scene.solid.inertia ? "solid_dynamic_theta" : "solid_quasi_static";
     const std::string with_fluid = scene.solid.perfusion ? solid + "+darcy_theta" : solid;
-    stages.push_back(scene.circulation ? with_fluid + "+circulation_0d" : with_fluid);
+    const std::string coupled = scene.circulation          ? with_fluid + "+circulation_0d"
+                                : !scene.interfaces.empty() ? with_fluid + "+mortar_tying"
+                                                            : with_fluid;
+    stages.push_back(coupled);
   }
   stages.emplace_back("output");
   return stages;
@@ -93,6 +96,7 @@ Scene build_scene(const Config& config, const SceneRegistries& registries, MPI_C
   if (auto bcs = root.optional_child("boundary_conditions"))
     sc.bcs = read_boundary_conditions(*bcs, mesh, sc, analytic);
   if (auto c = root.optional_child("circulation")) sc.circulation = read_circulation(*c, sc, models);
+  if (auto i = root.optional_child("interfaces")) sc.interfaces = read_interfaces(*i, sc, comm);
   if (auto s = root.optional_child("solver")) read_solver(*s, sc);
   sc.output = read_output(root.optional_child("output"), sc);
   if (auto probes = root.optional_child("probes")) sc.probes = read_probes(*probes, sc, registries.probes, comm);

@@ -10,6 +10,7 @@
 
 #include "core/config.hpp"
 #include "coupling/circulation_problem.hpp"
+#include "coupling/tied_problem.hpp"
 #include "fibers/fiber_source.hpp"
 #include "models/registries.hpp"
 #include "mesh/mesh.hpp"
@@ -47,6 +48,7 @@ struct Scene {
     Preload preload;
   };
   std::optional<Circulation> circulation;
+  std::vector<TieInterface> interfaces;  // bodies tied on non-matching surfaces (mortar)
   int checkpoint_every = 0;  // write a checkpoint every N accepted steps (0: never)
   // Stop with a checkpoint before the next step would pass this wall time (s; run --max-wall-time).
   std::optional<double> max_wall_time_s;
@@ -56,7 +58,8 @@ struct Scene {
 // own name(), without building them): the regions' activation (activation_ode, or
 // activation_prescribed when no model has ODE states), the monodomain (cell_ode or
 // cell_ode+tension, then +monodomain_diffusion), the solid (solid_quasi_static or
-// solid_dynamic_theta, +darcy_theta with perfusion: one monolithic solve) and the output.
+// solid_dynamic_theta, +darcy_theta with perfusion, +circulation_0d or +mortar_tying: one
+// monolithic solve) and the output.
 // summary.json and `poroheart check` list these.
 std::vector<std::string> stage_names(const Scene& scene);
 

@@ -6,16 +6,21 @@
 namespace poroheart {
 
 MechanicsStage::MechanicsStage(SolidProblem& problem, NewtonSolver& newton, double theta,
-                               CirculationProblem* circulation)
+                               CirculationProblem* circulation, TiedProblem* tying)
     : problem_(problem),
       circulation_(circulation),
+      tying_(tying),
       newton_(newton),
-      stepper_(circulation ? static_cast<ImplicitProblem&>(*circulation) : problem, newton, theta) {}
+      stepper_(circulation ? static_cast<ImplicitProblem&>(*circulation)
+               : tying     ? static_cast<ImplicitProblem&>(*tying)
+                           : problem,
+               newton, theta) {}
 
 std::string MechanicsStage::name() const {
   const std::string solid = problem_.options().inertia ? "solid_dynamic_theta" : "solid_quasi_static";
   const std::string with_fluid = problem_.options().perfusion ? solid + "+darcy_theta" : solid;
-  return circulation_ ? with_fluid + "+circulation_0d" : with_fluid;  // one monolithic solve
+  if (circulation_) return with_fluid + "+circulation_0d";  // one monolithic solve
+  return tying_ ? with_fluid + "+mortar_tying" : with_fluid;
 }
 
 StageStep MechanicsStage::advance(double t, double dt) {

@@ -4,6 +4,7 @@
 // one-step-theta stepper (solve/theta_stepper.hpp). With a 0D circulation, the solve is that of
 // the coupled problem (coupling/circulation_problem.hpp): the solid and the 0D states together.
 #include "coupling/circulation_problem.hpp"
+#include "coupling/tied_problem.hpp"
 #include "physics/solid_problem.hpp"
 #include "solve/newton.hpp"
 #include "solve/theta_stepper.hpp"
@@ -13,8 +14,9 @@ namespace poroheart {
 
 class MechanicsStage : public Stage {
  public:
-  // newton solves `circulation` if there is one, else `problem`.
-  MechanicsStage(SolidProblem& problem, NewtonSolver& newton, double theta, CirculationProblem* circulation = nullptr);
+  // newton solves `circulation` or `tying` if there is one (not both), else `problem`.
+  MechanicsStage(SolidProblem& problem, NewtonSolver& newton, double theta, CirculationProblem* circulation = nullptr,
+                 TiedProblem* tying = nullptr);
 
   std::string name() const override;
   StageStep advance(double t, double dt) override;
@@ -31,6 +33,7 @@ class MechanicsStage : public Stage {
  private:
   SolidProblem& problem_;
   CirculationProblem* circulation_;
+  TiedProblem* tying_;
   NewtonSolver& newton_;
   ThetaStepper stepper_;
 };

@@ -180,7 +180,7 @@ class Case:
 CHECK = ("check", "{cfg}")
 
 
-def make_cases(base, geo, order2_mesh, sphere_geo):
+def make_cases(base, geo, order2_mesh, sphere_geo, boxes_geo):
     B = base
     c = []
     add = c.append
@@ -490,6 +490,31 @@ def make_cases(base, geo, order2_mesh, sphere_geo):
                     ("circulation", edited(wk, ("cavities.cavity.surface", "inner"))), ("probes", DELETE)),
              err=["circulation.cavities.cavity: the wall 'inner' is open and its rim is not flat",
                   "an origin on the planes that close it"]))
+    # -- Interfaces (mortar tying) and perfusion per region.
+    porous = {"porosity": {"type": "neo_hooke", "kappa": 500, "eta": 0, "phi0": 0.5},
+              "permeability": {"type": "isotropic", "k0": 0.01}, "regions": ["lower"]}
+    tied = edited(B, ("mesh", {"geo": boxes_geo, "parameters": {"nl": 2, "nu": 3}}),
+                  ("materials", [{"region": "lower", "tissue": [{"type": "neo_hooke", "mu": 1.0, "lambda": 1.0}]},
+                                 {"region": "upper", "tissue": [{"type": "neo_hooke", "mu": 1.0, "lambda": 1.0}]}]),
+                  ("perfusion", [porous]),
+                  ("boundary_conditions", [{"surface": "lower_bottom", "type": "dirichlet"},
+                                           {"surface": "upper_top", "type": "pressure", "value": 1.0}]),
+                  ("interfaces", [{"name": "glue", "kind": "tie", "slave": "lower_top", "master": "upper_bottom"}]),
+                  ("probes", DELETE))
+    add(Case("tie_surfaces_not_facing", edited(tied, ("interfaces.0.master", "upper_top")),
+             err=["interfaces: 'glue'", "the master surface 'upper_top' lies nowhere over the slave surface 'lower_top'",
+                  "no projection found"]))
+    add(Case("tie_unknown_surface", edited(tied, ("interfaces.0.master", "upper_botom")),
+             err=["upper_botom", "did you mean 'upper_bottom'"], at=("interfaces[0].master", r"master: upper_botom")))
+    add(Case("tie_pressure_with_impervious_side", edited(tied, ("interfaces.0.pore_pressure", "continuous")),
+             err=["a continuous pore pressure ties two porous bodies", "the master surface 'upper_bottom' bounds a body "
+                  "without perfusion"], at=("interfaces[0].pore_pressure", r"pore_pressure: continuous")))
+    add(Case("tie_unknown_kind", edited(tied, ("interfaces.0.kind", "glue")),
+             err=["unknown value 'glue'", "tie"], at=("interfaces[0].kind", r"kind: glue")))
+    add(Case("perfusion_list_without_regions", edited(tied, ("perfusion", [porous, edited(porous, ("regions", DELETE))])),
+             err=["a list of perfusion blocks names the regions of each"], at=("perfusion[1]", r"^  - porosity:", 2)))
+    add(Case("perfusion_region_twice", edited(tied, ("perfusion", [porous, porous])),
+             err=["region 'lower' is in two perfusion blocks"], at=("perfusion[1].regions", r"regions:", 2)))
     add(Case("circulation_preload_missing_cavity",
              edited(B, ("circulation", edited(wk, ("preload", {"duration": 0.2, "pressures": {}})))),
              err=["end-diastolic pressure", "'cavity' is missing"], at=("circulation.preload.pressures", r"pressures:")))
@@ -1034,7 +1059,9 @@ def main():
 
     sphere_geo = os.path.join(scratch, "thick_sphere.geo")
     shutil.copyfile(os.path.join(a.source_dir, "meshes", "thick_sphere.geo"), sphere_geo)
-    cases = make_cases(base, geo, beam2, sphere_geo)
+    boxes_geo = os.path.join(scratch, "stacked_boxes.geo")
+    shutil.copyfile(os.path.join(a.source_dir, "meshes", "stacked_boxes.geo"), boxes_geo)
+    cases = make_cases(base, geo, beam2, sphere_geo, boxes_geo)
     names = [c.name for c in cases]
     assert len(names) == len(set(names)), "duplicate case names"
     if a.only:

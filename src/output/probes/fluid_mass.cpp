@@ -14,7 +14,7 @@ class FluidMass : public Probe {
     require(scene.perfusion, block, "a perfusion block");
   }
   std::vector<double> evaluate(const ProbeInputs& in) const override {
-    return {in.problem->options().perfusion->density * fluid_volume(*in.problem, in.mechanics->displacement())};
+    return {fluid_mass(*in.problem, in.mechanics->displacement())};
   }
 };
 
