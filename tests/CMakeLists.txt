@@ -61,6 +61,16 @@ set_tests_properties(land_p1_mpi land_p2_mpi PROPERTIES LABELS "mpi" TIMEOUT 900
 add_test(NAME mesh_tying_patch COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verification/mesh_tying_patch.py
          $<TARGET_FILE:poroheart> ${VOUT}/mesh_tying_patch ${CMAKE_SOURCE_DIR})
 set_tests_properties(mesh_tying_patch PROPERTIES LABELS "coarse" TIMEOUT 600 PROCESSORS 2)
+# Mortar tying on a curved interface against a manufactured solution (tools/mms/mortar_mms.py): the orders of u
+# and p as on one mesh, the multiplier's at least 1/2, and a mutant (the fluid not tied) loses p's order.
+add_test(NAME mms_mortar COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/mms/mortar_mms.py
+         $<TARGET_FILE:poroheart> --out ${VOUT}/mms_mortar --quick --check)
+set_tests_properties(mms_mortar PROPERTIES LABELS "coarse" TIMEOUT 900)
+# The seed's two porous media (an inclined inclusion, tied with p continuous) on 2 ranks equals 1 rank.
+add_test(NAME mesh_tying_mpi COMMAND ${CHECK_RUN} parallel $<TARGET_FILE:poroheart>
+         ${CMAKE_SOURCE_DIR}/configs/mesh_tying/two_porous_media.yaml ${VOUT}/mesh_tying_mpi
+         --set "mesh.parameters={h_out: 0.63, h_in: 0.44}" --set time.t_end=0.5 --np 2 --rtol 1e-8)
+set_tests_properties(mesh_tying_mpi PROPERTIES LABELS "mpi" TIMEOUT 600 PROCESSORS 2)
 add_test(NAME sphere_windkessel COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verification/sphere_windkessel.py
          $<TARGET_FILE:poroheart> ${VOUT}/sphere_windkessel ${CMAKE_SOURCE_DIR} 3 2)
 set_tests_properties(sphere_windkessel PROPERTIES LABELS "coarse" TIMEOUT 600)

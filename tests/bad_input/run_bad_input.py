@@ -511,6 +511,9 @@ def make_cases(base, geo, order2_mesh, sphere_geo, boxes_geo):
                   "without perfusion"], at=("interfaces[0].pore_pressure", r"pore_pressure: continuous")))
     add(Case("tie_unknown_kind", edited(tied, ("interfaces.0.kind", "glue")),
              err=["unknown value 'glue'", "tie"], at=("interfaces[0].kind", r"kind: glue")))
+    add(Case("tie_quadratic_facets", edited(tied, ("mesh", {"geo": boxes_geo, "parameters": {"nl": 2, "nu": 3, "hex": 0},
+                                                         "order": 2})),
+             err=["interfaces: 'glue': mortar tying needs linear facets", "quadratic"]))
     add(Case("perfusion_list_without_regions", edited(tied, ("perfusion", [porous, edited(porous, ("regions", DELETE))])),
              err=["a list of perfusion blocks names the regions of each"], at=("perfusion[1]", r"^  - porosity:", 2)))
     add(Case("perfusion_region_twice", edited(tied, ("perfusion", [porous, porous])),
