@@ -61,7 +61,7 @@ set_tests_properties(land_p1_mpi land_p2_mpi PROPERTIES LABELS "mpi" TIMEOUT 900
 add_test(NAME mesh_tying_patch COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verification/mesh_tying_patch.py
          $<TARGET_FILE:poroheart> ${VOUT}/mesh_tying_patch ${CMAKE_SOURCE_DIR})
 set_tests_properties(mesh_tying_patch PROPERTIES LABELS "coarse" TIMEOUT 600 PROCESSORS 2)
-# Mortar tying on a curved interface against a manufactured solution (tools/mms/mortar_mms.py): the orders of u
+# Mortar tying on a curved interface against a manufactured solution (tools/mms/mortar_mms.py --quick): the orders of u
 # and p as on one mesh, the multiplier's at least 1/2, and a mutant (the fluid not tied) loses p's order.
 add_test(NAME mms_mortar COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/mms/mortar_mms.py
          $<TARGET_FILE:poroheart> --out ${VOUT}/mms_mortar --quick --check)

@@ -164,7 +164,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("exe")
     ap.add_argument("--out", required=True)
-    ap.add_argument("--quick", action="store_true", help="h = 1/16, 1/32, 1/64 only (the ctest)")
+    ap.add_argument("--quick", action="store_true", help="h = 1/16, 1/32, 1/64 only, no conforming runs (the ctest)")
     ap.add_argument("--check", action="store_true", help="exit 1 when an order is outside its range")
     ap.add_argument("--csv")
     ap.add_argument("--plot", help="a figure of the errors against the wall time")
@@ -172,9 +172,11 @@ def main():
     hs = [1 / 16, 1 / 32, 1 / 64] if a.quick else [1 / 8, 1 / 16, 1 / 32, 1 / 64, 1 / 128]
     traction = exact_traction()
     rows, problems = [], []
-    for case in ("tied", "conforming", "mutant_impervious"):
+    # --quick (the ctest): no conforming reference, the mutant on two meshes.
+    cases = ("tied", "mutant_impervious") if a.quick else ("tied", "conforming", "mutant_impervious")
+    for case in cases:
         prev = None
-        for h in (hs[:3] if case == "mutant_impervious" else hs):
+        for h in (hs[:2] if a.quick else hs[:3]) if case == "mutant_impervious" else hs:
             name = f"{case}_h{round(1 / h)}"
             text = config(h, case == "conforming", "impervious" if case == "mutant_impervious" else "continuous")
             run_dir, s = run(a.exe, a.out, name, text)
