@@ -5,6 +5,7 @@
 #include <map>
 #include <set>
 
+#include "core/collectively.hpp"
 #include "core/errors.hpp"
 #include "core/petsc_error.hpp"
 #include "coupling/mortar_integration.hpp"
@@ -12,44 +13,87 @@
 namespace poroheart {
 namespace {
 
-// A master facet as every rank receives it: type, nodes (their first displacement dof: unique
-// over the ranks), the nodes' pressure dofs and their coordinates.
-constexpr int kPacked = 1 + 4 + 4 + 12;
+// A master facet as it travels to the ranks whose slave facets it may face: type, nodes (their
+// first displacement dof: unique over the ranks), the nodes' pressure dofs, their coordinates and
+// which of their dofs are held by Dirichlet conditions (bit k: component k, bit 3: the pressure).
+constexpr int kPacked = 1 + 4 + 4 + 12 + 4;
 
 bool linear_facet(CellType type) {
   return type == CellType::Line2 || type == CellType::Tri3 || type == CellType::Quad4;
 }
 
-void pack(const Mesh& mesh, const DofLayout& dofs, std::size_t k, std::vector<double>& out) {
+// held(g): whether global dof g (of a node of my cells) is held.
+template <class Held>
+void pack(const Mesh& mesh, const DofLayout& dofs, std::size_t k, Held&& held, std::vector<double>& out) {
   const auto f = mesh.facets.cell(k);
   out.push_back(static_cast<double>(static_cast<int>(mesh.facets.type)));
   for (std::size_t a = 0; a < 4; ++a) out.push_back(a < f.size() ? static_cast<double>(dofs.u_dof[f[a]]) : -1.0);
   for (std::size_t a = 0; a < 4; ++a) out.push_back(a < f.size() ? static_cast<double>(dofs.p_dof[f[a]]) : -1.0);
   for (std::size_t a = 0; a < 4; ++a)
     for (int j = 0; j < 3; ++j) out.push_back(a < f.size() ? mesh.X[f[a]][j] : 0.0);
+  for (std::size_t a = 0; a < 4; ++a) {
+    int mask = 0;
+    for (int c = 0; a < f.size() && c < dofs.ncomp; ++c) mask |= held(dofs.u_dof[f[a]] + c) ? 1 << c : 0;
+    if (a < f.size() && dofs.p_dof[f[a]] >= 0 && held(dofs.p_dof[f[a]])) mask |= 1 << 3;
+    out.push_back(mask);
+  }
 }
 
-MortarFacet unpack(const double* v, std::map<PetscInt, PetscInt>& p_of) {
+// Unpacks a master facet; records its nodes' pressure dofs and the held dofs among theirs.
+MortarFacet unpack(const double* v, int ncomp, std::map<PetscInt, PetscInt>& p_of, std::set<PetscInt>& held) {
   MortarFacet f;
   f.type = static_cast<CellType>(static_cast<int>(v[0]));
   for (int a = 0; a < f.size(); ++a) {
-    f.node[a] = static_cast<std::int64_t>(v[1 + a]);
-    p_of[static_cast<PetscInt>(v[1 + a])] = static_cast<PetscInt>(v[5 + a]);
+    const auto u = static_cast<PetscInt>(v[1 + a]), p = static_cast<PetscInt>(v[5 + a]);
+    f.node[a] = u;
+    p_of[u] = p;
     f.X[a] = Vec3(v[9 + 3 * a], v[10 + 3 * a], v[11 + 3 * a]);
+    const int mask = static_cast<int>(v[21 + a]);
+    for (int c = 0; c < ncomp; ++c)
+      if (mask & (1 << c)) held.insert(u + c);
+    if (mask & (1 << 3)) held.insert(p);
   }
   return f;
 }
 
-std::vector<double> all_gather(const std::vector<double>& mine, MPI_Comm comm) {
+// The master facets (packed) that may lie over another rank's slave facets go to that rank: each
+// rank's box around its slave facets, grown by `gap`, is known to all. No rank holds a whole
+// master surface, only the part over its own slave facets.
+std::vector<double> send_to_slaves(const std::vector<double>& packed, const Vec3& lo, const Vec3& hi, double gap,
+                                   MPI_Comm comm) {
   int ranks = 1;
   MPI_Comm_size(comm, &ranks);
-  int n = static_cast<int>(mine.size());
-  std::vector<int> counts(ranks), offsets(ranks, 0);
-  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, comm);
-  for (int r = 1; r < ranks; ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
-  std::vector<double> all(offsets.back() + counts.back());
-  MPI_Allgatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, comm);
-  return all;
+  const double mine[6] = {lo.x() - gap, lo.y() - gap, lo.z() - gap, hi.x() + gap, hi.y() + gap, hi.z() + gap};
+  std::vector<double> boxes(6 * static_cast<std::size_t>(ranks));
+  MPI_Allgather(mine, 6, MPI_DOUBLE, boxes.data(), 6, MPI_DOUBLE, comm);
+  std::vector<std::vector<double>> to(ranks);
+  for (std::size_t i = 0; i < packed.size(); i += kPacked) {
+    const int n = nodes_per_cell(static_cast<CellType>(static_cast<int>(packed[i])));
+    Vec3 flo = Vec3::Constant(1e300), fhi = Vec3::Constant(-1e300);
+    for (int a = 0; a < n; ++a) {
+      const Vec3 x(packed[i + 9 + 3 * a], packed[i + 10 + 3 * a], packed[i + 11 + 3 * a]);
+      flo = flo.cwiseMin(x), fhi = fhi.cwiseMax(x);
+    }
+    for (int r = 0; r < ranks; ++r) {
+      const double* b = &boxes[6 * static_cast<std::size_t>(r)];
+      if (flo.x() <= b[3] && fhi.x() >= b[0] && flo.y() <= b[4] && fhi.y() >= b[1] && flo.z() <= b[5] && fhi.z() >= b[2])
+        to[r].insert(to[r].end(), packed.begin() + static_cast<std::ptrdiff_t>(i),
+                     packed.begin() + static_cast<std::ptrdiff_t>(i + kPacked));
+    }
+  }
+  std::vector<int> send_counts(ranks), recv_counts(ranks), send_at(ranks, 0), recv_at(ranks, 0);
+  for (int r = 0; r < ranks; ++r) send_counts[r] = static_cast<int>(to[r].size());
+  MPI_Alltoall(send_counts.data(), 1, MPI_INT, recv_counts.data(), 1, MPI_INT, comm);
+  std::vector<double> send;
+  for (int r = 0; r < ranks; ++r) {
+    send_at[r] = static_cast<int>(send.size());
+    send.insert(send.end(), to[r].begin(), to[r].end());
+  }
+  for (int r = 1; r < ranks; ++r) recv_at[r] = recv_at[r - 1] + recv_counts[r - 1];
+  std::vector<double> received(static_cast<std::size_t>(recv_at.back() + recv_counts.back()));
+  MPI_Alltoallv(send.data(), send_counts.data(), send_at.data(), MPI_DOUBLE, received.data(), recv_counts.data(),
+                recv_at.data(), MPI_DOUBLE, comm);
+  return received;
 }
 
 // A sparse matrix over the layout from (row, column, value) triplets of owned rows, preallocated
@@ -59,6 +103,28 @@ Mat matrix_from(const DofLayout& dofs, const std::vector<std::tuple<PetscInt, Pe
   const PetscInt lo = dofs.first_owned, hi = dofs.first_owned + dofs.n_owned;
   for (const auto& [r, c, v] : entries) ++(c >= lo && c < hi ? d_nnz : o_nnz)[r - lo];
   Mat A = create_aij_matrix(dofs, d_nnz, o_nnz);
+  for (const auto& [r, c, v] : entries) PH_PETSC(MatSetValue(A, r, c, v, ADD_VALUES));
+  PH_PETSC(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY));
+  PH_PETSC(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY));
+  return A;
+}
+
+// The same from triplets of any rows (summed into their owners' rows), preallocated by PETSc's
+// MATPREALLOCATOR.
+Mat summed(const DofLayout& dofs, const std::vector<std::tuple<PetscInt, PetscInt, double>>& entries) {
+  Mat pre, A;
+  PH_PETSC(MatCreate(dofs.comm, &pre));
+  PH_PETSC(MatSetSizes(pre, dofs.n_owned, dofs.n_owned, dofs.n_global, dofs.n_global));
+  PH_PETSC(MatSetType(pre, MATPREALLOCATOR));
+  PH_PETSC(MatSetUp(pre));
+  for (const auto& [r, c, v] : entries) PH_PETSC(MatSetValue(pre, r, c, 0.0, ADD_VALUES));
+  PH_PETSC(MatAssemblyBegin(pre, MAT_FINAL_ASSEMBLY));
+  PH_PETSC(MatAssemblyEnd(pre, MAT_FINAL_ASSEMBLY));
+  PH_PETSC(MatCreate(dofs.comm, &A));
+  PH_PETSC(MatSetSizes(A, dofs.n_owned, dofs.n_owned, dofs.n_global, dofs.n_global));
+  PH_PETSC(MatSetType(A, MATAIJ));
+  PH_PETSC(MatPreallocatorPreallocate(pre, PETSC_TRUE, A));
+  PH_PETSC(MatDestroy(&pre));
   for (const auto& [r, c, v] : entries) PH_PETSC(MatSetValue(A, r, c, v, ADD_VALUES));
   PH_PETSC(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY));
   PH_PETSC(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY));
@@ -76,22 +142,39 @@ TiedProblem::TiedProblem(SolidProblem& solid, std::vector<TieInterface> ties)
     throw InputError("interfaces: '" + ties_.front().name + "': mortar tying needs linear facets (Line2, Tri3, " +
                      "Quad4: cells Tri3, Quad4, Tet4, Hex8); this mesh's cells are quadratic");
 
-  // The node-level mortar integrals of every interface, in rows and columns of the nodes' first
-  // displacement dof: D (a vector), M, and which slave nodes tie their pressure.
-  PetscHandle<Vec> D, tie_p;
+  // Which dofs are held (Dirichlet), at the nodes of my cells: packed with the master facets.
+  PetscHandle<Vec> held_flags;
+  PH_PETSC(VecCreateGhost(comm, dofs.n_owned, PETSC_DECIDE, static_cast<PetscInt>(dofs.ghosts.size()),
+                          dofs.ghosts.data(), held_flags.out()));
+  PH_PETSC(VecZeroEntries(held_flags));
+  for (PetscInt r : solid.dirichlet_rows()) PH_PETSC(VecSetValue(held_flags, r, 1.0, INSERT_VALUES));
+  PH_PETSC(VecAssemblyBegin(held_flags));
+  PH_PETSC(VecAssemblyEnd(held_flags));
+  PH_PETSC(VecGhostUpdateBegin(held_flags, INSERT_VALUES, SCATTER_FORWARD));
+  PH_PETSC(VecGhostUpdateEnd(held_flags, INSERT_VALUES, SCATTER_FORWARD));
+  Vec held_local;
+  const PetscScalar* hf;
+  PH_PETSC(VecGhostGetLocalForm(held_flags, &held_local));
+  PH_PETSC(VecGetArrayRead(held_local, &hf));
+  auto held_here = [&](PetscInt g) { return hf[dofs.local(g)] > 0.0; };
+
+  // The mortar integrals of every interface, in the rows of the tied slave dofs (each component of
+  // a slave node, and its pressure where p is tied) and the columns of the master dofs: D (a
+  // vector), M, and M without the held master columns (for T). Each rank integrates the slave
+  // facets of its cells; the sums go to the rows' owners.
+  PetscHandle<Vec> D;
   PH_PETSC(VecCreateMPI(comm, dofs.n_owned, dofs.n_global, D.out()));
-  PH_PETSC(VecDuplicate(D, tie_p.out()));
   PH_PETSC(VecZeroEntries(D));
-  PH_PETSC(VecZeroEntries(tie_p));
-  std::map<PetscInt, PetscInt> p_of;  // master node (first u dof) -> its pressure dof
-  std::vector<std::tuple<PetscInt, PetscInt, double>> m_entries;
-  std::set<PetscInt> master_nodes;
+  std::vector<std::tuple<PetscInt, PetscInt, double>> m_all, m_free;
+  std::set<PetscInt> master_nodes, slave_nodes;
   for (const auto& tie : ties_) {
     std::vector<double> packed;
     std::vector<MortarFacet> slave;
+    std::map<PetscInt, PetscInt> slave_p;  // slave node (first u dof) -> its pressure dof
     double size = 0.0;
+    Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
     for (auto k : dofs.my_facets) {
-      if (mesh.facets.tags[k] == tie.master_tag) pack(mesh, dofs, k, packed);
+      if (mesh.facets.tags[k] == tie.master_tag) pack(mesh, dofs, k, held_here, packed);
       if (mesh.facets.tags[k] != tie.slave_tag) continue;
       MortarFacet f;
       f.type = mesh.facets.type;
@@ -99,112 +182,85 @@ TiedProblem::TiedProblem(SolidProblem& solid, std::vector<TieInterface> ties)
       for (int a = 0; a < f.size(); ++a) {
         f.node[a] = dofs.u_dof[nodes[a]];
         f.X[a] = mesh.X[nodes[a]];
+        slave_p[dofs.u_dof[nodes[a]]] = dofs.p_dof[nodes[a]];
+        lo = lo.cwiseMin(f.X[a]), hi = hi.cwiseMax(f.X[a]);
       }
       for (int a = 1; a < f.size(); ++a) size = std::max(size, (f.X[a] - f.X[0]).norm());
       slave.push_back(f);
     }
     MPI_Allreduce(MPI_IN_PLACE, &size, 1, MPI_DOUBLE, MPI_MAX, comm);
-    const std::vector<double> all = all_gather(packed, comm);
-    std::vector<MortarFacet> master;
-    for (std::size_t i = 0; i < all.size(); i += kPacked) master.push_back(unpack(&all[i], p_of));
-    for (const auto& f : master)
-      for (int a = 0; a < f.size(); ++a) master_nodes.insert(static_cast<PetscInt>(f.node[a]));
     // Facing facets of two meshes of one curved surface are apart by a fraction of a facet.
-    const MortarMatrices mm = mortar_matrices(slave, master, 0.25 * size);
+    const double gap = 0.25 * size;
+    const std::vector<double> near = send_to_slaves(packed, lo, hi, gap, comm);
+    std::vector<MortarFacet> master;
+    std::map<PetscInt, PetscInt> p_of;  // master node (first u dof) -> its pressure dof
+    std::set<PetscInt> held_master;     // the held dofs of those master nodes
+    for (std::size_t i = 0; i < near.size(); i += kPacked)
+      master.push_back(unpack(&near[i], dofs.ncomp, p_of, held_master));
+    for (const auto& [u, p] : p_of) master_nodes.insert(u);
+    const MortarMatrices mm = mortar_matrices(slave, master, gap);
     double areas[2] = {mm.slave_area, mm.covered_area};
     MPI_Allreduce(MPI_IN_PLACE, areas, 2, MPI_DOUBLE, MPI_SUM, comm);
-    if (master.empty() || !(areas[1] > 1e-6 * areas[0]))
+    if (!(areas[1] > 1e-6 * areas[0]))
       throw InputError("interfaces: '" + tie.name + "': the master surface '" + tie.master +
                        "' lies nowhere over the slave surface '" + tie.slave + "' (no projection found: the " +
                        "surfaces must face each other, within a quarter of a facet)");
     for (const auto& [node, d] : mm.D) {
-      PH_PETSC(VecSetValue(D, static_cast<PetscInt>(node), d, ADD_VALUES));
-      if (tie.pressure) PH_PETSC(VecSetValue(tie_p, static_cast<PetscInt>(node), 1.0, ADD_VALUES));
+      const auto j = static_cast<PetscInt>(node);
+      slave_nodes.insert(j);
+      for (int c = 0; c < dofs.ncomp; ++c) PH_PETSC(VecSetValue(D, j + c, d, ADD_VALUES));
+      if (tie.pressure && slave_p.at(j) >= 0) PH_PETSC(VecSetValue(D, slave_p.at(j), d, ADD_VALUES));
     }
-    for (const auto& [jl, v] : mm.M)
-      m_entries.emplace_back(static_cast<PetscInt>(jl.first), static_cast<PetscInt>(jl.second), v);
+    auto add = [&](PetscInt row, PetscInt col, double v) {
+      m_all.emplace_back(row, col, v);
+      if (!held_master.count(col)) m_free.emplace_back(row, col, v);
+    };
+    for (const auto& [jl, v] : mm.M) {
+      const auto j = static_cast<PetscInt>(jl.first), l = static_cast<PetscInt>(jl.second);
+      for (int c = 0; c < dofs.ncomp; ++c) add(j + c, l + c, v);
+      if (tie.pressure && slave_p.at(j) >= 0 && p_of.at(l) >= 0) add(slave_p.at(j), p_of.at(l), v);
+    }
   }
+  PH_PETSC(VecRestoreArrayRead(held_local, &hf));
+  PH_PETSC(VecGhostRestoreLocalForm(held_flags, &held_local));
+  collectively(comm, [&] {
+    for (PetscInt j : slave_nodes)
+      if (master_nodes.count(j))
+        throw InputError("interfaces: a node is on a slave surface and on a master surface (its first dof " +
+                         std::to_string(j) + "); a node may be tied only once");
+  });
   PH_PETSC(VecAssemblyBegin(D));
   PH_PETSC(VecAssemblyEnd(D));
-  PH_PETSC(VecAssemblyBegin(tie_p));
-  PH_PETSC(VecAssemblyEnd(tie_p));
-  // M's rows go to their owners.
-  PetscHandle<Mat> M;
-  {
-    Mat pre;
-    PH_PETSC(MatCreate(comm, &pre));
-    PH_PETSC(MatSetSizes(pre, dofs.n_owned, dofs.n_owned, dofs.n_global, dofs.n_global));
-    PH_PETSC(MatSetType(pre, MATPREALLOCATOR));
-    PH_PETSC(MatSetUp(pre));
-    for (const auto& [r, c, v] : m_entries) PH_PETSC(MatSetValue(pre, r, c, 0.0, ADD_VALUES));
-    PH_PETSC(MatAssemblyBegin(pre, MAT_FINAL_ASSEMBLY));
-    PH_PETSC(MatAssemblyEnd(pre, MAT_FINAL_ASSEMBLY));
-    PH_PETSC(MatCreate(comm, M.out()));
-    PH_PETSC(MatSetSizes(M, dofs.n_owned, dofs.n_owned, dofs.n_global, dofs.n_global));
-    PH_PETSC(MatSetType(M, MATAIJ));
-    PH_PETSC(MatPreallocatorPreallocate(pre, PETSC_TRUE, M));
-    PH_PETSC(MatDestroy(&pre));
-    for (const auto& [r, c, v] : m_entries) PH_PETSC(MatSetValue(M, r, c, v, ADD_VALUES));
-    PH_PETSC(MatAssemblyBegin(M, MAT_FINAL_ASSEMBLY));
-    PH_PETSC(MatAssemblyEnd(M, MAT_FINAL_ASSEMBLY));
-  }
+  const PetscHandle<Mat> M_all(summed(dofs, m_all)), M_free(summed(dofs, m_free));
 
-  // The held (Dirichlet) master dofs, known to every rank.
-  std::set<PetscInt> master_dofs;
-  for (PetscInt n : master_nodes) {
-    for (int k = 0; k < dofs.ncomp; ++k) master_dofs.insert(n + k);
-    if (p_of[n] >= 0) master_dofs.insert(p_of[n]);
-  }
+  // The tied rows this rank owns: T (the kept master columns), G = I - P, and 1 / D. A held
+  // slave dof is not tied; a dof with (almost) no master side over it neither.
   const std::vector<PetscInt>& held = solid.dirichlet_rows();
-  std::vector<double> my_held;
-  for (PetscInt r : held)
-    if (master_dofs.count(r)) my_held.push_back(static_cast<double>(r));
-  std::set<PetscInt> held_master;
-  for (double r : all_gather(my_held, comm)) held_master.insert(static_cast<PetscInt>(r));
-  auto is_held = [&](PetscInt row) { return std::binary_search(held.begin(), held.end(), row); };
-
-  // The tied rows this rank owns: T, G = I - P and P, and 1 / D.
-  std::vector<std::tuple<PetscInt, PetscInt, double>> t_entries, g_entries, p_entries;
+  std::vector<std::tuple<PetscInt, PetscInt, double>> t_entries, g_entries;
   std::vector<std::pair<PetscInt, double>> d_inv;
   std::set<PetscInt> tied;
-  const PetscScalar *d, *tp;
+  const PetscScalar* d;
   PH_PETSC(VecGetArrayRead(D, &d));
-  PH_PETSC(VecGetArrayRead(tie_p, &tp));
   double d_max = 0.0;
   for (PetscInt i = 0; i < dofs.n_owned; ++i) d_max = std::max(d_max, d[i]);
   MPI_Allreduce(MPI_IN_PLACE, &d_max, 1, MPI_DOUBLE, MPI_MAX, comm);
-  for (std::size_t n = 0; n < mesh.X.size(); ++n) {
-    if (dofs.node_owner[n] != dofs.rank) continue;
-    const PetscInt r = dofs.u_dof[n];
-    const double Dj = d[r - dofs.first_owned];
-    if (!(Dj > 1e-10 * d_max)) continue;  // not on a slave surface, or no master facet over it
-    if (master_nodes.count(r))
-      throw InputError("interfaces: the node at (" + std::to_string(mesh.X[n].x()) + ", " +
-                       std::to_string(mesh.X[n].y()) + ", " + std::to_string(mesh.X[n].z()) +
-                       ") is on a slave surface and on a master surface; a node may be tied only once");
+  auto row_of = [](Mat A, PetscInt row, double scale, auto&& use) {
     PetscInt ncols;
     const PetscInt* cols;
     const PetscScalar* vals;
-    PH_PETSC(MatGetRow(M, r, &ncols, &cols, &vals));
-    auto tie_row = [&](PetscInt row, auto&& master_col) {
-      if (is_held(row)) return;
-      tied.insert(row);
-      g_entries.emplace_back(row, row, 1.0);
-      d_inv.emplace_back(row, 1.0 / Dj);
-      for (PetscInt c = 0; c < ncols; ++c) {
-        const PetscInt col = master_col(cols[c]);
-        const double P = vals[c] / Dj;
-        g_entries.emplace_back(row, col, -P);
-        p_entries.emplace_back(row, col, P);
-        if (!held_master.count(col)) t_entries.emplace_back(row, col, P);
-      }
-    };
-    for (int k = 0; k < dofs.ncomp; ++k) tie_row(r + k, [k](PetscInt c) { return c + k; });
-    if (tp[r - dofs.first_owned] > 0.0 && dofs.p_dof[n] >= 0)
-      tie_row(dofs.p_dof[n], [&](PetscInt c) { return p_of.at(c); });
-    PH_PETSC(MatRestoreRow(M, r, &ncols, &cols, &vals));
+    PH_PETSC(MatGetRow(A, row, &ncols, &cols, &vals));
+    for (PetscInt c = 0; c < ncols; ++c) use(cols[c], vals[c] * scale);
+    PH_PETSC(MatRestoreRow(A, row, &ncols, &cols, &vals));
+  };
+  for (PetscInt row = dofs.first_owned; row < dofs.first_owned + dofs.n_owned; ++row) {
+    const double Dj = d[row - dofs.first_owned];
+    if (!(Dj > 1e-10 * d_max) || std::binary_search(held.begin(), held.end(), row)) continue;
+    tied.insert(row);
+    d_inv.emplace_back(row, 1.0 / Dj);
+    g_entries.emplace_back(row, row, 1.0);
+    row_of(M_all, row, 1.0 / Dj, [&](PetscInt col, double P) { g_entries.emplace_back(row, col, -P); });
+    row_of(M_free, row, 1.0 / Dj, [&](PetscInt col, double P) { t_entries.emplace_back(row, col, P); });
   }
-  PH_PETSC(VecRestoreArrayRead(tie_p, &tp));
   PH_PETSC(VecRestoreArrayRead(D, &d));
   for (PetscInt row = dofs.first_owned; row < dofs.first_owned + dofs.n_owned; ++row)
     if (!tied.count(row)) t_entries.emplace_back(row, row, 1.0);
@@ -212,7 +268,6 @@ TiedProblem::TiedProblem(SolidProblem& solid, std::vector<TieInterface> ties)
   MPI_Allreduce(MPI_IN_PLACE, &tied_rows_, 1, MPI_LONG_LONG, MPI_SUM, comm);
   T_.reset(matrix_from(dofs, t_entries));
   G_.reset(matrix_from(dofs, g_entries));
-  P_.reset(matrix_from(dofs, p_entries));
   D_inv_.reset(create_vector());
   PH_PETSC(VecZeroEntries(D_inv_));
   for (const auto& [row, v] : d_inv) PH_PETSC(VecSetValue(D_inv_, row, v, INSERT_VALUES));

@@ -60,7 +60,6 @@ class TiedProblem : public ImplicitProblem {
   std::vector<TieInterface> ties_;
   PetscHandle<Mat> T_;        // U = T U_kept: identity, slave rows P (its held master columns left out)
   PetscHandle<Mat> G_;        // slave rows: I - P (all master columns); other rows empty
-  PetscHandle<Mat> P_;        // slave rows: P (all master columns); other rows empty
   PetscHandle<Vec> D_inv_;    // 1 / D_jj in the tied slave rows, else 0
   PetscHandle<Mat> J_full_;   // the bodies' Jacobian
   PetscHandle<Mat> Q_;        // T^T J_full T
