@@ -4,7 +4,7 @@
 # bottom is fixed, the fluid pressure is 1 on every fluid boundary of the porous cube (the
 # interface is impervious), and q = 4 loads the top. Large steps reach the steady state.
 # Exact: total stress sigma_zz = -4 in both cubes, p = 1, sigma_s,zz - p = -4 in the porous one,
-# u piecewise linear (tools/verification/mesh_tying_patch.py checks them).
+# u piecewise linear (tests/verification/mesh_tying_patch.py checks them).
 name: patch_test_3d
 mesh:
   geo: ../../meshes/stacked_boxes.geo

@@ -9,6 +9,7 @@
 #include "mesh/carp_reader.hpp"
 #include "mesh/cell_geometry.hpp"
 #include "mesh/distribute.hpp"
+#include "mesh/merge_bodies.hpp"
 #include "mesh/perturb.hpp"
 #include "mesh/read_mesh.hpp"
 #include "scene/readers.hpp"
@@ -20,7 +21,9 @@ namespace poroheart {
 // {file: NAME.pts, surfaces: {endo: NAME_endo.surf, base: NAME_base.vtx, ...}} (NAME.elem next to NAME.pts;
 // a .vtx node set names the boundary faces whose points it holds). scale: the
 // factor from the file's length unit to mm (default 1; 0.001 for openCARP, whose unit is um).
-Mesh read_scene_mesh(const ConfigNode& node, std::string& mesh_file, MPI_Comm comm) {
+// A list of such blocks is a scene of several bodies (read_scene_mesh below).
+// One mesh block, read (and meshed) by rank 0: the whole mesh there, an empty one elsewhere.
+Mesh read_whole_mesh(const ConfigNode& node, std::string& mesh_file, MPI_Comm comm) {
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
   std::filesystem::path file;
@@ -85,6 +88,38 @@ Mesh read_scene_mesh(const ConfigNode& node, std::string& mesh_file, MPI_Comm co
       node.child("perturb").fail("perturbing the nodes by " + std::to_string(amount) + " h inverts " +
                                  std::to_string(bad.count) + " cells (first: cell " + std::to_string(bad.first) +
                                  "); use a smaller amount");
+  });
+  return mesh;
+}
+
+// A list of mesh blocks is one body each (`prefix`: put before its region and surface names),
+// merged into one mesh that shares no nodes between the bodies (mesh/merge_bodies.hpp).
+Mesh read_scene_mesh(const ConfigNode& node, std::string& mesh_file, MPI_Comm comm) {
+  if (!node.is_sequence()) {
+    Mesh mesh = read_whole_mesh(node, mesh_file, comm);
+    distribute_mesh(mesh, comm);
+    return mesh;
+  }
+  const std::vector<ConfigNode> blocks = node.items();
+  if (blocks.empty()) node.fail("expected a mesh block, or a list of them (one per body)");
+  std::vector<Body> bodies;
+  mesh_file.clear();
+  for (const auto& block : blocks) {
+    std::string file;
+    Body body{read_whole_mesh(block, file, comm), block.string("prefix", "")};
+    mesh_file += (mesh_file.empty() ? "" : ", ") + file;
+    bodies.push_back(std::move(body));
+  }
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  Mesh mesh;
+  collectively(comm, [&] {
+    if (rank != 0) return;
+    try {
+      mesh = merge_bodies(std::move(bodies));
+    } catch (const InputError& e) {
+      node.fail(e.what());
+    }
   });
   distribute_mesh(mesh, comm);
   return mesh;

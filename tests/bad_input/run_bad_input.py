@@ -514,6 +514,9 @@ def make_cases(base, geo, order2_mesh, sphere_geo, boxes_geo):
     add(Case("tie_quadratic_facets", edited(tied, ("mesh", {"geo": boxes_geo, "parameters": {"nl": 2, "nu": 3, "hex": 0},
                                                          "order": 2})),
              err=["interfaces: 'glue': mortar tying needs linear facets", "quadratic"]))
+    two_boxes = [{"geo": boxes_geo, "parameters": {"nl": 2, "nu": 3}}, {"geo": boxes_geo, "parameters": {"nl": 2, "nu": 3}}]
+    add(Case("mesh_list_names_clash", edited(tied, ("mesh", two_boxes)),
+             err=["mesh[1]", "the name 'lower' is in two bodies' meshes", "prefix"], at=("mesh", r"^  - geo:")))
     add(Case("perfusion_list_without_regions", edited(tied, ("perfusion", [porous, edited(porous, ("regions", DELETE))])),
              err=["a list of perfusion blocks names the regions of each"], at=("perfusion[1]", r"^  - porosity:", 2)))
     add(Case("perfusion_region_twice", edited(tied, ("perfusion", [porous, porous])),

@@ -7,7 +7,8 @@ fluid boundaries. The exact solution is homogeneous in each block:
   u linear in each block (a least-squares fit of u = a + B X leaves nothing),
   the interface traction (the multiplier) -4 along v at every slave node.
 A mortar method passes the patch test to round-off: the checks are at 1e-10 relative. Each case
-runs on Hex8/Quad4 and on Tet4/Tri3, and the 3D solid–porous case on two ranks too.
+runs on Hex8/Quad4 and on Tet4/Tri3, and the 3D solid–porous case on two ranks and with each
+body from its own mesh file too.
 
 Then the tie on matching meshes against one conforming mesh of both blocks (both porous, the pore
 pressure tied, a non-uniform shear and compression from the top and three time steps): the tied
@@ -125,6 +126,9 @@ def main():
             o = os.path.join(out, f"{name}_{cell}")
             run(exe, os.path.join(cfgs, name + ".yaml"), o, [f"mesh.parameters.{cells[0]}={flag}"])
             checks += patch_checks(f"{name} {cell}", o, dim, porous, 1)
+    o = os.path.join(out, "patch_test_3d_two_meshes")  # each body from its own mesh file
+    run(exe, os.path.join(cfgs, "patch_test_3d_two_meshes.yaml"), o, [])
+    checks += patch_checks("patch_test_3d from two meshes", o, 3, [1], 1)
     o = os.path.join(out, "patch_test_3d_np2")
     run(exe, os.path.join(cfgs, "patch_test_3d.yaml"), o, [], np_=2)
     checks += patch_checks("patch_test_3d Hex8 np=2", o, 3, [1], 1)
