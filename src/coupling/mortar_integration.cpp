@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <unordered_map>
 
 #include "fem/quadrature.hpp"
 #include "fem/reference_element.hpp"
@@ -184,6 +185,59 @@ std::vector<SegmentPoint> segment_points(const Eigen::MatrixXd& slave_proj, cons
   return points;
 }
 
+// The master facets in the cells of a uniform grid (cell size: the largest extent of a master
+// facet), so that each slave facet visits only the facets of the cells its box touches, and never
+// more than all of them.
+class FacetGrid {
+ public:
+  FacetGrid(const std::vector<Vec3>& lo, const std::vector<Vec3>& hi) : seen_(lo.size(), 0) {
+    for (std::size_t k = 0; k < lo.size(); ++k) cell_ = std::max(cell_, (hi[k] - lo[k]).maxCoeff());
+    cell_ = std::max(cell_, 1e-9);
+    for (std::size_t k = 0; k < lo.size(); ++k) {
+      const auto a = index(lo[k]), b = index(hi[k]);
+      for (auto i = a[0]; i <= b[0]; ++i)
+        for (auto j = a[1]; j <= b[1]; ++j)
+          for (auto l = a[2]; l <= b[2]; ++l) cells_[key(i, j, l)].push_back(k);
+    }
+  }
+  // The facets of the cells that the box [lo, hi] touches, each once.
+  const std::vector<std::size_t>& near(const Vec3& lo, const Vec3& hi) {
+    ++stamp_;
+    found_.clear();
+    auto take = [&](const std::vector<std::size_t>& facets) {
+      for (std::size_t k : facets)
+        if (seen_[k] != stamp_) seen_[k] = stamp_, found_.push_back(k);
+    };
+    double span = 1.0;
+    for (int d = 0; d < 3; ++d) span *= std::floor(hi[d] / cell_) - std::floor(lo[d] / cell_) + 1.0;
+    if (span > static_cast<double>(cells_.size())) {  // a box over more cells than hold facets
+      for (const auto& [k, facets] : cells_) take(facets);
+      return found_;
+    }
+    const auto a = index(lo), b = index(hi);
+    for (auto i = a[0]; i <= b[0]; ++i)
+      for (auto j = a[1]; j <= b[1]; ++j)
+        for (auto l = a[2]; l <= b[2]; ++l)
+          if (const auto it = cells_.find(key(i, j, l)); it != cells_.end()) take(it->second);
+    return found_;
+  }
+
+ private:
+  double cell_ = 0.0;
+  std::unordered_map<std::uint64_t, std::vector<std::size_t>> cells_;
+  std::vector<std::size_t> seen_, found_;
+  std::size_t stamp_ = 0;
+  std::array<std::int64_t, 3> index(const Vec3& x) const {
+    return {static_cast<std::int64_t>(std::floor(x[0] / cell_)), static_cast<std::int64_t>(std::floor(x[1] / cell_)),
+            static_cast<std::int64_t>(std::floor(x[2] / cell_))};
+  }
+  // A hash of the cell (a collision only adds candidates: their boxes are tested after).
+  static std::uint64_t key(std::int64_t i, std::int64_t j, std::int64_t l) {
+    return (static_cast<std::uint64_t>(i) * 73856093u) ^ (static_cast<std::uint64_t>(j) * 19349663u) ^
+           (static_cast<std::uint64_t>(l) * 83492791u);
+  }
+};
+
 }  // namespace
 
 MortarMatrices mortar_matrices(const std::vector<MortarFacet>& slave, const std::vector<MortarFacet>& master,
@@ -197,6 +251,7 @@ MortarMatrices mortar_matrices(const std::vector<MortarFacet>& slave, const std:
     master_lo.push_back(lo);
     master_hi.push_back(hi);
   }
+  FacetGrid grid(master_lo, master_hi);
   for (const auto& s : slave) {
     const double area = facet_area(s);
     out.slave_area += area;
@@ -208,7 +263,7 @@ MortarMatrices mortar_matrices(const std::vector<MortarFacet>& slave, const std:
     lo.array() -= max_gap;
     hi.array() += max_gap;
     const double min_measure = 1e-12 * area;
-    for (std::size_t k = 0; k < master.size(); ++k) {
+    for (std::size_t k : grid.near(lo, hi)) {
       const MortarFacet& m = master[k];
       if ((master_lo[k].array() > hi.array()).any() || (master_hi[k].array() < lo.array()).any()) continue;
       if (master_normal[k].dot(plane.n) > -0.3) continue;  // not facing the slave facet

@@ -134,11 +134,16 @@ void check_cells(const Mesh& m, const std::vector<std::int64_t>& file_point) {
 //    allocates gigabytes. The count must fit in the data that follows, and the block sizes must
 //    be consistent (no blocks but data, a last block larger than the others: out-of-bounds reads);
 //  - two arrays of the same name in one <PointData> / <CellData> / ... make it read past its list
-//    of arrays.
+//    of arrays;
+//  - it allocates the arrays of a <Piece> from its NumberOfPoints and NumberOfCells before it reads
+//    them: a corrupt count in a small file allocates (and clears) gigabytes. Every value takes at
+//    least a byte of the file, or 1/1100 of one when compressed (zlib expands at most about
+//    1032-fold, LZ4 about 255-fold), so the counts must fit in the file's size.
 // The start tags of the XML (up to the appended data) are read here the way expat and VTK read
 // them: attribute values with character references decoded, numbers as a leading integer.
 // Anything that is not well-formed XML ends the check: VTK refuses such a file itself.
 constexpr long long kMaxComponents = 10000;
+constexpr long long kMaxExpansion = 1100;  // values per byte of a compressed file
 
 std::string xml_unescape(std::string_view v) {
   std::string out;
@@ -393,6 +398,13 @@ class VtuPrecheck {
       big_endian_ = get(attrs, "byte_order") == "BigEndian";
       const std::string header = get(attrs, "header_type");
       header_size_ = header == "UInt64" ? 8 : 4;
+    }
+    if (tag == "Piece") {
+      const long long room = (compressed_ ? kMaxExpansion : 1) * file_size_;
+      for (const auto& [key, per] : {std::pair{"NumberOfPoints", 3LL}, std::pair{"NumberOfCells", 1LL}})
+        if (const std::string n = get(attrs, key); !n.empty() && leading_integer(n) > room / per)
+          fail(line_at(lt), std::string("the Piece has ") + key + "=\"" + printable(n) + "\", more than a file of " +
+                                std::to_string(file_size_) + " bytes can hold (corrupt file?)");
     }
     if (const std::string n = get(attrs, "NumberOfComponents"); !n.empty() && leading_integer(n) > kMaxComponents)
       fail(line_at(lt), "a DataArray has NumberOfComponents=\"" + printable(n) + "\"; at most " +

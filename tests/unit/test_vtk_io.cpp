@@ -496,6 +496,16 @@ TEST_F(VtkIo, ReadBadPointIndex) {
   expect_read_error(file, "point 7");
 }
 
+// A Piece whose counts no file of its size can hold: refused before VTK allocates for them.
+TEST_F(VtkIo, ReadPieceCountsBeyondTheFile) {
+  const fs::path cells = dir_ / "cells.vtu";
+  write_ascii_vtu(cells, 5, kTetPoints, "0 1 2 3  1 2 3 4", "4 8", "10 10", 2000000000);
+  expect_read_error(cells, "NumberOfCells=\"2000000000\", more than a file of");
+  const fs::path points = dir_ / "points.vtu";
+  write_ascii_vtu(points, 900000000, kTetPoints, "0 1 2 3  1 2 3 4", "4 8", "10 10", 2);
+  expect_read_error(points, "NumberOfPoints=\"900000000\", more than a file of");
+}
+
 TEST_F(VtkIo, ReadNaNCoordinate) {
   VtuPiece piece = two_tets();
   piece.points[2].y() = std::numeric_limits<double>::quiet_NaN();
