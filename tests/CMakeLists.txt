@@ -165,6 +165,20 @@ add_test(NAME poro_hex8_4c COMMAND ${CHECK_RUN} expect $<TARGET_FILE:poroheart> 
          ${VOUT}/poro_hex8_4c --expect node1.x=-5.01403993951714320e-04:1e-8
          --expect node3.x=-5.014039939517109e-04:1e-8)
 set_tests_properties(poro_hex8_4c PROPERTIES LABELS "coarse" TIMEOUT 300)
+# 4C's cardiovascular0d_4elementwindkessel_structure_direct_ost: three Hex8 cubes, each the
+# cavity of its own four-element Windkessel (configs/benchmarks/windkessel4_4c.yaml is cube 0);
+# u_x of its nodes 5, 13 and 21 at t = 1 (4C's tolerance 1e-5; here 1e-9, the runs agree to 3e-14).
+set(WK4C ${CHECK_RUN} expect $<TARGET_FILE:poroheart> ${BENCH}/windkessel4_4c.yaml)
+add_test(NAME windkessel4_4c_cube0 COMMAND ${WK4C} ${VOUT}/windkessel4_4c_cube0
+         --expect x1.x=-0.23592109321050103:1e-9)
+add_test(NAME windkessel4_4c_cube1 COMMAND ${WK4C} ${VOUT}/windkessel4_4c_cube1
+         --set circulation.model.C=0 --set circulation.model.R_p=10 --set circulation.model.p0=0
+         --expect x1.x=-0.007496621150257044:1e-9)
+add_test(NAME windkessel4_4c_cube2 COMMAND ${WK4C} ${VOUT}/windkessel4_4c_cube2
+         --set circulation.model.C=1 --set circulation.model.R_p=0.01 --set circulation.model.Z_c=0.5
+         --set circulation.model.L=0.4 --set circulation.model.p_ref=1 --set circulation.model.p0=0
+         --expect x1.x=-0.05512974452828963:1e-9)
+set_tests_properties(windkessel4_4c_cube0 windkessel4_4c_cube1 windkessel4_4c_cube2 PROPERTIES LABELS "coarse" TIMEOUT 300)
 
 # The porous heart's default fibers: the synthetic DTI volume meshes/generated/heart_dti_*.nii.gz
 # (tools/make_heart_fibers.sh; about 10 s on a clean clone, nothing when up to date). A fixture:

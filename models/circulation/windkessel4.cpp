@@ -39,10 +39,10 @@ class Windkessel4 : public CirculationByAD<Windkessel4> {
 
 void register_windkessel4(Registry<CirculationModel>& r) {
   r.add<Windkessel4>("windkessel4", "four-element Windkessel: Z_c and L in series, then C || R_p to p_ref",
-                     {{"Z_c", "kPa s/mm^3", 1.0e-5, Range::positive(), "characteristic impedance"},
-                      {"L", "kPa s^2/mm^3", 1.0e-7, Range::positive(), "inertance"},
+                     {{"Z_c", "kPa s/mm^3", 1.0e-5, Range::non_negative(), "characteristic impedance"},
+                      {"L", "kPa s^2/mm^3", 1.0e-7, Range::non_negative(), "inertance"},
                       {"R_p", "kPa s/mm^3", 1.0e-4, Range::positive(), "peripheral resistance"},
-                      {"C", "mm^3/kPa", 1.0e4, Range::positive(), "compliance"},
+                      {"C", "mm^3/kPa", 1.0e4, Range::non_negative(), "compliance"},
                       {"p_ref", "kPa", 0.0, {}, "reference (venous) pressure"},
                       {"p0", "kPa", 0.0, {}, "initial pressure (cavity and compliance)"}});
 }

@@ -90,6 +90,11 @@ void CirculationProblem::set_pressures(const Eigen::VectorXd& y) {
   for (std::size_t c = 0; c < links_.size(); ++c) solid_.set_pressure(links_[c].pressure_bc, y(pressure_of_cavity_[c]));
 }
 
+void CirculationProblem::initial_acceleration(Vec U, double t, Vec A) {
+  set_pressures(states(U));
+  solid_.initial_acceleration(U, t, A);
+}
+
 void CirculationProblem::begin_step(const ThetaStep& step) {
   solid_.begin_step(step);
   y_n_ = states(step.U_n);

@@ -55,7 +55,8 @@ class CirculationProblem : public ImplicitProblem {
   bool second_order() const override { return solid_.second_order(); }
   void begin_step(const ThetaStep& step) override;
   void apply_dirichlet(Vec U, double t) const override { solid_.apply_dirichlet(U, t); }
-  void initial_acceleration(Vec U, double t, Vec A) override { solid_.initial_acceleration(U, t, A); }
+  // In equilibrium with the loads at t, the cavities' initial pressures among them.
+  void initial_acceleration(Vec U, double t, Vec A) override;
   const NaturalOrder& natural_order() const override { return solid_.natural_order(); }
   void initial_state(Vec U) const override;  // the model's initial states in the global rows
 
