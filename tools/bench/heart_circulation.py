@@ -1,22 +1,32 @@
 #!/usr/bin/env python3
 """The biventricle in the closed-loop circulation (configs/heart_circulation.yaml, issue 21) and its
-variants, each a run of poroheart with --set changes:
+variants, each a run of poroheart (with --set changes where said):
   - scene:          the config as shipped (soft incompressible tissue, the seed's activation law
-                    repeated every 0.8 s, preload to 1.0 / 0.5 kPa), six beats (quick: two);
+                    repeated every 0.8 s, preload to the end-diastolic pressures, the 0D states
+                    starting from the periodic state of default_start), six beats (quick: two);
+  - default_start:  the same heart from the rest state of Regazzoni et al. 2022's reference case
+                    (the model's default initial states, preload to 1.0 / 0.5 kPa), 32 beats:
+                    how many beats it takes to become periodic; its states at the start of its
+                    last beat are the scene's initial states;
   - seed_tissue:    the seed's own tissue (Mooney-Rivlin c1 = 4000 kPa, volumetric penalty, sigma0 =
-                    400 kPa, displacement formulation), two beats;
-  - porous:         configs/porous_heart.yaml (Darcy perfusion: a pore pressure besides the cavity
-                    pressures) with the same circulation, one beat;
+                    400 kPa, displacement formulation) from the rest state, as the porous one, two beats;
+  - porous:         configs/porous_heart_circulation.yaml (the seed's porous heart: a pore pressure
+                    besides the cavity pressures), one beat;
   - electromechanics: configs/heart_circulation_electromechanics.yaml (the scene's tissue and
                     circulation; the monodomain drives the tension, stimulated after the preload), one beat.
 Per run and beat it writes each ventricle's end-diastolic and end-systolic volume, stroke volume,
 ejection fraction and peak pressure (tools/plot_pv.py's table), the blood volume's largest change
 after the preload (relative: the closed loop's conservation), the LV volume's change during its
 first isovolumic contraction (from the end of diastole to the step before the aortic valve opens),
-Newton iterations and wall time; and the PV loops of the scene (PNG).
+Newton iterations and wall time; and the PV loops of the scene (PNG). Per beat of the multi-beat
+runs, the periodicity: the cycle error (as 4C's cardiovascular0d reports it: the largest change of
+a 0D state or cavity volume y from one beat's start to the next, |dy| / max(1, |y|), y in kPa and
+mm^3; the beat starts at the end of the preload's phase, 0.1 s + k T_HB) and the relative changes
+of EDV and stroke volume.
 
-    tools/bench/heart_circulation.py [--quick] [--exe build/poroheart] [--out tools/bench/results]
-                                     [--runs out/bench_heart_circulation]
+    tools/bench/heart_circulation.py [--quick] [--only VARIANT ...] [--exe build/poroheart]
+                                     [--out tools/bench/results] [--runs out/bench_heart_circulation]
+--only reruns the named variants and keeps the other variants' rows of the result files.
 """
 import argparse
 import csv
@@ -28,11 +38,11 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import common  # noqa: E402
 
 T_HB = 0.8
-CIRCULATION = ("circulation={model: {type: closed_loop_regazzoni, T_HB: 0.8}, cavities: {lv: {surface: lv_endo}, "
-               "rv: {surface: rv_endo}}, preload: {duration: 0.1, pressures: {lv: 1.0, rv: 0.5}}}")
-PROBES = ("probes=[{name: p_lv, type: circulation_state, state: p_lv}, {name: p_rv, type: circulation_state, state: p_rv}, "
-          "{name: V_lv, type: cavity_volume, surface: lv_endo}, {name: V_rv, type: cavity_volume, surface: rv_endo}, "
-          "{name: p_ar_sys, type: circulation_state, state: p_ar_sys}, {name: blood, type: blood_volume}]")
+PRELOAD = 0.1
+DEFAULT_START = ["circulation.model={type: closed_loop_regazzoni, T_HB: 0.8}",
+                 "circulation.preload={duration: 0.1, pressures: {lv: 1.0, rv: 0.5}}"]
+# The scene's probes that are 0D states or cavity volumes (kPa, mm^3): the periodicity's y.
+PERIODIC = ["p_lv", "p_rv", "V_lv", "V_rv", "V_la", "V_ra", "p_ar_sys", "p_ven_sys", "p_ar_pul", "p_ven_pul"]
 SEED_TISSUE = ["solid.formulation=displacement", "materials.0.activation.sigma0=400.0",
                "materials.0.tissue=[{type: mooney_rivlin_isochoric, c1: 4000.0, c2: 0.0}, {type: viscous, eta: 0.035}, "
                "{type: volumetric_penalty, eps: 1.0e4, gamma: 1.0}, {type: active_fiber_stress}]"]
@@ -42,9 +52,9 @@ def variants(quick):
     scene = os.path.join(common.ROOT, "configs", "heart_circulation.yaml")
     out = [("scene", scene, 2 if quick else 6, [])]
     if not quick:
-        out += [("seed_tissue", scene, 2, SEED_TISSUE),
-                ("porous", os.path.join(common.ROOT, "configs", "porous_heart.yaml"), 1,
-                 [CIRCULATION, PROBES, "materials.0.activation.period=0.8"]),
+        out += [("default_start", scene, 32, DEFAULT_START),
+                ("seed_tissue", scene, 2, DEFAULT_START + SEED_TISSUE),
+                ("porous", os.path.join(common.ROOT, "configs", "porous_heart_circulation.yaml"), 1, []),
                 ("electromechanics", os.path.join(common.ROOT, "configs", "heart_circulation_electromechanics.yaml"), 1,
                  [])]
     return out
@@ -71,6 +81,27 @@ def beat_rows(d, beats):
     return rows
 
 
+def at_time(d, key, t):
+    i = min(range(len(d["time"])), key=lambda k: abs(d["time"][k] - t))
+    return d[key][i]
+
+
+def periodicity_rows(d, beats, beat_table):
+    """Per beat k >= 2: the cycle error between the starts of beats k - 1 and k, and the relative
+    changes of each ventricle's EDV and stroke volume from beat k - 1 to k."""
+    rows = []
+    for k in range(2, beats + 1):
+        t0, t1 = PRELOAD + (k - 2) * T_HB, PRELOAD + (k - 1) * T_HB
+        err = max(abs(at_time(d, y, t1) - at_time(d, y, t0)) / max(1.0, abs(at_time(d, y, t0))) for y in PERIODIC)
+        row = {"beat": k, "cycle_error": f"{err:.3e}"}
+        for v in ("lv", "rv"):
+            prev, cur = (next(r for r in beat_table if r["beat"] == b and r["ventricle"] == v) for b in (k - 1, k))
+            row[f"dEDV_{v}_percent"] = round(100 * (cur["EDV_mL"] - prev["EDV_mL"]) / prev["EDV_mL"], 3)
+            row[f"dSV_{v}_percent"] = round(100 * (cur["SV_mL"] - prev["SV_mL"]) / prev["SV_mL"], 3)
+        rows.append(row)
+    return rows
+
+
 def isovolumic_change(d):
     """The LV volume's change (mm^3) over its first isovolumic contraction: from the end of
     diastole (the largest volume before the first ejection) to the step before the ejection
@@ -86,14 +117,18 @@ def isovolumic_change(d):
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--only", nargs="+", metavar="VARIANT")
     ap.add_argument("--exe", default=common.DEFAULT_EXE)
     ap.add_argument("--out", default=os.path.join(common.ROOT, "tools", "bench", "results"))
     ap.add_argument("--runs", default=os.path.join(common.ROOT, "out", "bench_heart_circulation"))
     a = ap.parse_args()
     common.make_heart_fibers(a.exe)
     os.makedirs(a.out, exist_ok=True)
-    rows, runs = [], []
-    for name, config, beats, sets in variants(a.quick):
+    rows, runs, periodic, last_start = [], [], [], []
+    chosen = [v for v in variants(a.quick) if not a.only or v[0] in a.only]
+    if a.only and len(chosen) != len(a.only):
+        sys.exit(f"--only: the variants are {', '.join(v[0] for v in variants(a.quick))}")
+    for name, config, beats, sets in chosen:
         rundir = os.path.join(a.runs, name)
         run = common.run_poroheart(a.exe, config, rundir, sets + [f"time.t_end={beats * T_HB}", "output.vtu=false"])
         if run["rc"] != 0 or not run["summary"]:
@@ -108,17 +143,31 @@ def main():
                    "wall_time_s": m["wall_time_s"]}
         runs.append(summary)
         print(summary, flush=True)
-        for r in beat_rows(d, beats):
-            rows.append({"variant": name, **r})
+        table = beat_rows(d, beats)
+        rows += [{"variant": name, **r} for r in table]
+        if beats > 2 and all(y in d for y in PERIODIC):
+            periodic += [{"variant": name, **r} for r in periodicity_rows(d, beats, table)]
+        if name == "default_start":  # its last beat's start: the scene's initial states
+            t = PRELOAD + (beats - 1) * T_HB
+            last_start = [{"state": y, "time_s": round(t, 6), "value": f"{at_time(d, y, t):.6g}"} for y in PERIODIC]
         if name == "scene":
             subprocess.run([sys.executable, os.path.join(common.ROOT, "tools", "plot_pv.py"), rundir, "--period",
                             str(T_HB), "--out", os.path.join(a.out, "heart_circulation_pv")], check=True)
-    for file, table in (("heart_circulation.csv", rows), ("heart_circulation_runs.csv", runs)):
+    for file, table in (("heart_circulation.csv", rows), ("heart_circulation_runs.csv", runs),
+                        ("heart_circulation_periodicity.csv", periodic),
+                        ("heart_circulation_periodic_state.csv", last_start)):
+        path = os.path.join(a.out, file)
+        if a.only and os.path.exists(path):  # keep the other variants' rows
+            with open(path) as f:
+                kept = [r for r in csv.DictReader(f) if r.get("variant", "default_start") not in a.only]
+            table = kept + table
+        if not table:
+            continue
         with open(os.path.join(a.out, file), "w", newline="") as f:
             w = csv.DictWriter(f, fieldnames=list(table[0]))
             w.writeheader()
             w.writerows(table)
-    print("wrote", os.path.join(a.out, "heart_circulation.csv"), os.path.join(a.out, "heart_circulation_runs.csv"))
+    print("wrote heart_circulation{,_runs,_periodicity,_periodic_state}.csv in", a.out)
 
 
 if __name__ == "__main__":
