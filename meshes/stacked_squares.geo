@@ -4,7 +4,7 @@
 // mesh-tying patch test, seed §5.1.3.1). conforming = 1 makes one mesh of both (shared nodes on
 // y = L, no interface curves). Physical names: surfaces "lower", "upper"; curves
 // "lower_bottom" (y = 0), "lower_top" and "upper_bottom" (the two sides of y = L), "upper_top"
-// (y = 2L), "lower_x", "upper_x" (x = 0, L).
+// (y = 2L), "lower_x", "upper_x" (x = 0, L), "lower_left", "upper_left" (x = 0 only).
 DefineConstant[
   L = {10, Name "Parameters/edge (mm)"},
   nl = {8, Name "Parameters/divisions of the lower square"},
@@ -40,6 +40,8 @@ Physical Curve("lower_x", 5) = {Curve In BoundingBox{-e, -e, -e, e, L + e, e},
                                 Curve In BoundingBox{L - e, -e, -e, L + e, L + e, e}};
 Physical Curve("upper_x", 6) = {Curve In BoundingBox{-e, L - e, -e, e, 2 * L + e, e},
                                 Curve In BoundingBox{L - e, L - e, -e, L + e, 2 * L + e, e}};
+Physical Curve("lower_left", 9) = Curve In BoundingBox{-e, -e, -e, e, L + e, e};
+Physical Curve("upper_left", 10) = Curve In BoundingBox{-e, L - e, -e, e, 2 * L + e, e};
 If (!conforming)  // an OpenCASCADE rectangle's curves: bottom, right, top, left
   Physical Curve("lower_top", 7) = {lower_curves[2]};
   Physical Curve("upper_bottom", 8) = {upper_curves[0]};

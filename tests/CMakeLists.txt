@@ -159,6 +159,21 @@ add_test(NAME mandel_mpi COMMAND ${CHECK_RUN} parallel $<TARGET_FILE:poroheart> 
          ${VOUT}/mandel_mpi --set mesh.parameters.nx=16 --set mesh.parameters.ny=4 --set mesh.order=1 --np 2 --rtol 1e-8)
 set_tests_properties(terzaghi_mpi mandel_mpi PROPERTIES LABELS "mpi" TIMEOUT 900 PROCESSORS 2
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMP_NUM_THREADS=1")
+# Frictionless mortar contact (2D): the patch test (solid-solid and solid-porous, non-matching:
+# the contact pressure is the applied pressure to 1e-8), Hertz over the mesh size (p0 within 3 %,
+# its error falling where the deformation is small), np = 2 against np = 1 on Hertz and on the
+# seed's porous block under a sliding solid (its first half second of sliding).
+add_test(NAME contact_patch COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verification/contact_patch.py
+         $<TARGET_FILE:poroheart> ${VOUT}/contact_patch ${CMAKE_SOURCE_DIR})
+add_test(NAME contact_hertz COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verification/contact_hertz.py
+         $<TARGET_FILE:poroheart> ${VOUT}/contact_hertz ${CMAKE_SOURCE_DIR})
+set_tests_properties(contact_patch contact_hertz PROPERTIES LABELS "coarse" TIMEOUT 600)
+add_test(NAME contact_mpi COMMAND ${CHECK_RUN} parallel $<TARGET_FILE:poroheart> ${CMAKE_SOURCE_DIR}/configs/contact/hertz.yaml
+         ${VOUT}/contact_mpi --np 2 --rtol 1e-8)
+add_test(NAME contact_seed_mpi COMMAND ${CHECK_RUN} parallel $<TARGET_FILE:poroheart> ${CMAKE_SOURCE_DIR}/configs/contact/seed_porous_solid.yaml
+         ${VOUT}/contact_seed_mpi --set time.t_end=2.5 --np 2 --rtol 1e-8)
+set_tests_properties(contact_mpi contact_seed_mpi PROPERTIES LABELS "mpi" TIMEOUT 600 PROCESSORS 2
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMP_NUM_THREADS=1")
 # 4C's poro_3D_hex8_stat regression values (one Hex8): u_x of its nodes 1 and 3, both free, to
 # 4C's tolerance 1e-8 (its pressures are at nodes where this formulation prescribes p).
 add_test(NAME poro_hex8_4c COMMAND ${CHECK_RUN} expect $<TARGET_FILE:poroheart> ${BENCH}/poro_hex8_4c.yaml

@@ -10,7 +10,7 @@ namespace poroheart {
 
 CirculationProblem::CirculationProblem(SolidProblem& solid, std::shared_ptr<const CirculationModel> model,
                                        const std::vector<CavityLink>& cavities, Preload preload)
-    : solid_(solid), model_(std::move(model)), links_(cavities), step_(*model_), preload_(std::move(preload)) {
+    : SolidCoupling(solid), model_(std::move(model)), links_(cavities), step_(*model_), preload_(std::move(preload)) {
   const DofLayout& d = solid.dofs();
   if (d.n_globals != static_cast<int>(model_->states().size()))
     throw std::logic_error("CirculationProblem: the layout's global unknowns are not the model's states");

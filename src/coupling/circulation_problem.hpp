@@ -14,6 +14,7 @@
 
 #include "coupling/cavity.hpp"
 #include "coupling/circulation_step.hpp"
+#include "coupling/solid_coupling.hpp"
 #include "physics/solid_problem.hpp"
 
 namespace poroheart {
@@ -37,27 +38,18 @@ struct Preload {
   std::vector<double> pressures;      // per cavity, in the order of the links
 };
 
-class CirculationProblem : public ImplicitProblem {
+class CirculationProblem : public SolidCoupling {
  public:
   // The solid's layout must hold model.states().size() global unknowns; collective.
   CirculationProblem(SolidProblem& solid, std::shared_ptr<const CirculationModel> model,
                      const std::vector<CavityLink>& cavities, Preload preload = {});
 
-  MPI_Comm comm() const override { return solid_.comm(); }
-  Vec create_vector() const override { return solid_.create_vector(); }
   Mat create_matrix() const override;
   bool residual(Vec U, double t, Vec R) override;
   void jacobian(Vec U, double t, Mat J) override;
-  double jacobian_parameter() const override { return solid_.jacobian_parameter(); }
-  std::vector<FieldRows> fields() const override { return solid_.fields(); }
-  MatNullSpace near_null_space() const override { return solid_.near_null_space(); }
-  double assembly_seconds() const override { return solid_.assembly_seconds(); }
-  bool second_order() const override { return solid_.second_order(); }
   void begin_step(const ThetaStep& step) override;
-  void apply_dirichlet(Vec U, double t) const override { solid_.apply_dirichlet(U, t); }
   // In equilibrium with the loads at t, the cavities' initial pressures among them.
   void initial_acceleration(Vec U, double t, Vec A) override;
-  const NaturalOrder& natural_order() const override { return solid_.natural_order(); }
   void initial_state(Vec U) const override;  // the model's initial states in the global rows
 
   const CirculationModel& model() const { return *model_; }
@@ -68,7 +60,6 @@ class CirculationProblem : public ImplicitProblem {
   const std::vector<CavityLink>& cavities() const { return links_; }
 
  private:
-  SolidProblem& solid_;
   std::shared_ptr<const CirculationModel> model_;
   std::vector<CavityLink> links_;
   std::vector<CavitySurface> walls_;

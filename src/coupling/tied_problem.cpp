@@ -134,7 +134,7 @@ Mat summed(const DofLayout& dofs, const std::vector<std::tuple<PetscInt, PetscIn
 }  // namespace
 
 TiedProblem::TiedProblem(SolidProblem& solid, std::vector<TieInterface> ties)
-    : solid_(solid), ties_(std::move(ties)) {
+    : SolidCoupling(solid), ties_(std::move(ties)) {
   const Mesh& mesh = solid.mesh();
   const DofLayout& dofs = solid.dofs();
   const MPI_Comm comm = dofs.comm;

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/petsc_handle.hpp"
+#include "coupling/solid_coupling.hpp"
 #include "physics/solid_problem.hpp"
 
 namespace poroheart {
@@ -27,26 +28,16 @@ struct TieInterface {
   bool pressure = false;  // porous–porous: the pore pressure tied too (its multiplier: the normal flux)
 };
 
-class TiedProblem : public ImplicitProblem {
+class TiedProblem : public SolidCoupling {
  public:
   // Collective; InputError naming the interface if its surfaces do not face each other.
   TiedProblem(SolidProblem& solid, std::vector<TieInterface> ties);
 
-  MPI_Comm comm() const override { return solid_.comm(); }
-  Vec create_vector() const override { return solid_.create_vector(); }
   Mat create_matrix() const override;
   bool residual(Vec U, double t, Vec R) override;
   void jacobian(Vec U, double t, Mat J) override;
-  double jacobian_parameter() const override { return solid_.jacobian_parameter(); }
-  std::vector<FieldRows> fields() const override { return solid_.fields(); }
-  MatNullSpace near_null_space() const override { return solid_.near_null_space(); }
-  double assembly_seconds() const override { return solid_.assembly_seconds(); }
-  bool second_order() const override { return solid_.second_order(); }
-  void begin_step(const ThetaStep& step) override { solid_.begin_step(step); }
   // The prescribed values, then the tie: U_s = P U_m.
   void apply_dirichlet(Vec U, double t) const override;
-  void initial_acceleration(Vec U, double t, Vec A) override { solid_.initial_acceleration(U, t, A); }
-  const NaturalOrder& natural_order() const override { return solid_.natural_order(); }
 
   // The multipliers at U: in each tied slave row, D^-1 (f_int - f_ext) of the slave body — the
   // traction (kPa) the master side exerts on the slave surface, and, in tied pressure rows, the
@@ -56,7 +47,6 @@ class TiedProblem : public ImplicitProblem {
   long long tied_rows() const { return tied_rows_; }  // on all ranks
 
  private:
-  SolidProblem& solid_;
   std::vector<TieInterface> ties_;
   PetscHandle<Mat> T_;        // U = T U_kept: identity, slave rows P (its held master columns left out)
   PetscHandle<Mat> G_;        // slave rows: I - P (all master columns); other rows empty

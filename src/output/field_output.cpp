@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <map>
 
 #include "core/collectively.hpp"
 #include "core/errors.hpp"
@@ -14,8 +15,8 @@
 namespace poroheart {
 
 FieldOutput::FieldOutput(std::string name, const Mesh& mesh, const OutputOptions& options, SolidProblem* problem,
-                         const Monodomain* ep, double resume_at, TiedProblem* tying)
-    : name_(std::move(name)), mesh_(mesh), options_(options), problem_(problem), ep_(ep), tying_(tying),
+                         const Monodomain* ep, double resume_at, TiedProblem* tying, ContactProblem* contact)
+    : name_(std::move(name)), mesh_(mesh), options_(options), problem_(problem), ep_(ep), tying_(tying), contact_(contact),
       dofs_(problem ? problem->dofs() : ep->dofs()), dir_(options.directory) {
   const auto& my_cells = dofs_.my_cells;
   for (auto c : my_cells)
@@ -52,6 +53,7 @@ void FieldOutput::write_mechanics(double t, Vec U, io::VtuPiece& piece) {
     if (fields.count("darcy_flux")) piece.cell_data.push_back({"darcy_flux [mm/s]", 3, flux});
   }
   if (fields.count("interface_traction") && tying_) write_multipliers(t, U, piece);
+  if (fields.count("contact") && contact_) write_contact(U, piece);
   if (fields.count("active_tension") && !ep_)  // the materials' activation (per cell)
     piece.cell_data.push_back({"active_tension [kPa]", 1, active_tensions(*problem_)});
   if (fields.count("fibers")) {  // per cell: the mean frame over its quadrature points
@@ -85,6 +87,25 @@ void FieldOutput::write_multipliers(double t, Vec U, io::VtuPiece& piece) {
   }
   piece.point_data.push_back({"interface_traction [kPa]", 3, traction});
   if (flux) piece.point_data.push_back({"interface_flux [mm]", 1, volume});
+}
+
+// The contact at the slave nodes (zero elsewhere): its pressure lambda_j, the normal gap g^_j
+// and whether the node is in contact.
+void FieldOutput::write_contact(Vec U, io::VtuPiece& piece) {
+  const ContactState s = contact_->state(U);
+  std::map<std::int64_t, std::size_t> slave;
+  for (std::size_t j = 0; j < s.node.size(); ++j) slave[s.node[j]] = j;
+  std::vector<double> pressure, gap, active;
+  for (auto n : nodes_) {
+    const auto at = slave.find(mesh_.global_node[n]);
+    const bool on = at != slave.end();
+    pressure.push_back(on ? s.pressure[at->second] : 0.0);
+    gap.push_back(on ? s.gap[at->second] : 0.0);
+    active.push_back(on && s.active[at->second] ? 1.0 : 0.0);
+  }
+  piece.point_data.push_back({"contact_pressure [kPa]", 1, pressure});
+  piece.point_data.push_back({"contact_gap [mm]", 1, gap});
+  piece.point_data.push_back({"contact_active", 1, active});
 }
 
 void FieldOutput::write(int step, double t, Vec U) {

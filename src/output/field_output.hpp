@@ -6,10 +6,11 @@
 #include <memory>
 #include <string>
 
+#include "coupling/contact_problem.hpp"
+#include "coupling/tied_problem.hpp"
 #include "io/pvd_series.hpp"
 #include "io/vtu_writer.hpp"
 #include "physics/monodomain.hpp"
-#include "coupling/tied_problem.hpp"
 #include "physics/solid_problem.hpp"
 #include "output/output_options.hpp"
 
@@ -19,9 +20,11 @@ class FieldOutput {
  public:
   // Either may be null (no mechanics, no electrophysiology); not both. resume_at >= 0: a restart,
   // the existing .pvd index is continued from its entries up to that time.
-  // tying: the bodies' interfaces, for their multipliers (null: none).
+  // tying: the bodies' interfaces, for their multipliers; contact: the bodies' contact, for its
+  // pressure, gap and active set (null: none).
   FieldOutput(std::string name, const Mesh& mesh, const OutputOptions& options, SolidProblem* problem,
-              const Monodomain* ep, double resume_at = -1.0, TiedProblem* tying = nullptr);
+              const Monodomain* ep, double resume_at = -1.0, TiedProblem* tying = nullptr,
+              ContactProblem* contact = nullptr);
   // Writes the fields the scene asks for at step/time t (all ranks call it); U is the solid's
   // solution (unused without mechanics).
   void write(int step, double t, Vec U);
@@ -29,12 +32,14 @@ class FieldOutput {
  private:
   void write_mechanics(double t, Vec U, io::VtuPiece& piece);
   void write_multipliers(double t, Vec U, io::VtuPiece& piece);
+  void write_contact(Vec U, io::VtuPiece& piece);
   std::string name_;
   const Mesh& mesh_;
   const OutputOptions& options_;
   SolidProblem* problem_;
   const Monodomain* ep_;
   TiedProblem* tying_;
+  ContactProblem* contact_;
   const DofLayout& dofs_;
   std::filesystem::path dir_;
   std::unique_ptr<io::PvdSeries> pvd_;        // rank 0

@@ -38,7 +38,8 @@ OutputStage::OutputStage(const std::string& name, const OutputOptions& options,
     const auto file = options.directory / "probes.csv";
     csv_ = resume_at >= 0.0 ? std::make_unique<ProbeCsv>(file, columns_, resume_at) : std::make_unique<ProbeCsv>(file, columns_);
   });
-  if (options.vtu) fields_ = std::make_unique<FieldOutput>(name, *in_.mesh, options, in_.problem, in_.ep, resume_at, in_.tying);
+  if (options.vtu) fields_ = std::make_unique<FieldOutput>(name, *in_.mesh, options, in_.problem, in_.ep, resume_at, in_.tying,
+                                                         in_.contact);
   if (in_.problem && needs_reactions_) R_raw_.reset(in_.problem->create_vector());
 }
 

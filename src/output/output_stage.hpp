@@ -26,6 +26,7 @@ struct OutputSources {
   Monodomain* ep = nullptr;
   const AnalyticSolution* analytic = nullptr;
   TiedProblem* tying = nullptr;  // bodies tied on interfaces, if any
+  ContactProblem* contact = nullptr;  // bodies in contact, if any
 };
 
 class OutputStage : public Stage {

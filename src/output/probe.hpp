@@ -29,6 +29,7 @@ struct ProbeScene {
   bool inertia = false;
   const std::vector<Material>& materials;
   const CirculationModel* circulation = nullptr;  // the scene's 0D circulation, if any
+  bool contact = false;                           // a contact interface
 };
 
 // What a probe reads at an accepted step, on every rank: this rank's part of the mesh and of the

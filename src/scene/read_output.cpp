@@ -18,7 +18,7 @@ OutputOptions read_output(const std::optional<ConfigNode>& out, const Scene& sce
   const std::vector<std::string> all_fields = {
       "displacement", "pressure",  "J",          "cauchy_stress",   "fibers",        "region",
       "porosity",     "fluid_content", "darcy_flux", "potential", "activation_time", "active_tension",
-      "interface_traction"};
+      "interface_traction", "contact"};
   const std::set<std::string> mechanics_fields = {"displacement", "J", "cauchy_stress", "fibers"};
   const std::set<std::string> ep_fields = {"potential", "activation_time"};
   const std::set<std::string> perfusion_fields = {"porosity", "fluid_content", "darcy_flux"};
@@ -36,6 +36,7 @@ OutputOptions read_output(const std::optional<ConfigNode>& out, const Scene& sce
       if (mechanics_fields.count(name) && !scene.mechanics) f.fail("'" + name + "' needs mechanics (a materials block)");
       if (ep_fields.count(name) && !scene.electrophysiology) f.fail("'" + name + "' needs an electrophysiology block");
       if (name == "interface_traction" && scene.interfaces.empty()) f.fail("'" + name + "' needs an interfaces block");
+      if (name == "contact" && !scene.contact) f.fail("'contact' needs a contact interface (interfaces: kind: contact)");
       if (name == "active_tension" && !has_tension)
         f.fail(scene.electrophysiology ? "'active_tension' needs a tension_model in the electrophysiology block"
                                     : "'active_tension' needs a material with an activation model");
@@ -52,6 +53,7 @@ OutputOptions read_output(const std::optional<ConfigNode>& out, const Scene& sce
       for (const auto& f : ep_fields) o.fields.erase(f);
     if (!has_tension) o.fields.erase("active_tension");
     if (scene.interfaces.empty()) o.fields.erase("interface_traction");
+    if (!scene.contact) o.fields.erase("contact");
   }
   return o;
 }

@@ -17,7 +17,8 @@ std::vector<std::shared_ptr<Probe>> read_probes(const ConfigNode& node, const Sc
                          scene.solid.perfusion != nullptr,
                          scene.solid.inertia,
                          scene.materials,
-                         scene.circulation ? scene.circulation->model.get() : nullptr};
+                         scene.circulation ? scene.circulation->model.get() : nullptr,
+                         scene.contact.has_value()};
   std::vector<std::shared_ptr<Probe>> probes;
   std::set<std::string> names;
   for (const auto& p : node.items()) {

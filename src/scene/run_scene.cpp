@@ -30,11 +30,14 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options, MPI_Comm com
   std::unique_ptr<SolidProblem> problem;
   std::unique_ptr<CirculationProblem> circulation;
   std::unique_ptr<TiedProblem> tying;
+  std::unique_ptr<ContactProblem> contact;
   std::unique_ptr<NewtonSolver> newton;
   std::unique_ptr<ActivationStage> activation;
   std::unique_ptr<MechanicsStage> mechanics;
   if (scene.mechanics) {
-    const int globals = scene.circulation ? static_cast<int>(scene.circulation->model->states().size()) : 0;
+    const int globals = scene.circulation ? static_cast<int>(scene.circulation->model->states().size())
+                        : scene.contact   ? static_cast<int>(contact_slave_nodes(mesh, scene.contact->slave_tag, comm))
+                                          : 0;
     dofs = std::make_unique<DofLayout>(build_dof_layout(mesh, topo, scene.solid.has_pressure(), comm, globals,
                                                        pressure_cells(mesh, scene.materials, scene.solid)));
     problem = std::make_unique<SolidProblem>(mesh, topo, *dofs, scene.materials, scene.bcs, scene.solid);
@@ -43,18 +46,22 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options, MPI_Comm com
           std::make_unique<CirculationProblem>(*problem, scene.circulation->model, scene.circulation->cavities,
                                                scene.circulation->preload);
     if (!scene.interfaces.empty()) tying = std::make_unique<TiedProblem>(*problem, scene.interfaces);
+    if (scene.contact) contact = std::make_unique<ContactProblem>(*problem, *scene.contact);
     NonlinearProblem& solved = circulation ? static_cast<NonlinearProblem&>(*circulation)
                                : tying     ? static_cast<NonlinearProblem&>(*tying)
+                               : contact   ? static_cast<NonlinearProblem&>(*contact)
                                            : *problem;
     newton = std::make_unique<NewtonSolver>(solved, scene.newton, scene.linear);
     activation = std::make_unique<ActivationStage>(*problem, scene.time.cell);
-    mechanics = std::make_unique<MechanicsStage>(*problem, *newton, scene.time.theta, circulation.get(), tying.get());
+    mechanics = std::make_unique<MechanicsStage>(*problem, *newton, scene.time.theta, circulation.get(), tying.get(),
+                                                 contact.get());
     s.dofs_total = dofs->n_global;
     s.dofs_displacement = dofs->n_u_global;
     s.dofs_pressure = dofs->n_p_global;
     s.fields = {"displacement"};
     if (scene.solid.has_pressure()) s.fields.push_back(scene.solid.perfusion ? "pore_pressure" : "pressure");
     if (circulation) s.fields.push_back("circulation_0d");
+    if (contact) s.fields.push_back("contact_pressure");
   }
   std::unique_ptr<Monodomain> ep;
   std::unique_ptr<MonodomainStage> electrophysiology;
@@ -79,7 +86,7 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options, MPI_Comm com
     resume_at = restart->read_scalar("t");
   }
   OutputStage output(scene.name, scene.output, scene.probes,
-                     {comm, &mesh, problem.get(), mechanics.get(), activation.get(), ep.get(), analytic.get(), tying.get()},
+                     {comm, &mesh, problem.get(), mechanics.get(), activation.get(), ep.get(), analytic.get(), tying.get(), contact.get()},
                      resume_at);
 
   // Operator splitting, in this order: activation, electrophysiology, mechanics; then the output.

@@ -26,6 +26,7 @@ std::vector<std::string> stage_names(const Scene& scene) {
     const std::string with_fluid = scene.solid.perfusion ? solid + "+darcy_theta" : solid;
     const std::string coupled = scene.circulation          ? with_fluid + "+circulation_0d"
                                 : !scene.interfaces.empty() ? with_fluid + "+mortar_tying"
+                                : scene.contact             ? with_fluid + "+mortar_contact"
                                                             : with_fluid;
     stages.push_back(coupled);
   }
@@ -97,6 +98,9 @@ Scene build_scene(const Config& config, const SceneRegistries& registries, MPI_C
     sc.bcs = read_boundary_conditions(*bcs, mesh, sc, analytic);
   if (auto c = root.optional_child("circulation")) sc.circulation = read_circulation(*c, sc, models);
   if (auto i = root.optional_child("interfaces")) sc.interfaces = read_interfaces(*i, sc, comm);
+  // The semi-smooth Newton of contact jumps where the active set changes: a line search on the
+  // residual's norm (l2) keeps it from cycling (docs/contact.md); the full step elsewhere.
+  if (sc.contact) sc.newton.line_search = "l2";
   if (auto s = root.optional_child("solver")) read_solver(*s, sc);
   sc.output = read_output(root.optional_child("output"), sc);
   if (auto probes = root.optional_child("probes")) sc.probes = read_probes(*probes, sc, registries.probes, comm);

@@ -10,6 +10,7 @@
 
 #include "core/config.hpp"
 #include "coupling/circulation_problem.hpp"
+#include "coupling/contact_problem.hpp"
 #include "coupling/tied_problem.hpp"
 #include "fibers/fiber_source.hpp"
 #include "models/registries.hpp"
@@ -49,6 +50,7 @@ struct Scene {
   };
   std::optional<Circulation> circulation;
   std::vector<TieInterface> interfaces;  // bodies tied on non-matching surfaces (mortar)
+  std::optional<ContactInterface> contact;  // two bodies in frictionless contact (mortar)
   int checkpoint_every = 0;  // write a checkpoint every N accepted steps (0: never)
   // Stop with a checkpoint before the next step would pass this wall time (s; run --max-wall-time).
   std::optional<double> max_wall_time_s;

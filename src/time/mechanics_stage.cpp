@@ -6,13 +6,15 @@
 namespace poroheart {
 
 MechanicsStage::MechanicsStage(SolidProblem& problem, NewtonSolver& newton, double theta,
-                               CirculationProblem* circulation, TiedProblem* tying)
+                               CirculationProblem* circulation, TiedProblem* tying, ContactProblem* contact)
     : problem_(problem),
       circulation_(circulation),
       tying_(tying),
+      contact_(contact),
       newton_(newton),
       stepper_(circulation ? static_cast<ImplicitProblem&>(*circulation)
                : tying     ? static_cast<ImplicitProblem&>(*tying)
+               : contact   ? static_cast<ImplicitProblem&>(*contact)
                            : problem,
                newton, theta) {}
 
@@ -20,10 +22,12 @@ std::string MechanicsStage::name() const {
   const std::string solid = problem_.options().inertia ? "solid_dynamic_theta" : "solid_quasi_static";
   const std::string with_fluid = problem_.options().perfusion ? solid + "+darcy_theta" : solid;
   if (circulation_) return with_fluid + "+circulation_0d";  // one monolithic solve
+  if (contact_) return with_fluid + "+mortar_contact";
   return tying_ ? with_fluid + "+mortar_tying" : with_fluid;
 }
 
 StageStep MechanicsStage::advance(double t, double dt) {
+  if (contact_) contact_->reset_active_set_changes();
   const NewtonResult res = stepper_.step(t, dt);
   StageStep out;
   out.iterations = res.iterations;
@@ -37,15 +41,20 @@ StageStep MechanicsStage::advance(double t, double dt) {
     msg << "; Newton residuals:";
     for (double r : res.residual_history) msg << " " << r;
     if (problem_.porosity_failed()) msg << "; the porosity law has no solution in (0, 1) at some point";
+    if (contact_) {
+      msg << "; contact active-set changes per residual evaluation:";
+      for (int c : contact_->active_set_history()) msg << " " << c;
+    }
     if (problem_.worst_jacobian() <= problem_.options().min_jacobian)
       msg << "; cell " << problem_.worst_cell() << " has det F = " << problem_.worst_jacobian();
     out.failure = msg.str();
     return out;
   }
-  char detail[64];
+  char detail[96];
   std::snprintf(detail, sizeof detail, "newton %d  |R| = %.3e", res.iterations,
                 res.residual_history.empty() ? 0.0 : res.residual_history.back());
   out.detail = detail;
+  if (contact_) out.detail += "  active-set changes " + std::to_string(contact_->active_set_changes());
   return out;
 }
 

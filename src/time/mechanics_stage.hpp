@@ -4,6 +4,7 @@
 // one-step-theta stepper (solve/theta_stepper.hpp). With a 0D circulation, the solve is that of
 // the coupled problem (coupling/circulation_problem.hpp): the solid and the 0D states together.
 #include "coupling/circulation_problem.hpp"
+#include "coupling/contact_problem.hpp"
 #include "coupling/tied_problem.hpp"
 #include "physics/solid_problem.hpp"
 #include "solve/newton.hpp"
@@ -14,9 +15,9 @@ namespace poroheart {
 
 class MechanicsStage : public Stage {
  public:
-  // newton solves `circulation` or `tying` if there is one (not both), else `problem`.
+  // newton solves `circulation`, `tying` or `contact` if there is one (one at most), else `problem`.
   MechanicsStage(SolidProblem& problem, NewtonSolver& newton, double theta, CirculationProblem* circulation = nullptr,
-                 TiedProblem* tying = nullptr);
+                 TiedProblem* tying = nullptr, ContactProblem* contact = nullptr);
 
   std::string name() const override;
   StageStep advance(double t, double dt) override;
@@ -29,11 +30,13 @@ class MechanicsStage : public Stage {
   Vec displacement() const { return stepper_.solution(); }  // with the pressure field, if any
   Vec velocity() const { return stepper_.velocity(); }      // inertia only (else null)
   CirculationProblem* circulation() const { return circulation_; }  // null without one
+  ContactProblem* contact() const { return contact_; }              // null without one
 
  private:
   SolidProblem& problem_;
   CirculationProblem* circulation_;
   TiedProblem* tying_;
+  ContactProblem* contact_;
   NewtonSolver& newton_;
   ThetaStepper stepper_;
 };

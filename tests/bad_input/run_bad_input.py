@@ -180,7 +180,7 @@ class Case:
 CHECK = ("check", "{cfg}")
 
 
-def make_cases(base, geo, order2_mesh, sphere_geo, boxes_geo):
+def make_cases(base, geo, order2_mesh, sphere_geo, boxes_geo, squares_geo):
     B = base
     c = []
     add = c.append
@@ -514,6 +514,32 @@ def make_cases(base, geo, order2_mesh, sphere_geo, boxes_geo):
     add(Case("tie_quadratic_facets", edited(tied, ("mesh", {"geo": boxes_geo, "parameters": {"nl": 2, "nu": 3, "hex": 0},
                                                          "order": 2})),
              err=["interfaces: 'glue': mortar tying needs linear facets", "quadratic"]))
+    # -- Contact (2D, frictionless mortar).
+    squares = [{"region": r, "tissue": [{"type": "neo_hooke_beta", "E": 2500, "nu": 0.3}]} for r in ("lower", "upper")]
+    contact = edited(B, ("mesh", {"geo": squares_geo, "parameters": {"nl": 4, "nu": 3}}), ("materials", squares),
+                     ("boundary_conditions", [{"surface": "lower_bottom", "type": "dirichlet", "components": ["y"]},
+                                              {"surface": "lower_left", "type": "dirichlet", "components": ["x"]},
+                                              {"surface": "upper_left", "type": "dirichlet", "components": ["x"]},
+                                              {"surface": "upper_top", "type": "pressure", "value": 4.0}]),
+                     ("interfaces", [{"name": "press", "kind": "contact", "slave": "lower_top", "master": "upper_bottom"}]),
+                     ("probes", DELETE))
+    add(Case("contact_surfaces_not_facing", edited(contact, ("interfaces.0.master", "upper_top")),
+             err=["interfaces.press: no segment of the master surface 'upper_top' faces the slave surface 'lower_top'"]))
+    add(Case("contact_without_master", edited(contact, ("interfaces.0.master", DELETE)),
+             err=["master"], at=("interfaces[0]", r"^  - name: press")))
+    add(Case("contact_unknown_fluid", edited(contact, ("interfaces.0.fluid", "wet")),
+             err=["unknown value 'wet'", "impervious", "drained_when_open"], at=("interfaces[0].fluid", r"fluid: wet")))
+    add(Case("contact_drained_without_perfusion", edited(contact, ("interfaces.0.fluid", "drained_when_open")),
+             err=["drained_when_open sets the pore pressure of the slave surface",
+                  "the slave surface 'lower_top' bounds a body without perfusion"],
+             at=("interfaces[0].fluid", r"fluid: drained_when_open")))
+    add(Case("contact_in_3d", edited(tied, ("interfaces.0.kind", "contact"), ("perfusion", DELETE)),
+             err=["contact is supported on 2D meshes of linear cells (Line2 facets) yet", "Quad4"],
+             at=("interfaces[0].kind", r"kind: contact")))
+    # One Newton iteration per step cannot settle the active set, however small the step: exit 3
+    # with the active-set history.
+    add(Case("contact_cannot_converge", edited(contact, ("solver", {"newton": {"max_iterations": 1}})), rc=3, results=True,
+             err=["the solve failed", "contact active-set changes per residual evaluation:"]))
     two_boxes = [{"geo": boxes_geo, "parameters": {"nl": 2, "nu": 3}}, {"geo": boxes_geo, "parameters": {"nl": 2, "nu": 3}}]
     add(Case("mesh_list_names_clash", edited(tied, ("mesh", two_boxes)),
              err=["mesh[1]", "the name 'lower' is in two bodies' meshes", "prefix"], at=("mesh", r"^  - geo:")))
@@ -1067,7 +1093,9 @@ def main():
     shutil.copyfile(os.path.join(a.source_dir, "meshes", "thick_sphere.geo"), sphere_geo)
     boxes_geo = os.path.join(scratch, "stacked_boxes.geo")
     shutil.copyfile(os.path.join(a.source_dir, "meshes", "stacked_boxes.geo"), boxes_geo)
-    cases = make_cases(base, geo, beam2, sphere_geo, boxes_geo)
+    squares_geo = os.path.join(scratch, "stacked_squares.geo")
+    shutil.copyfile(os.path.join(a.source_dir, "meshes", "stacked_squares.geo"), squares_geo)
+    cases = make_cases(base, geo, beam2, sphere_geo, boxes_geo, squares_geo)
     names = [c.name for c in cases]
     assert len(names) == len(set(names)), "duplicate case names"
     if a.only:

@@ -71,10 +71,17 @@ step heart_dt    $py "$root/tests/verification/heart_variants.py" "$exe" "$runs/
 # and the heart in the closed-loop circulation with its variants (about 12 min; quick: 2 beats, no variants).
 step sphere_windkessel $py "$root/tools/bench/sphere_windkessel.py" $quick --out "$out" --runs "$runs/sphere" --exe "$exe"
 step heart_circulation $py "$root/tools/bench/heart_circulation.py" $quick --out "$out" --runs "$runs/heart_circulation" --exe "$exe"
+step windkessel4_4c $py "$root/tools/bench/windkessel4_4c.py" --out "$out" --runs "$runs/windkessel4_4c" --exe "$exe"
 # Mortar mesh tying (issue 19): the curved-interface convergence against a manufactured solution and one
 # conforming mesh (about 4 min), and the seed's two porous media at three mesh sizes (about 3 min).
 step mms_mortar  $py "$root/tools/mms/mortar_mms.py" "$exe" --out "$runs/mms_mortar" $quick --csv "$out/mortar_mms.csv" --plot "$out/mortar_mms.png"
 step two_porous_media $py "$root/tools/bench/two_porous_media.py" $quick --out "$out" --runs "$runs/two_porous_media" --exe "$exe"
+# Mortar contact (issue 20): Hertz over the mesh size in two stiffnesses (about 20 s), and the
+# semi-smooth Newton's residuals on the finest mesh, and its line searches (about 3 min).
+step contact_hertz $py "$root/tests/verification/contact_hertz.py" "$exe" "$runs/contact_hertz" "$root" --csv "$out/contact_hertz.csv" --png "$out/contact_hertz.png"
+step contact_newton bash "$root/tools/bench/contact_newton.sh" "$exe"
+step seed_contact $py "$root/tools/bench/seed_contact.py" --out "$out" --runs "$runs/seed_contact" --exe "$exe"
+step contact_line_search $py "$root/tools/bench/contact_line_search.py" --out "$out" --runs "$runs/contact_ls" --exe "$exe"
 step stress      $py "$root/tools/bench/stress.py" $quick --out "$out" --runs "$runs/stress" --exe "$exe"
 # The profile covers the rise of the activation (from 0.128 s) to 0.3 s. Full: the scene's own mesh
 # (h 1.6, 88 382 Tet4) with the direct and fieldsplit solves (about 14 min); quick: the coarse heart

@@ -11,6 +11,7 @@
   X(cavity_volume)           \
   X(circulation_state)       \
   X(blood_volume)            \
+  X(contact)                 \
   X(fluid_mass)              \
   X(fluid_outflow)           \
   X(darcy_outflow)           \
