@@ -161,13 +161,16 @@ set_tests_properties(terzaghi_mpi mandel_mpi PROPERTIES LABELS "mpi" TIMEOUT 900
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMP_NUM_THREADS=1")
 # Frictionless mortar contact (2D): the patch test (solid-solid and solid-porous, non-matching:
 # the contact pressure is the applied pressure to 1e-8), Hertz over the mesh size (p0 within 3 %,
-# its error falling where the deformation is small), np = 2 against np = 1 on Hertz and on the
+# its error falling where the deformation is small), the poroelastic punch between its undrained
+# and drained limits, np = 2 against np = 1 on Hertz and on the
 # seed's porous block under a sliding solid (its first half second of sliding).
 add_test(NAME contact_patch COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verification/contact_patch.py
          $<TARGET_FILE:poroheart> ${VOUT}/contact_patch ${CMAKE_SOURCE_DIR})
 add_test(NAME contact_hertz COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verification/contact_hertz.py
          $<TARGET_FILE:poroheart> ${VOUT}/contact_hertz ${CMAKE_SOURCE_DIR})
-set_tests_properties(contact_patch contact_hertz PROPERTIES LABELS "coarse" TIMEOUT 600)
+add_test(NAME contact_punch COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verification/contact_punch.py
+         $<TARGET_FILE:poroheart> ${VOUT}/contact_punch ${CMAKE_SOURCE_DIR})
+set_tests_properties(contact_patch contact_hertz contact_punch PROPERTIES LABELS "coarse" TIMEOUT 600)
 add_test(NAME contact_mpi COMMAND ${CHECK_RUN} parallel $<TARGET_FILE:poroheart> ${CMAKE_SOURCE_DIR}/configs/contact/hertz.yaml
          ${VOUT}/contact_mpi --np 2 --rtol 1e-8)
 add_test(NAME contact_seed_mpi COMMAND ${CHECK_RUN} parallel $<TARGET_FILE:poroheart> ${CMAKE_SOURCE_DIR}/configs/contact/seed_porous_solid.yaml

@@ -80,6 +80,7 @@ step two_porous_media $py "$root/tools/bench/two_porous_media.py" $quick --out "
 # semi-smooth Newton's residuals on the finest mesh, and its line searches (about 3 min).
 step contact_hertz $py "$root/tests/verification/contact_hertz.py" "$exe" "$runs/contact_hertz" "$root" --csv "$out/contact_hertz.csv" --png "$out/contact_hertz.png"
 step contact_newton bash "$root/tools/bench/contact_newton.sh" "$exe"
+step contact_punch $py "$root/tests/verification/contact_punch.py" "$exe" "$runs/contact_punch" "$root" --csv "$out/contact_punch.csv" --refine "$out/contact_punch_refinement.csv"
 step seed_contact $py "$root/tools/bench/seed_contact.py" --out "$out" --runs "$runs/seed_contact" --exe "$exe"
 step contact_line_search $py "$root/tools/bench/contact_line_search.py" --out "$out" --runs "$runs/contact_ls" --exe "$exe"
 step stress      $py "$root/tools/bench/stress.py" $quick --out "$out" --runs "$runs/stress" --exe "$exe"
