@@ -64,7 +64,7 @@ def main():
             w = csv.writer(f)
             w.writerow(["time_s", "force", "p_mid_kPa", "force_incompressible", "force_drained"])
             for ti, Fi, pi in zip(t, F, p):
-                w.writerow([f"{ti:.6g}", f"{Fi:.6f}", f"{pi:.6g}", f"{undrained:.6f}", f"{drained:.7f}"])
+                w.writerow([f"{ti:.6g}", f"{Fi:.7f}", f"{pi:.6g}", f"{undrained:.6f}", f"{drained:.7f}"])
     if "--refine" in args:
         with open(args[args.index("--refine") + 1], "w", newline="") as f:
             w = csv.writer(f)
