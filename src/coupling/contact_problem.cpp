@@ -131,16 +131,10 @@ Mat ContactProblem::create_matrix() const {
 
 template <class Visit>
 void ContactProblem::pairs(const Pass& pass, Visit&& visit) const {
-  for (const Segment& s : slave_mine_) {
-    const Eigen::Vector2d lo = pass.x[s.a].cwiseMin(pass.x[s.b]).array() - reach_;
-    const Eigen::Vector2d hi = pass.x[s.a].cwiseMax(pass.x[s.b]).array() + reach_;
-    for (const Segment& m : master_) {
-      const Eigen::Vector2d mlo = pass.x[m.a].cwiseMin(pass.x[m.b]), mhi = pass.x[m.a].cwiseMax(pass.x[m.b]);
-      if ((mlo.array() > hi.array()).any() || (mhi.array() < lo.array()).any()) continue;
-      const std::array<Eigen::Vector2d, 4> x{pass.x[s.a], pass.x[s.b], pass.x[m.a], pass.x[m.b]};
-      if (!pair_gap(x, s.orientation, m.orientation, 0).overlap) continue;
-      visit(s, m, x);
-    }
+  for (const auto& [i, k] : pass.pairs) {
+    const Segment& s = slave_mine_[i];
+    const Segment& m = master_[k];
+    visit(s, m, std::array<Eigen::Vector2d, 4>{pass.x[s.a], pass.x[s.b], pass.x[m.a], pass.x[m.b]});
   }
 }
 
@@ -167,14 +161,25 @@ ContactProblem::Pass ContactProblem::evaluate(Vec U) {
   pass.lambda = std::move(lambda);
   pass.g.assign(ns, 0.0);
   pass.w.assign(ns, 0.0);
-  pairs(pass, [&](const Segment& s, const Segment& m, const std::array<Eigen::Vector2d, 4>& x) {
-    const PairGap gap = pair_gap(x, s.orientation, m.orientation, 0);
-    for (int e = 0; e < 2; ++e) {
-      const int j = nodes_[e == 0 ? s.a : s.b].slave;
-      pass.g[j] += gap.g[e];
-      pass.w[j] += gap.w[e];
+  // The pairs: my slave segments against the master segments near them that overlap and face them.
+  for (std::size_t i = 0; i < slave_mine_.size(); ++i) {
+    const Segment& s = slave_mine_[i];
+    const Eigen::Vector2d lo = pass.x[s.a].cwiseMin(pass.x[s.b]).array() - reach_;
+    const Eigen::Vector2d hi = pass.x[s.a].cwiseMax(pass.x[s.b]).array() + reach_;
+    for (std::size_t k = 0; k < master_.size(); ++k) {
+      const Segment& m = master_[k];
+      const Eigen::Vector2d mlo = pass.x[m.a].cwiseMin(pass.x[m.b]), mhi = pass.x[m.a].cwiseMax(pass.x[m.b]);
+      if ((mlo.array() > hi.array()).any() || (mhi.array() < lo.array()).any()) continue;
+      const PairGap gap = pair_gap({pass.x[s.a], pass.x[s.b], pass.x[m.a], pass.x[m.b]}, s.orientation, m.orientation, 0);
+      if (!gap.overlap) continue;
+      pass.pairs.emplace_back(i, k);
+      for (int e = 0; e < 2; ++e) {
+        const int j = nodes_[e == 0 ? s.a : s.b].slave;
+        pass.g[j] += gap.g[e];
+        pass.w[j] += gap.w[e];
+      }
     }
-  });
+  }
   MPI_Allreduce(MPI_IN_PLACE, pass.g.data(), static_cast<int>(ns), MPI_DOUBLE, MPI_SUM, d.comm);
   MPI_Allreduce(MPI_IN_PLACE, pass.w.data(), static_cast<int>(ns), MPI_DOUBLE, MPI_SUM, d.comm);
   // Active: lambda_j - c g^_j >= 0, a gap within round-off of zero (1e-12 W_j) counting as

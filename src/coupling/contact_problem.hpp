@@ -19,6 +19,7 @@
 // The two surfaces' nodes are known to every rank (their current positions gathered each
 // evaluation: a surface, not a volume, per rank); each rank integrates its own slave facets.
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/petsc_handle.hpp"
@@ -87,6 +88,7 @@ class ContactProblem : public SolidCoupling {
     std::vector<double> lambda;      // per slave node
     std::vector<double> g, w;        // g~_j, int_overlap N_j da (summed over the ranks)
     std::vector<char> active;
+    std::vector<std::pair<std::size_t, std::size_t>> pairs;  // (my slave segment, master segment) that overlap
   };
 
   ContactInterface contact_;
@@ -101,7 +103,7 @@ class ContactProblem : public SolidCoupling {
 
   Pass evaluate(Vec U);                                   // positions, lambda, gaps, active set
   template <class Visit>
-  void pairs(const Pass& pass, Visit&& visit) const;     // my slave segments against the master ones
+  void pairs(const Pass& pass, Visit&& visit) const;     // over pass.pairs, with their eight coordinates
   PetscInt lambda_row(int j) const { return solid_.dofs().global_row(j); }
   std::vector<PetscInt> drained_rows(const Pass& pass) const;  // owned p rows of open slave nodes
 };
