@@ -348,6 +348,11 @@ add_test(NAME niederer_coarse COMMAND ${CHECK_RUN} expect $<TARGET_FILE:porohear
 add_test(NAME niederer_mpi COMMAND ${CHECK_RUN} parallel $<TARGET_FILE:poroheart> ${BENCH}/niederer.yaml
          ${VOUT}/niederer_mpi --set mesh.parameters.h=0.5 --set time.t_end=0.04 --set electrophysiology.linear_rtol=1e-12
          --np 2 --rtol 1e-8)
+# The monodomain on its own refinement of the mesh (electrophysiology.refine): the new nodes'
+# numbers and owners come from the file's ids, so 3 ranks give what 1 gives, activation times too.
+add_test(NAME niederer_refined_mpi COMMAND ${CHECK_RUN} parallel $<TARGET_FILE:poroheart> ${BENCH}/niederer.yaml
+         ${VOUT}/niederer_refined_mpi --set mesh.parameters.h=1 --set electrophysiology.refine=1 --set time.t_end=0.04
+         --set electrophysiology.linear_rtol=1e-12 --np 3 --rtol 1e-8)
 # Regional cell models and conductivities on 3 ranks against 1 (the border nodes' models are
 # chosen by counts summed over the ranks).
 add_test(NAME ep_regions_mpi COMMAND ${CHECK_RUN} parallel $<TARGET_FILE:poroheart> ${BENCH}/cable_two_regions.yaml
@@ -366,7 +371,7 @@ add_test(NAME niederer_cells_stimulus COMMAND ${CHECK_RUN} expect $<TARGET_FILE:
          --expect activation_P7=0.03129:0.0005 --expect activation_P8=0.03842:0.0005
          --expect activation_P9=0.01814:0.0005)
 set_tests_properties(niederer_coarse PROPERTIES LABELS "coarse" TIMEOUT 600)
-set_tests_properties(niederer_mpi ep_regions_mpi PROPERTIES LABELS "mpi" TIMEOUT 900 PROCESSORS 2
+set_tests_properties(niederer_mpi niederer_refined_mpi ep_regions_mpi PROPERTIES LABELS "mpi" TIMEOUT 900 PROCESSORS 2
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMP_NUM_THREADS=1")
 set_tests_properties(niederer niederer_cells_stimulus PROPERTIES LABELS "verification" TIMEOUT 5400)
 

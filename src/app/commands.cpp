@@ -204,6 +204,12 @@ int check(const std::vector<std::string>& args, const SceneRegistries& reg) {
     std::printf("electrophysiology: %s%s, D = (%g, %g, %g) mm^2/s along (f, s, n), dt %g s, %zu stimuli\n",
                 ep.cell_model_name.c_str(), ep.tension_model ? (" -> " + ep.tension_model_name).c_str() : "",
                 ep.diffusivity.x(), ep.diffusivity.y(), ep.diffusivity.z(), ep.dt, ep.stimuli.size());
+    if (ep.refine > 0) {
+      long long cells = scene.mesh.global_cells;
+      for (int level = 0; level < ep.refine; ++level) cells *= cell_dimension(scene.mesh.cells.type) == 3 ? 8 : 4;
+      std::printf("electrophysiology mesh: the scene's refined %d time(s) (h / %d), %lld cells\n", ep.refine,
+                  1 << ep.refine, cells);
+    }
   }
   if (scene.unloading)
     std::printf("unloading: the mesh is the imaged geometry under the loads at t = %g s; its stress-free "

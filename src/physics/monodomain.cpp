@@ -5,12 +5,15 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <tuple>
 
 #include "core/collectively.hpp"
 #include "core/errors.hpp"
 #include "core/petsc_error.hpp"
 #include "fem/reference_element.hpp"
 #include "fibers/rule_ldrb.hpp"
+#include "fibers/refined_fibers.hpp"
+#include "mesh/refine.hpp"
 
 namespace poroheart {
 namespace {
@@ -22,14 +25,26 @@ bool is_linear(CellType t) { return t == CellType::Tet4 || t == CellType::Hex8 |
 
 }  // namespace
 
+void Monodomain::refine_once(MPI_Comm comm) {
+  Refinement r = refine_uniformly(*mesh_, comm);
+  if (options_.fibers) options_.fibers = std::make_shared<const FiberField>(refined_fibers(*options_.fibers, *mesh_, r));
+  if (options_.transmural && !options_.transmural->file.empty())
+    options_.transmural->values = refined_node_values(*mesh_, r, options_.transmural->values);
+  children_ *= static_cast<std::size_t>(r.children);
+  refined_ = std::make_unique<const Mesh>(std::move(r.mesh));
+  mesh_ = refined_.get();
+}
+
 bool Stimulus::active(double t) const {
   if (t < start) return false;
   const double local = period > 0.0 ? std::fmod(t - start, period) : t - start;
   return local < duration;
 }
 
-Monodomain::Monodomain(const Mesh& mesh, ElectrophysiologyOptions options, MPI_Comm comm)
-    : mesh_(mesh), options_(std::move(options)) {
+Monodomain::Monodomain(const Mesh& solid_mesh, ElectrophysiologyOptions options, MPI_Comm comm)
+    : mesh_(&solid_mesh), options_(std::move(options)) {
+  for (int level = 0; level < options_.refine; ++level) refine_once(comm);
+  const Mesh& mesh = *mesh_;
   if (!is_linear(mesh.cells.type))
     throw InputError("electrophysiology needs a mesh of linear cells (Tet4, Hex8, Tri3, Quad4); " + mesh.source +
                      " has " + std::string(cell_name(mesh.cells.type)) + " cells");
@@ -255,7 +270,7 @@ void Monodomain::step(double t, double h) {
       if (m < 0) continue;  // not excitable: no ionic current, no tension
       ActivationInputs in;
       in.Vm = y[vm_index_];
-      in.X = mesh_.X[owned_nodes_[k]];
+      in.X = mesh_->X[owned_nodes_[k]];
       for (std::size_t s = 0; s < ns; ++s)
         if (options_.stimuli[s].active(t + 0.5 * h)) in.I_stim += stimulus_weight_[k * ns + s] * options_.stimuli[s].current;
       if (options_.source) in.I_stim += options_.source_scale * (*options_.source)(t + 0.5 * h, in.X);
@@ -307,7 +322,7 @@ void Monodomain::step(double t, double h) {
   PH_PETSC(VecGetArrayRead(loc, &lv));
   for (std::size_t i = 0; i < points_.size(); ++i) {
     if (points_[i].owner != dofs_.rank) continue;
-    const auto cell = mesh_.cells.cell(points_[i].cell);
+    const auto cell = mesh_->cells.cell(points_[i].cell);
     for (std::size_t a = 0; a < cell.size(); ++a) values[i] += points_[i].N(a) * lv[dofs_.local(dofs_.p_dof[cell[a]])];
   }
   PH_PETSC(VecRestoreArrayRead(loc, &lv));
@@ -425,10 +440,10 @@ void Monodomain::state(CheckpointState& c) {
   // By node id, so that any number of ranks can restart the checkpoint.
   const std::size_t stride = states_per_node();
   NaturalOrder states, nodes;
-  nodes.size = static_cast<PetscInt>(mesh_.global_nodes);
+  nodes.size = static_cast<PetscInt>(mesh_->global_nodes);
   states.size = nodes.size * static_cast<PetscInt>(stride);
   for (auto n : owned_nodes_) {
-    const auto id = static_cast<PetscInt>(mesh_.global_node[n]);
+    const auto id = static_cast<PetscInt>(mesh_->global_node[n]);
     nodes.index.push_back(id);
     for (std::size_t j = 0; j < stride; ++j) states.index.push_back(id * static_cast<PetscInt>(stride) + static_cast<PetscInt>(j));
   }
@@ -441,16 +456,17 @@ void Monodomain::state(CheckpointState& c) {
   if (c.reading()) restore();
 }
 
-int Monodomain::track_point(bool here, std::size_t cell, const Eigen::VectorXd& N) {
+int Monodomain::track_point(bool here, std::size_t cell, const Eigen::VectorXd& N, const Vec3& X) {
   Tracked p;
   const int mine = here ? dofs_.rank : -1;
   MPI_Allreduce(&mine, &p.owner, 1, MPI_INT, MPI_MAX, dofs_.comm);
   p.cell = cell;
   p.N = N;
+  if (here && children_ > 1) std::tie(p.cell, p.N) = child_holding(*mesh_, static_cast<int>(children_), cell, X);
   // Its initial potential, interpolated from its cell's nodes (whose cell models may differ).
   double V0 = 0.0;
   if (here) {
-    const auto nodes = mesh_.cells.cell(cell);
+    const auto nodes = mesh_->cells.cell(cell);
     for (std::size_t a = 0; a < nodes.size(); ++a) V0 += N(static_cast<Eigen::Index>(a)) * local_value(nodes[a]);
   }
   MPI_Bcast(&V0, 1, MPI_DOUBLE, p.owner, dofs_.comm);
@@ -487,7 +503,7 @@ std::vector<ActivationInputs> Monodomain::cell_inputs() const {
     Ca[k] = models_[static_cast<std::size_t>(m)]->outputs(y, {}).Ca_i;
   }
   const std::vector<double> Vm_cell = cell_means(Vm), Ca_cell = cell_means(Ca);
-  std::vector<ActivationInputs> out(dofs_.my_cells.size());
+  std::vector<ActivationInputs> out(Vm_cell.size());
   for (std::size_t i = 0; i < out.size(); ++i) {
     out[i].Vm = Vm_cell[i];
     out[i].Ca_i = Ca_cell[i];
@@ -498,14 +514,13 @@ std::vector<ActivationInputs> Monodomain::cell_inputs() const {
 std::vector<double> Monodomain::cell_means(const std::vector<double>& owned) const {
   std::vector<std::int64_t> nodes;
   for (auto c : dofs_.my_cells)
-    for (auto n : mesh_.cells.cell(c)) nodes.push_back(n);
+    for (auto n : mesh_->cells.cell(c)) nodes.push_back(n);
   const std::vector<double> v = at_nodes(owned, nodes);
-  const std::size_t nn = static_cast<std::size_t>(nodes_per_cell(mesh_.cells.type));
-  std::vector<double> out(dofs_.my_cells.size(), 0.0);
-  for (std::size_t i = 0; i < out.size(); ++i) {
-    for (std::size_t a = 0; a < nn; ++a) out[i] += v[i * nn + a];
-    out[i] /= static_cast<double>(nn);
-  }
+  const std::size_t nn = static_cast<std::size_t>(nodes_per_cell(mesh_->cells.type));
+  std::vector<double> out(dofs_.my_cells.size() / children_, 0.0);  // per cell of the solid's mesh
+  for (std::size_t i = 0; i < dofs_.my_cells.size(); ++i)
+    for (std::size_t a = 0; a < nn; ++a) out[i / children_] += v[i * nn + a];
+  for (double& x : out) x /= static_cast<double>(nn * children_);
   return out;
 }
 

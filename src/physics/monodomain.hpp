@@ -90,6 +90,9 @@ struct ElectrophysiologyOptions {
   Vec3 diffusivity = Vec3::Zero();  // D along f, s, n (mm^2/s)
   std::map<int, Vec3> region_diffusivity;  // cell tag -> D of that region, in place of the above
   double dt = 1e-5;                 // the splitting step (s); mechanics steps are split into these
+  // Uniform refinements of the scene's mesh the monodomain runs on (mesh/refine.hpp), so that the
+  // front is resolved at its own h while the solid keeps its mesh; 0: the scene's mesh.
+  int refine = 0;
   double theta = 0.5;               // diffusion: 1 backward Euler, 0.5 Crank–Nicolson
   bool lumped_mass = false;
   double threshold = 0.0;           // activation threshold (mV)
@@ -102,10 +105,15 @@ struct ElectrophysiologyOptions {
   FiberFrame frame;
 };
 
+// With options.refine the monodomain runs on its own refinement of the solid's mesh: each solid
+// cell's children on the same rank, the fibers and the transmural values carried onto it. What it
+// hands the solid per cell (tension, V_m and Ca_i) is then the mean over the cell's children (its
+// L2 projection on the cell: the children have equal volumes), and its node fields at the solid's
+// nodes are those of the same nodes of the refinement.
 class Monodomain {
  public:
   // Assembles M and K on the cells this rank owns (same partition as the solid).
-  Monodomain(const Mesh& mesh, ElectrophysiologyOptions options, MPI_Comm comm);
+  Monodomain(const Mesh& solid_mesh, ElectrophysiologyOptions options, MPI_Comm comm);
   Monodomain(const Monodomain&) = delete;
   Monodomain& operator=(const Monodomain&) = delete;
 
@@ -118,23 +126,26 @@ class Monodomain {
   // The committed state (cell states, activation times, tracked points) in a checkpoint.
   void state(CheckpointState& c);
 
-  // A point whose potential and activation time are tracked, as locate_point found it in this
-  // mesh (here: this rank's cell `cell` holds it, N its shape functions there; on one rank);
+  // A point X whose potential and activation time are tracked, as locate_point found it in the
+  // solid's mesh (here: this rank's cell `cell` holds it, N its shape functions there; on one rank);
   // returns its index. Collective; call before the first advance().
-  int track_point(bool here, std::size_t cell, const Eigen::VectorXd& N);
+  int track_point(bool here, std::size_t cell, const Eigen::VectorXd& N, const Vec3& X);
   double point_potential(int i) const;        // collective: same value on every rank
   double point_activation_time(int i) const;  // collective; -1 until activated
 
-  // Fields on this rank's nodes (mesh node ids, each a corner node of a cell of this rank).
+  // Fields on this rank's nodes (node ids of the solid's mesh or of mesh(), each a corner node of
+  // a cell of this rank: the refinement numbers the solid's nodes as the solid does).
   void node_fields(const std::vector<std::int64_t>& nodes, std::vector<double>& potential,
                    std::vector<double>& activation_time, std::vector<double>& tension) const;
-  // Active tension (kPa) of each cell of this rank (dofs().my_cells order): the mean over its
-  // nodes. Empty without a tension model.
+  // Active tension (kPa) of each solid cell this rank assembles (in order): the mean over its
+  // nodes (its children's). Empty without a tension model.
   std::vector<double> cell_tensions() const;
-  // What the cell model hands a tension model chained after it, per cell of this rank (dofs().
-  // my_cells order): the mean over its nodes of V_m and Ca_i (0 at nodes that are not excitable).
+  // What the cell model hands a tension model chained after it, per solid cell this rank assembles
+  // (in order): the mean over its nodes (its children's) of V_m and Ca_i (0 at nodes that are not
+  // excitable).
   std::vector<ActivationInputs> cell_inputs() const;
 
+  const Mesh& mesh() const { return *mesh_; }  // the mesh it runs on
   const DofLayout& dofs() const { return dofs_; }
   const ElectrophysiologyOptions& options() const { return options_; }
   std::size_t states_per_node() const { return n_cell_ + n_tension_; }
@@ -152,7 +163,11 @@ class Monodomain {
   void stimulus_weights(const Mesh& mesh);
   double local_value(std::int64_t node) const;  // V at a node of this rank's cells (ghosted)
 
-  const Mesh& mesh_;
+  void refine_once(MPI_Comm comm);
+
+  const Mesh* mesh_;
+  std::unique_ptr<const Mesh> refined_;  // the refinement mesh_ points to, if any
+  std::size_t children_ = 1;             // cells of mesh_ per cell of the solid's mesh
   ElectrophysiologyOptions options_;
   DofLayout dofs_;
   std::size_t n_cell_ = 0, n_tension_ = 0;

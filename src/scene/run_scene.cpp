@@ -52,6 +52,8 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options, MPI_Comm com
     }
   }
   SceneStages fields = build_scene_stages(scene, mesh, topo, comm);
+  // Fields are written on the solid's mesh; electrophysiology alone writes the mesh it runs on.
+  const Mesh& written = fields.problem ? mesh : fields.ep->mesh();
   if (fields.dofs) {
     s.dofs_total = fields.dofs->n_global;
     s.dofs_displacement = fields.dofs->n_u_global;
@@ -63,6 +65,8 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options, MPI_Comm com
   }
   if (fields.ep) {
     s.dofs_potential = fields.ep->dofs().n_global;
+    s.ep_cells = fields.ep->mesh().global_cells;
+    s.ep_nodes = fields.ep->mesh().global_nodes;
     s.dofs_total += s.dofs_potential;
     s.fields.push_back("potential");
   }
@@ -80,7 +84,7 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options, MPI_Comm com
     resume_at = restart->read_scalar("t");
   }
   OutputStage output(scene.name, scene.output, scene.probes,
-                     {comm, &mesh, fields.problem.get(), fields.mechanics.get(), fields.activation.get(), fields.ep.get(),
+                     {comm, &written, fields.problem.get(), fields.mechanics.get(), fields.activation.get(), fields.ep.get(),
                       analytic.get(), fields.tying.get(), fields.contact.get()},
                      resume_at);
 
@@ -100,11 +104,11 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options, MPI_Comm com
   s.peak_rss_mb = peak_rss_mb(comm);
   const DofLayout& layout = fields.dofs ? *fields.dofs : fields.ep->dofs();
   s.partition = {on_each_rank(static_cast<double>(layout.my_cells.size()), comm),
-                 on_each_rank(static_cast<double>(mesh.cells.size()), comm),
-                 on_each_rank(static_cast<double>(mesh.X.size()), comm),
+                 on_each_rank(static_cast<double>(written.cells.size()), comm),
+                 on_each_rank(static_cast<double>(written.X.size()), comm),
                  on_each_rank(static_cast<double>(layout.n_owned), comm),
                  on_each_rank(static_cast<double>(layout.ghosts.size()), comm), on_each_rank(own_peak_rss_mb(), comm),
-                 on_each_rank(mesh_megabytes(mesh), comm),
+                 on_each_rank(mesh_megabytes(written), comm),
                  on_each_rank(fields.newton ? fields.newton->jacobian_megabytes() : 0.0, comm)};
   s.cpu_time_s = cpu_seconds(comm);
   if (rank == 0) write_summary(scene.output.directory / "summary.json", scene, s, output.probe_widths());

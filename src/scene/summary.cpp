@@ -20,6 +20,11 @@ void write_summary(const std::filesystem::path& file, const Scene& scene, const 
                {"cell_type", std::string(cell_name(scene.mesh.cells.type))},
                {"cells", scene.mesh.global_cells},
                {"nodes", scene.mesh.global_nodes}};
+  if (scene.electrophysiology)
+    j["electrophysiology_mesh"] = {{"refine", scene.electrophysiology->refine},
+                                   {"cell_type", std::string(cell_name(linear_type(scene.mesh.cells.type)))},
+                                   {"cells", s.ep_cells},
+                                   {"nodes", s.ep_nodes}};
   j["wall_time_s"] = s.wall_time_s;
   j["t_final"] = s.t_final;
   j["steps"] = s.steps;

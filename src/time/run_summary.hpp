@@ -43,6 +43,7 @@ struct RunSummary {
   int ep_linear_iterations = 0;
   double t_final = 0.0;
   long long dofs_total = 0, dofs_displacement = 0, dofs_pressure = 0, dofs_potential = 0;
+  long long ep_cells = 0, ep_nodes = 0;  // the mesh the monodomain runs on (its refinement of the scene's)
   std::vector<std::string> fields, stages;
   int mpi_ranks = 1;
   double peak_rss_mb = 0.0;  // largest over ranks

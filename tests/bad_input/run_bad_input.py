@@ -986,7 +986,18 @@ def make_cases(base, geo, order2_mesh, sphere_geo, boxes_geo, squares_geo):
              err=["'boundary_conditions' needs a materials block"]))
     add(Case("ep_field_without_electrophysiology", edited(B, ("output.fields", ["potential"])),
              err=["'potential' needs an electrophysiology block"]))
-    add(Case("ep_quadratic_mesh", edited(EP, ("mesh", order2_mesh)), err=["electrophysiology needs a mesh of linear cells"]))
+    add(Case("ep_quadratic_mesh", edited(EP, ("mesh", order2_mesh)),
+             err=["electrophysiology runs on linear cells (P1)", "Tet10 cells", "set refine: 1"]))
+    # Its own refinement of the mesh: a Tet10 mesh split on its nodes runs; hexahedra are not refined.
+    add(Case("control_ep_quadratic_refined", edited(EP, ("mesh", order2_mesh), ("electrophysiology.refine", 1)), rc=0,
+             results=True))
+    add(Case("ep_refine_hexahedra", edited(EP, ("mesh", {"geo": geo, "parameters": {"N": 10, "hexahedra": 1}, "order": 1}),
+                                           ("electrophysiology.refine", 1)),
+             err=["only tetrahedra and triangles can be refined", "Hex8 cells"], at=("electrophysiology.refine", r"refine: 1")))
+    add(Case("ep_refine_out_of_range", edited(EP, ("electrophysiology.refine", 5)),
+             err=["electrophysiology.refine", "[0, 4]"]))
+    add(Case("ep_refine_not_integer", edited(EP, ("electrophysiology.refine", 1.5)),
+             err=["electrophysiology.refine", "integer"]))
     add(Case("ep_source_unknown_variable", edited(EP, ("electrophysiology.source", "1000 * V")),
              err=["unknown variable 'V'", "electrophysiology.source"]))
     add(Case("ep_source_nan_at_run_time", edited(EP, ("electrophysiology.stimuli", DELETE),

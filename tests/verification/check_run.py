@@ -104,7 +104,9 @@ def main():
     checked += 1
     bad = [k for k in r1 if k != "region" and (k not in rn or any(
         abs(x - y) > a.rtol * max(abs(r1[k][0]), abs(r1[k][1]), 1.0) for x, y in zip(r1[k], rn[k])))]
-    if c1 != cn or c1 != serial["mesh"]["cells"] or bad or set(r1) != set(rn):
+    # Fields are written on the scene's mesh, or with electrophysiology alone on the mesh it runs on.
+    written = serial["mesh"] if "displacement" in serial["fields"] else serial.get("electrophysiology_mesh", serial["mesh"])
+    if c1 != cn or c1 != written["cells"] or bad or set(r1) != set(rn):
         failed += 1
         print(f"FAIL output: np=1 has {c1} cells, np={a.np} {cn}; arrays that differ: {bad}")
     print(f"np=1 vs np={a.np}: {checked} probe components and the output fields compared, rtol {a.rtol}")

@@ -18,7 +18,10 @@ the cell's potential). Checks, over time.dt = 4, 2, 1, 0.5, 0.25, 0.125 ms (the 
   - without the feedback (stretch_feedback: false: the tension of the isometric cell at the
     nodes) the fibre differs from the reference by far more, so the check can fail;
   - the Land states' step at the points (electrophysiology.tension_dt, 0.1 ms by default) is
-    fine enough: the EP's 0.025 ms gives the same error to 20 %.
+    fine enough: the EP's 0.025 ms gives the same error to 20 %;
+  - with the monodomain on its own mesh (the cube in six Tet4, electrophysiology.refine: 2: the
+    cells' calcium carried from 384 EP cells to the solid's six) the fibre follows the reference
+    as closely as the Hex8 does.
 
   fibre_twitch.py EXE OUTDIR [--csv FILE]   (FILE: one row per run, e.g. tools/bench/results/fibre_twitch.csv)
 """
@@ -162,6 +165,9 @@ def main():
     isometric = compare(*run_fibre(exe, out, DTS_MS[-1], feedback=False), ref_lam)
     # The Land step at the points: the default 0.1 ms against the EP's own 0.025 ms.
     fine_land = compare(*run_fibre(exe, out, DTS_MS[-1], sets=[f"electrophysiology.tension_dt={EP_DT!r}"]), ref_lam)
+    # The EP on its own refinement of a tetrahedral cube: the tension's inputs carried between meshes.
+    refined = compare(*run_fibre(exe, out, DTS_MS[-1], sets=["mesh.parameters.hex=0", "electrophysiology.refine=2"]),
+                      ref_lam)
     print(f"observed orders {', '.join(f'{o:.2f}' for o in orders)}; without feedback RMS {isometric['rms']:.4g}, "
           f"lambda_min {isometric['lambda_min']:.6f}")
     if csv_path:
@@ -172,6 +178,7 @@ def main():
             runs = [("stretch feedback", dt, res[dt]) for dt in DTS_MS]
             runs.append(("no feedback (isometric tension)", DTS_MS[-1], isometric))
             runs.append((f"tension_dt {EP_DT * 1e3:g} ms", DTS_MS[-1], fine_land))
+            runs.append(("Tet4, EP on its refinement (refine 2)", DTS_MS[-1], refined))
             for name, dt, r in runs:
                 w.writerow([name, dt, r["samples"], f"{r['rms']:.6g}", f"{r['max']:.6g}", f"{r['lambda_min']:.6f}",
                             f"{r['t_min']:.2f}", f"{ref_min:.6f}", f"{ref_t_min:.2f}", r["turns"]])
@@ -195,6 +202,9 @@ def main():
                    f"{finest['rms']:.3g}", isometric["rms"] > 10.0 * finest["rms"]))
     checks.append((f"the Land step of 0.1 ms is fine enough: RMS {finest['rms']:.3g} against {fine_land['rms']:.3g} with "
                    f"the EP's {EP_DT * 1e3:g} ms (within 20 %)", abs(finest["rms"] - fine_land["rms"]) < 0.2 * fine_land["rms"]))
+    checks.append((f"EP on its own refinement (Tet4 cube, refine 2): RMS {refined['rms']:.3g} < 1 % of the shortening, "
+                   f"and {refined['rms']:.6g} as the Hex8's {finest['rms']:.6g} to 1e-6",
+                   refined["rms"] < 0.01 * shortening and abs(refined["rms"] - finest["rms"]) < 1e-6 * finest["rms"]))
     sys.exit(report(checks))
 
 

@@ -7,7 +7,8 @@ exactly where the uninterrupted run ends.
 For each case (the coarse porous heart: inertia, viscous history, the seed's activation ODE and
 Darcy flow; the Niederer slab: monodomain EP with ionic cells; the porous heart on 2 MPI ranks; the
 heart in the closed-loop circulation, killed on 1 rank and restarted on 2; the heart from its
-unloaded reference, 1 -> 2, which the restart unloads again):
+unloaded reference, 1 -> 2, which the restart unloads again; the Niederer slab with the monodomain
+on its own refinement of the mesh, 1 -> 2):
   1. the uninterrupted reference run, with checkpoints;
   2. the same run killed with SIGKILL as soon as a checkpoint half-way exists: every VTU it left
      must be readable by VTK and the .pvd index must be valid XML naming existing files
@@ -175,6 +176,12 @@ def main():
     # CG to 1e-12, as niederer_mpi: at its default tolerance the partitions' solves differ by 1e-10.
     checks += case(exe, out, "niederer_2to3", niederer, ep_sets + ["electrophysiology.linear_rtol=1e-12"],
                    "checkpoint_000200.h5", np=3, np_killed=2)
+    # The monodomain on its own refinement of the mesh: its new nodes' ids come from the file's,
+    # not from the ranks, so the checkpoint of 1 rank restarts on 2.
+    checks += case(exe, out, "niederer_refined_1to2", niederer,
+                   ["mesh.parameters.h=1", "electrophysiology.refine=1", "time.t_end=0.03", "output.every=50",
+                    "checkpoint.every=100", "electrophysiology.linear_rtol=1e-12"],
+                   "checkpoint_000200.h5", np=2, np_killed=1)
     # A restart from the checkpoint at the end time takes no step; its summary still has the final
     # probes (a kill between that checkpoint and the summary leaves such a run).
     ended = os.path.join(out, "niederer_ended")

@@ -23,9 +23,10 @@ V reaches v_rest +- A = -115 / -55 mV: through the cubic's threshold (-68.75 mV)
 
     monodomain_mms.py config --dim 2 --n 16 --dt 1e-5 -o scene.yaml
     monodomain_mms.py study EXE --out DIR [--quick] [--check] [--csv FILE]
-The study runs h ladders (dt small against the space error) in 2D and 3D, and a dt ladder on a
-fine 2D mesh, writes DIR/mms_monodomain.csv and prints the observed orders; --check exits 1 when an
-order is outside its expected range. A mutant (the scene's c1 10 % off) must lose the L2 order.
+The study runs h ladders (dt small against the space error) in 2D and 3D, a dt ladder on a
+fine 2D mesh, and refine ladders (the monodomain on its own uniform refinement of a coarse mesh,
+electrophysiology.refine, which must converge as finer meshes do), writes DIR/mms_monodomain.csv
+and prints the observed orders; --check exits 1 when an order is outside its expected range. A mutant (the scene's c1 10 % off) must lose the L2 order.
 """
 import math
 import os
@@ -76,7 +77,7 @@ def texts(dim):
     return _CACHE[dim]
 
 
-def config(dim, n, dt, c1=FHN["c1"]):
+def config(dim, n, dt, c1=FHN["c1"], refine=0):
     e = texts(dim)
     geo = "unit_square.geo" if dim == 2 else "unit_box.geo"
     params = f"{{n: {n}, quad: 0}}" if dim == 2 else f"{{n: {n}, hex: 0}}"
@@ -91,6 +92,7 @@ electrophysiology:
   capacitance: {CM}
   dt: {dt!r}
   theta: 0.5
+  refine: {refine}
   fibers: {{f: [1, 0, 0], s: [0, 1, 0]}}
   source: {q(e["current"])}
 time: {{t_end: {T_END!r}, dt: {T_END / 10!r}, cell_integrator: rush_larsen}}
@@ -108,32 +110,37 @@ def run(exe, out, name, text):
 
 
 # Expected orders, the observed one asserted in [order - 0.25, order + 0.5]: in h, P1 gives 2 (L2)
-# and 1 (H1); in dt, Godunov splitting is first order (the H1 error reaches the mesh's first).
-EXPECTED = {("h", "e_V_L2"): (2, 1.75, 2.5), ("h", "e_V_H1"): (1, 0.75, 1.5), ("dt", "e_V_L2"): (1, 0.75, 1.5)}
+# and 1 (H1), on meshes read or refined; in dt, Godunov splitting is first order (the H1 error
+# reaches the mesh's first).
+EXPECTED = {("h", "e_V_L2"): (2, 1.75, 2.5), ("h", "e_V_H1"): (1, 0.75, 1.5), ("dt", "e_V_L2"): (1, 0.75, 1.5),
+            ("refine", "e_V_L2"): (2, 1.75, 2.5), ("refine", "e_V_H1"): (1, 0.75, 1.5)}
 MUTANT_C1 = FHN["c1"] * 1.1
 
 
 def ladders(quick):
-    """(kind, dim, [(n, dt)], mutant)"""
+    """(kind, dim, [(n, dt, refine)], mutant)"""
     if quick:
-        return [("h", 2, [(16, 2e-6), (32, 2e-6)], False), ("dt", 2, [(128, 8e-5), (128, 4e-5)], False),
-                ("h", 2, [(16, 2e-6), (32, 2e-6)], True)]
-    return [("h", 2, [(8, 1e-6), (16, 1e-6), (32, 1e-6), (64, 1e-6)], False),
-            ("dt", 2, [(256, 1.6e-4), (256, 8e-5), (256, 4e-5), (256, 2e-5)], False),
-            ("h", 3, [(4, 2e-6), (8, 2e-6), (16, 2e-6)], False),
-            ("h", 2, [(16, 1e-6), (32, 1e-6), (64, 1e-6)], True)]
+        return [("h", 2, [(16, 2e-6, 0), (32, 2e-6, 0)], False), ("dt", 2, [(128, 8e-5, 0), (128, 4e-5, 0)], False),
+                ("refine", 2, [(8, 2e-6, 1), (8, 2e-6, 2)], False), ("h", 2, [(16, 2e-6, 0), (32, 2e-6, 0)], True)]
+    return [("h", 2, [(8, 1e-6, 0), (16, 1e-6, 0), (32, 1e-6, 0), (64, 1e-6, 0)], False),
+            ("dt", 2, [(256, 1.6e-4, 0), (256, 8e-5, 0), (256, 4e-5, 0), (256, 2e-5, 0)], False),
+            ("h", 3, [(4, 2e-6, 0), (8, 2e-6, 0), (16, 2e-6, 0)], False),
+            ("refine", 2, [(8, 1e-6, 0), (8, 1e-6, 1), (8, 1e-6, 2), (8, 1e-6, 3)], False),
+            ("refine", 3, [(4, 2e-6, 0), (4, 2e-6, 1), (4, 2e-6, 2)], False),
+            ("h", 2, [(16, 1e-6, 0), (32, 1e-6, 0), (64, 1e-6, 0)], True)]
 
 
 def study(exe, out, quick, check, csv_path=None):
     rows, problems = [], []
     for kind, dim, points, mutant in ladders(quick):
         prev = None
-        for n, dt in points:
-            name = f"mms_ep_{dim}d_n{n}_dt{dt:g}" + ("_c1+10%" if mutant else "")
-            r = run(exe, out, name, config(dim, n, dt, MUTANT_C1 if mutant else FHN["c1"]))
-            row = {"ladder": kind, "mutant": "c1+10%" if mutant else "", "dim": dim, "n": n, "h": 1 / n, "dt": dt, **r}
+        for n, dt, refine in points:
+            name = f"mms_ep_{dim}d_n{n}_r{refine}_dt{dt:g}" + ("_c1+10%" if mutant else "")
+            r = run(exe, out, name, config(dim, n, dt, MUTANT_C1 if mutant else FHN["c1"], refine))
+            row = {"ladder": kind, "mutant": "c1+10%" if mutant else "", "dim": dim, "n": n, "refine": refine,
+                   "h": 1 / (n * 2 ** refine), "dt": dt, **r}
             for key in ("e_V_L2", "e_V_H1"):
-                ratio = (prev["h"] / row["h"] if kind == "h" else prev["dt"] / row["dt"]) if prev else 1
+                ratio = (prev["dt"] / row["dt"] if kind == "dt" else prev["h"] / row["h"]) if prev else 1
                 row["order_" + key] = "" if prev is None else round(math.log(prev[key] / row[key]) / math.log(ratio), 3)
             rows.append(row)
             print(", ".join(f"{k} {v}" for k, v in row.items()), flush=True)

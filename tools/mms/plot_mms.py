@@ -65,7 +65,7 @@ def main():
         norms = [k for k in rows[0] if k.startswith("e_")]
         groups = ladders(rows)
         plot(os.path.join(results, name + "_convergence.png"), groups, norms,
-             lambda kind, r: float(r["h"] if kind == "h" else r["dt"]), "h (mm), or dt (s) for the dt ladders")
+             lambda kind, r: float(r["dt"] if kind == "dt" else r["h"]), "h (mm), or dt (s) for the dt ladders")
         plot(os.path.join(results, name + "_work.png"), groups, norms, lambda kind, r: float(r["wall_time_s"]),
              "wall time (s, 1 process)")
         print(f"wrote {name}_convergence.png, {name}_work.png")

@@ -13,7 +13,7 @@ class ElectrophysiologyPoint : public Probe {
     require(scene.electrophysiology, block, "an electrophysiology block");
     point_ = read_probe_point(block, scene, name());
   }
-  void bind(const ProbeInputs& in) override { tracked_ = in.ep->track_point(point_.here, point_.cell, point_.N); }
+  void bind(const ProbeInputs& in) override { tracked_ = in.ep->track_point(point_.here, point_.cell, point_.N, point_.X); }
   std::vector<double> evaluate(const ProbeInputs& in) const override {
     return {activation_time_ ? in.ep->point_activation_time(tracked_) : in.ep->point_potential(tracked_)};
   }

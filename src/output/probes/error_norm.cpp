@@ -93,9 +93,10 @@ class ErrorNorm : public Probe {
   }
 
  private:
-  // This rank's part of the squared norm of V_h - V over the monodomain's cells (P1 on corners).
+  // This rank's part of the squared norm of V_h - V over the monodomain's cells (P1 on corners, on
+  // the mesh it runs on).
   double potential_error(const ProbeInputs& in) const {
-    const Mesh& mesh = in.mesh;
+    const Mesh& mesh = in.ep->mesh();
     const auto& cells = in.ep->dofs().my_cells;
     std::vector<std::int64_t> nodes;
     for (auto c : cells)

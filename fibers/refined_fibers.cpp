@@ -1,0 +1,21 @@
+#include "fibers/refined_fibers.hpp"
+
+namespace poroheart {
+
+FiberField refined_fibers(const FiberField& field, const Mesh& coarse, const Refinement& r) {
+  FiberField out = field;
+  if (field.location == FiberField::Location::Cell) {
+    out.frames.clear();
+    for (const FiberFrame& fr : field.frames) out.frames.insert(out.frames.end(), static_cast<std::size_t>(r.children), fr);
+  } else if (field.location == FiberField::Location::Node) {
+    for (const auto& n : r.new_nodes) {
+      Eigen::VectorXd N = Eigen::VectorXd::Zero(nodes_per_cell(coarse.cells.type));
+      N(n.a) = N(n.b) = 0.5;
+      const auto cell = coarse.cells.cell(n.cell);
+      out.frames.push_back(frame_at(field, coarse, n.cell, N, 0.5 * (coarse.X[cell[n.a]] + coarse.X[cell[n.b]])));
+    }
+  }
+  return out;
+}
+
+}  // namespace poroheart

@@ -1,0 +1,166 @@
+// Uniform refinement (mesh/refine.hpp): conforming children that fill their parents, boundary
+// facets refined with their tags, new nodes where linear fields are exact, and the child that
+// holds a point.
+#include <gtest/gtest.h>
+#include <mpi.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+#include <random>
+
+#include "core/errors.hpp"
+#include "fibers/refined_fibers.hpp"
+#include "mesh/read_mesh.hpp"
+#include "mesh/refine.hpp"
+
+using namespace poroheart;
+
+namespace {
+
+Mesh generated(const std::string& geo, const std::map<std::string, double>& parameters, int order) {
+  const auto dir = std::filesystem::temp_directory_path() / "poroheart_refine";
+  std::filesystem::create_directories(dir);
+  const auto file = dir / (geo + std::to_string(order) + ".msh");
+  generate_mesh(std::filesystem::path(PORO_SOURCE_DIR) / "meshes" / (geo + ".geo"), parameters, order, file);
+  Mesh m = read_mesh(file);
+  keep_whole(m);
+  return m;
+}
+
+double signed_volume(const Mesh& m, std::size_t c) {
+  const auto n = m.cells.cell(c);
+  if (m.dim == 2) return 0.5 * (m.X[n[1]] - m.X[n[0]]).cross(m.X[n[2]] - m.X[n[0]]).z();
+  return (m.X[n[1]] - m.X[n[0]]).cross(m.X[n[2]] - m.X[n[0]]).dot(m.X[n[3]] - m.X[n[0]]) / 6.0;
+}
+
+// The faces (3D) or edges (2D) of the cells, each as its sorted nodes, with the number of cells
+// that have it.
+std::map<std::vector<std::int64_t>, int> face_counts(const Mesh& m) {
+  std::map<std::vector<std::int64_t>, int> faces;
+  for (std::size_t c = 0; c < m.cells.size(); ++c)
+    for (const auto& f : cell_faces(m.cells.type)) {
+      std::vector<std::int64_t> key;
+      for (int a : f) key.push_back(m.cells.cell(c)[a]);
+      std::sort(key.begin(), key.end());
+      ++faces[key];
+    }
+  return faces;
+}
+
+void expect_conforming_children(const Mesh& coarse, const Refinement& r) {
+  const Mesh& fine = r.mesh;
+  ASSERT_EQ(fine.cells.size(), coarse.cells.size() * static_cast<std::size_t>(r.children));
+  EXPECT_EQ(fine.global_cells, coarse.global_cells * r.children);
+  EXPECT_EQ(fine.global_nodes, static_cast<std::int64_t>(fine.X.size()));
+  for (std::size_t c = 0; c < coarse.cells.size(); ++c) {
+    double children = 0.0;
+    for (int k = 0; k < r.children; ++k) {
+      const std::size_t f = c * static_cast<std::size_t>(r.children) + static_cast<std::size_t>(k);
+      const double v = signed_volume(fine, f);
+      EXPECT_GT(v, 0.0) << "child " << k << " of cell " << c << " is inverted";
+      children += v;
+      EXPECT_EQ(fine.cells.tags[f], coarse.cells.tags[c]);
+    }
+    if (coarse.cells.type == CellType::Tet4 || coarse.cells.type == CellType::Tri3)
+      EXPECT_NEAR(children, signed_volume(coarse, c), 1e-12 * std::abs(signed_volume(coarse, c)));
+  }
+  // Conforming: no face is shared by more than two cells, and those with one (the boundary) are
+  // four (two) times the coarse mesh's: a node duplicated on a shared edge would open faces.
+  int coarse_boundary = 0, fine_boundary = 0;
+  for (const auto& [face, n] : face_counts(coarse)) coarse_boundary += n == 1;
+  for (const auto& [face, n] : face_counts(fine)) {
+    EXPECT_LE(n, 2);
+    fine_boundary += n == 1;
+  }
+  EXPECT_EQ(fine_boundary, coarse_boundary * (coarse.dim == 3 ? 4 : 2));
+  // The tagged facets: each refined with its tag.
+  std::map<int, int> coarse_tags, fine_tags;
+  for (int t : coarse.facets.tags) ++coarse_tags[t];
+  for (int t : fine.facets.tags) ++fine_tags[t];
+  for (const auto& [t, n] : coarse_tags) EXPECT_EQ(fine_tags[t], n * (coarse.dim == 3 ? 4 : 2));
+}
+
+}  // namespace
+
+TEST(Refine, TetrahedraIntoEightConformingChildren) {
+  const Mesh coarse = generated("land_ellipsoid", {{"h", 4.0}}, 1);
+  const Refinement r = refine_uniformly(coarse, MPI_COMM_SELF);
+  EXPECT_EQ(r.children, 8);
+  EXPECT_EQ(r.mesh.cells.type, CellType::Tet4);
+  EXPECT_EQ(r.mesh.X.size(), coarse.X.size() + r.new_nodes.size());
+  expect_conforming_children(coarse, r);
+  const Refinement twice = refine_uniformly(r.mesh, MPI_COMM_SELF);
+  expect_conforming_children(r.mesh, twice);
+}
+
+TEST(Refine, TrianglesIntoFour) {
+  const Mesh coarse = generated("unit_square", {{"n", 3.0}, {"quad", 0.0}}, 1);
+  const Refinement r = refine_uniformly(coarse, MPI_COMM_SELF);
+  EXPECT_EQ(r.children, 4);
+  expect_conforming_children(coarse, r);
+  EXPECT_EQ(r.mesh.X.size(), 7u * 7u);  // the structured 3 x 3 square refined: a 6 x 6 grid of squares
+}
+
+TEST(Refine, QuadraticTetrahedraOnTheirOwnNodes) {
+  const Mesh coarse = generated("land_ellipsoid", {{"h", 5.0}}, 2);
+  const Refinement r = refine_uniformly(coarse, MPI_COMM_SELF);
+  EXPECT_EQ(r.mesh.X.size(), coarse.X.size());
+  EXPECT_TRUE(r.new_nodes.empty());
+  EXPECT_EQ(r.mesh.facets.type, CellType::Tri3);
+  expect_conforming_children(coarse, r);
+}
+
+TEST(Refine, LinearFieldsExactAtNewNodes) {
+  const Mesh coarse = generated("land_ellipsoid", {{"h", 4.0}}, 1);
+  const Refinement r = refine_uniformly(coarse, MPI_COMM_SELF);
+  auto f = [](const Vec3& X) { return 0.3 * X.x() - 1.7 * X.y() + 0.25 * X.z() + 2.0; };
+  std::vector<double> values;
+  for (const auto& X : coarse.X) values.push_back(f(X));
+  const std::vector<double> fine = refined_node_values(coarse, r, values);
+  ASSERT_EQ(fine.size(), r.mesh.X.size());
+  for (std::size_t n = 0; n < fine.size(); ++n) EXPECT_NEAR(fine[n], f(r.mesh.X[n]), 1e-10);
+}
+
+TEST(Refine, ChildHoldingAPoint) {
+  const Mesh coarse = generated("land_ellipsoid", {{"h", 4.0}}, 1);
+  const Refinement once = refine_uniformly(coarse, MPI_COMM_SELF);
+  const Refinement twice = refine_uniformly(once.mesh, MPI_COMM_SELF);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (std::size_t c = 0; c < coarse.cells.size(); c += 37) {
+    double w[4] = {u(rng), u(rng), u(rng), u(rng)};
+    const double sum = w[0] + w[1] + w[2] + w[3];
+    Vec3 X = Vec3::Zero();
+    for (int a = 0; a < 4; ++a) X += w[a] / sum * coarse.X[coarse.cells.cell(c)[a]];
+    const auto [child, N] = child_holding(twice.mesh, 64, c, X);
+    EXPECT_EQ(child / 64, c);
+    EXPECT_GE(N.minCoeff(), -1e-12);
+    Vec3 back = Vec3::Zero();
+    for (int a = 0; a < 4; ++a) back += N(a) * twice.mesh.X[twice.mesh.cells.cell(child)[a]];
+    EXPECT_LT((back - X).norm(), 1e-10);
+  }
+}
+
+TEST(Refine, NodeFibersInterpolatedOrthonormal) {
+  const Mesh coarse = generated("land_ellipsoid", {{"h", 4.0}}, 1);
+  const Refinement r = refine_uniformly(coarse, MPI_COMM_SELF);
+  FiberField field;
+  field.location = FiberField::Location::Node;
+  for (const auto& X : coarse.X) field.frames.push_back(orthonormal_frame(Vec3(1.0, 0.1 * X.z(), 0.0), Vec3::UnitZ()));
+  const FiberField fine = refined_fibers(field, coarse, r);
+  ASSERT_EQ(fine.frames.size(), r.mesh.X.size());
+  for (std::size_t n = 0; n < fine.frames.size(); ++n) {
+    const FiberFrame& fr = fine.frames[n];
+    EXPECT_NEAR(fr.f.norm(), 1.0, 1e-12);
+    EXPECT_NEAR(fr.f.dot(fr.s), 0.0, 1e-12);
+    // The rule's own frame at the new node, to the interpolation's error (f varies slowly).
+    const FiberFrame exact = orthonormal_frame(Vec3(1.0, 0.1 * r.mesh.X[n].z(), 0.0), Vec3::UnitZ());
+    EXPECT_GT(std::abs(fr.f.dot(exact.f)), 1.0 - 1e-3);
+  }
+}
+
+TEST(Refine, HexahedraRefused) {
+  Mesh hex = generated("unit_box", {{"n", 2.0}, {"hex", 1.0}}, 1);
+  EXPECT_THROW(refine_uniformly(hex, MPI_COMM_SELF), InputError);
+}
