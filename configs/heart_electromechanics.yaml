@@ -42,9 +42,11 @@ electrophysiology:
   # before it, to the seed's stiff tissue (c1 = 4 MPa): 500 kPa for the paper's 120.
   tension_model: {type: land_2017, T_ref: 500.0}   # stretch_feedback: true (the default)
   # Monodomain conductivities (S/m): 10x the Niederer benchmark's (0.1334, 0.0176), so that the
-  # coarse mesh resolves the wave front; the apex-stimulated ventricles then activate in ~80 ms,
-  # as measured in human hearts (Durrer et al. 1970). A fast endocardial layer (d < 0.1, 4x along
-  # and 10x across the fibres) stands in for the Purkinje network.
+  # coarse mesh resolves the wave front (the last node activates at 53 ms at h = 4). A fast
+  # endocardial layer (d < 0.1, 4x along and 10x across the fibres) stands in for the Purkinje
+  # network. With the physiological conductivities the front needs its own finer mesh:
+  # `refine: 2` (EP at 1 mm on the solid's 4 mm mesh, the solid's cost unchanged; the last node
+  # at 108 ms; tools/bench/heart_ep_resolution.py, docs/electrophysiology.md).
   conductivity: {fiber: 1.334, sheet: 0.176, normal: 0.176}
   transmural_conductivity:
     - {until: 0.1, fiber: 5.336, sheet: 1.76, normal: 1.76}

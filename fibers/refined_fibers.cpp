@@ -10,9 +10,13 @@ FiberField refined_fibers(const FiberField& field, const Mesh& coarse, const Ref
   } else if (field.location == FiberField::Location::Node) {
     for (const auto& n : r.new_nodes) {
       Eigen::VectorXd N = Eigen::VectorXd::Zero(nodes_per_cell(coarse.cells.type));
-      N(n.a) = N(n.b) = 0.5;
+      Vec3 X = Vec3::Zero();
       const auto cell = coarse.cells.cell(n.cell);
-      out.frames.push_back(frame_at(field, coarse, n.cell, N, 0.5 * (coarse.X[cell[n.a]] + coarse.X[cell[n.b]])));
+      for (int k = 0; k < n.count; ++k) {
+        N(n.corners[k]) = 1.0 / n.count;
+        X += coarse.X[cell[n.corners[k]]] / n.count;
+      }
+      out.frames.push_back(frame_at(field, coarse, n.cell, N, X));
     }
   }
   return out;

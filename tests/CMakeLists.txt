@@ -348,6 +348,11 @@ add_test(NAME niederer_coarse COMMAND ${CHECK_RUN} expect $<TARGET_FILE:porohear
 add_test(NAME niederer_mpi COMMAND ${CHECK_RUN} parallel $<TARGET_FILE:poroheart> ${BENCH}/niederer.yaml
          ${VOUT}/niederer_mpi --set mesh.parameters.h=0.5 --set time.t_end=0.04 --set electrophysiology.linear_rtol=1e-12
          --np 2 --rtol 1e-8)
+# The monodomain on its own refinement: the Hex8 slab at dx 1 refined once is the slab generated
+# at dx 0.5 (activation times to round-off), which the unrefined dx 1 slab is not.
+add_test(NAME ep_refine COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verification/ep_refine.py
+         $<TARGET_FILE:poroheart> ${VOUT}/ep_refine ${CMAKE_SOURCE_DIR})
+set_tests_properties(ep_refine PROPERTIES LABELS "coarse" TIMEOUT 300)
 # The monodomain on its own refinement of the mesh (electrophysiology.refine): the new nodes'
 # numbers and owners come from the file's ids, so 3 ranks give what 1 gives, activation times too.
 add_test(NAME niederer_refined_mpi COMMAND ${CHECK_RUN} parallel $<TARGET_FILE:poroheart> ${BENCH}/niederer.yaml

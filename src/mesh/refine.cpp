@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <limits>
 #include <string>
 
 #include "core/errors.hpp"
@@ -9,12 +10,16 @@
 namespace poroheart {
 namespace {
 
-using Key = std::array<std::int64_t, 2>;  // an edge by the ids of its ends in the file, lower first
+constexpr std::int64_t kUnused = std::numeric_limits<std::int64_t>::max();
 
-struct Edge {
+// A new node by the file ids of the corners it is the centre of, sorted (an edge's two, a
+// quadrilateral face's four, a hexahedron's eight), the rest kUnused.
+using Key = std::array<std::int64_t, 8>;
+
+struct NewNode {
   Key key;
-  std::size_t cell;  // a cell of the part that has the edge, and the edge's corners in it (a: the lower id)
-  int a, b;
+  Refinement::CornerMean mean;  // the corners of a cell of the part it is the centre of
+  std::int64_t first;           // the part's node of key[0]
 };
 
 // A cell's corners, then the mid nodes of its edges in mid_edge_corners' order (Tet10 / Tri6).
@@ -25,6 +30,53 @@ constexpr std::array<std::array<int, 2>, 3> kDiagonals{{{4, 9}, {6, 8}, {7, 5}}}
 constexpr std::array<std::array<int, 4>, 3> kCycles{{{6, 7, 8, 5}, {4, 5, 9, 7}, {4, 6, 9, 8}}};
 constexpr std::array<std::array<int, 3>, 4> kTriangles{{{0, 3, 5}, {3, 1, 4}, {5, 4, 2}, {3, 4, 5}}};
 constexpr std::array<std::array<int, 2>, 2> kSegments{{{0, 2}, {2, 1}}};
+// The corners of a hexahedron (quadrilateral: the first four, z unused) in VTK order, as 0/1 along
+// x, y, z of its reference cube.
+constexpr std::array<std::array<int, 3>, 8> kBoxCorners{
+    {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}}};
+
+bool is_box(CellType t) { return t == CellType::Hex8 || t == CellType::Quad4; }
+int box_dim(CellType t) { return t == CellType::Hex8 ? 3 : t == CellType::Quad4 ? 2 : 1; }
+
+// The corners of a box cell (Hex8, Quad4, or a Line2 as a 1D box) at lattice point p of its
+// refinement (0, 1, 2 along each axis: a corner's side, between them, the other side).
+Refinement::CornerMean box_corners(CellType type, std::size_t cell, const std::array<int, 3>& p) {
+  Refinement::CornerMean m{cell, {}, 0};
+  const int dim = box_dim(type), corners = corner_count(type);
+  for (int a = 0; a < corners; ++a) {
+    bool on = true;
+    for (int k = 0; k < dim; ++k) on = on && (p[k] == 1 || p[k] == 2 * kBoxCorners[a][k]);
+    if (on) m.corners[m.count++] = a;
+  }
+  return m;
+}
+
+// The sets of corners of a cell that get a new node: the edges of a simplex; the edges, faces and
+// centre of a box (every lattice point of its refinement that is not a corner).
+std::vector<Refinement::CornerMean> new_node_sets(CellType type, std::size_t cell) {
+  std::vector<Refinement::CornerMean> sets;
+  if (!is_box(type)) {
+    for (const auto& [a, b] : mid_edge_corners(type == CellType::Tet4 ? CellType::Tet10 : CellType::Tri6))
+      sets.push_back({cell, {a, b}, 2});
+    return sets;
+  }
+  const int dim = box_dim(type);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      for (int k = 0; k < (dim == 3 ? 3 : 1); ++k) {
+        const Refinement::CornerMean m = box_corners(type, cell, {i, j, k});
+        if (m.count > 1) sets.push_back(m);
+      }
+  return sets;
+}
+
+Key key_of(const Mesh& mesh, std::span<const std::int64_t> nodes, const Refinement::CornerMean& m) {
+  Key key;
+  key.fill(kUnused);
+  for (int i = 0; i < m.count; ++i) key[i] = mesh.global_node[nodes[m.corners[i]]];
+  std::sort(key.begin(), key.end());  // kUnused last
+  return key;
+}
 
 // send[q] to rank q; returns what each rank sent here (collective).
 std::vector<std::vector<std::int64_t>> send_to_ranks(const std::vector<std::vector<std::int64_t>>& send, MPI_Comm comm) {
@@ -50,55 +102,59 @@ std::vector<std::vector<std::int64_t>> send_to_ranks(const std::vector<std::vect
   return received;
 }
 
-// The part's edges, each once, in the order of their keys.
-std::vector<Edge> part_edges(const Mesh& mesh) {
-  const auto table = mid_edge_corners(mesh.cells.type == CellType::Tet4 ? CellType::Tet10 : CellType::Tri6);
-  std::vector<Edge> edges;
+// The part's new nodes, each once, in the order of their keys.
+std::vector<NewNode> part_new_nodes(const Mesh& mesh) {
+  std::vector<NewNode> nodes;
   for (std::size_t c = 0; c < mesh.cells.size(); ++c) {
     const auto cell = mesh.cells.cell(c);
-    for (const auto& [a, b] : table) {
-      const std::int64_t ga = mesh.global_node[cell[a]], gb = mesh.global_node[cell[b]];
-      edges.push_back(ga < gb ? Edge{{ga, gb}, c, a, b} : Edge{{gb, ga}, c, b, a});
+    for (const auto& m : new_node_sets(mesh.cells.type, c)) {
+      std::int64_t first = cell[m.corners[0]];
+      for (int k = 1; k < m.count; ++k)
+        if (mesh.global_node[cell[m.corners[k]]] < mesh.global_node[first]) first = cell[m.corners[k]];
+      nodes.push_back({key_of(mesh, cell, m), m, first});
     }
   }
-  std::sort(edges.begin(), edges.end(), [](const Edge& x, const Edge& y) { return x.key < y.key; });
-  edges.erase(std::unique(edges.begin(), edges.end(), [](const Edge& x, const Edge& y) { return x.key == y.key; }),
-              edges.end());
-  return edges;
+  std::sort(nodes.begin(), nodes.end(), [](const NewNode& x, const NewNode& y) { return x.key < y.key; });
+  nodes.erase(std::unique(nodes.begin(), nodes.end(), [](const NewNode& x, const NewNode& y) { return x.key == y.key; }),
+              nodes.end());
+  return nodes;
 }
 
-std::size_t edge_index(const std::vector<Edge>& edges, const Key& key) {
-  const auto it = std::lower_bound(edges.begin(), edges.end(), key, [](const Edge& e, const Key& k) { return e.key < k; });
-  return static_cast<std::size_t>(it - edges.begin());
+std::size_t index_of(const std::vector<NewNode>& nodes, const Key& key) {
+  const auto it =
+      std::lower_bound(nodes.begin(), nodes.end(), key, [](const NewNode& e, const Key& k) { return e.key < k; });
+  return static_cast<std::size_t>(it - nodes.begin());
 }
 
-// New nodes at the midpoints of the part's edges of a linear mesh: their coordinates, ids, owners
-// and indices in their owners' parts (collective). Returns the part's edges (new node i: edges[i]).
-std::vector<Edge> add_edge_nodes(const Mesh& coarse, Mesh& fine, MPI_Comm comm) {
+// The new nodes of a linear mesh: their coordinates, ids, owners and indices in their owners'
+// parts (collective). Returns the part's new nodes (node coarse.X.size() + i: nodes[i]). A new
+// node's owner is the owner of its key's first corner (the lowest id), which holds every cell
+// around that corner; its id follows from the number of new nodes with lower first corners
+// (summed over ranks holding blocks of ids) and its place among those with the same one.
+std::vector<NewNode> add_new_nodes(const Mesh& coarse, Mesh& fine, MPI_Comm comm) {
   int rank = 0, ranks = 1;
   MPI_Comm_rank(comm, &rank);
   MPI_Comm_size(comm, &ranks);
-  const std::vector<Edge> edges = part_edges(coarse);
+  const std::vector<NewNode> nodes = part_new_nodes(coarse);
   const auto n_coarse = static_cast<std::int64_t>(coarse.X.size());
-  auto owner = [&](const Edge& e) { return coarse.node_owner[coarse.cells.cell(e.cell)[e.a]]; };
+  std::vector<int> owners(nodes.size());
+  for (std::size_t i = 0; i < nodes.size(); ++i) owners[i] = coarse.node_owner[nodes[i].first];
 
-  // Each owner counts the edges whose lower end it owns (it holds all of them); the counts, summed
-  // in the order of the ends' ids over ranks holding blocks of ids, give each end its first new id.
   const std::int64_t G = coarse.global_nodes;
   std::vector<std::int64_t> block_start(static_cast<std::size_t>(ranks) + 1);
   for (int q = 0; q <= ranks; ++q) block_start[q] = G * q / ranks;
   auto block_of = [&](std::int64_t id) {
     return static_cast<int>(std::upper_bound(block_start.begin(), block_start.end(), id) - block_start.begin()) - 1;
   };
-  std::vector<std::size_t> group_begin;  // my owned ends' runs of edges in `edges`
+  std::vector<std::size_t> group_begin;  // my owned first corners' runs of nodes
   std::vector<std::vector<std::int64_t>> counts(ranks);
-  for (std::size_t i = 0; i < edges.size();) {
+  for (std::size_t i = 0; i < nodes.size();) {
     std::size_t j = i;
-    while (j < edges.size() && edges[j].key[0] == edges[i].key[0]) ++j;
-    if (owner(edges[i]) == rank) {
+    while (j < nodes.size() && nodes[j].key[0] == nodes[i].key[0]) ++j;
+    if (owners[i] == rank) {
       group_begin.push_back(i);
-      counts[block_of(edges[i].key[0])].insert(counts[block_of(edges[i].key[0])].end(),
-                                               {edges[i].key[0], static_cast<std::int64_t>(j - i)});
+      auto& to = counts[block_of(nodes[i].key[0])];
+      to.insert(to.end(), {nodes[i].key[0], static_cast<std::int64_t>(j - i)});
     }
     i = j;
   }
@@ -122,44 +178,49 @@ std::vector<Edge> add_edge_nodes(const Mesh& coarse, Mesh& fine, MPI_Comm comm) 
       firsts[q].push_back(G + before + first[in_block[q][k] - block_start[rank]]);
   const auto my_firsts = send_to_ranks(firsts, comm);
 
-  const std::size_t n_new = edges.size();
+  const std::size_t n_new = nodes.size();
   std::vector<std::int64_t> id(n_new, -1), index(n_new, -1);
   std::vector<std::size_t> at(ranks, 0);
   for (auto g : group_begin) {
-    const int q = block_of(edges[g].key[0]);
+    const int q = block_of(nodes[g].key[0]);
     const std::int64_t start = my_firsts[q][at[q]++];
-    for (std::size_t i = g; i < n_new && edges[i].key[0] == edges[g].key[0]; ++i) {
+    for (std::size_t i = g; i < n_new && nodes[i].key[0] == nodes[g].key[0]; ++i) {
       id[i] = start + static_cast<std::int64_t>(i - g);
       index[i] = n_coarse + static_cast<std::int64_t>(i);
     }
   }
   // The other new nodes of my part: their ids and indices from their owners.
   std::vector<std::vector<std::int64_t>> asked(ranks);
-  for (const Edge& e : edges)
-    if (owner(e) != rank) asked[owner(e)].insert(asked[owner(e)].end(), e.key.begin(), e.key.end());
+  for (std::size_t i = 0; i < n_new; ++i)
+    if (owners[i] != rank) asked[owners[i]].insert(asked[owners[i]].end(), nodes[i].key.begin(), nodes[i].key.end());
   const auto questions = send_to_ranks(asked, comm);
   std::vector<std::vector<std::int64_t>> answers(ranks);
   for (int q = 0; q < ranks; ++q)
-    for (std::size_t k = 0; k < questions[q].size(); k += 2) {
-      const std::size_t i = edge_index(edges, {questions[q][k], questions[q][k + 1]});
+    for (std::size_t k = 0; k < questions[q].size(); k += 8) {
+      Key key;
+      std::copy(questions[q].begin() + static_cast<std::ptrdiff_t>(k),
+                questions[q].begin() + static_cast<std::ptrdiff_t>(k + 8), key.begin());
+      const std::size_t i = index_of(nodes, key);
       answers[q].insert(answers[q].end(), {id[i], index[i]});
     }
   const auto replies = send_to_ranks(answers, comm);
   std::fill(at.begin(), at.end(), 0);
   for (std::size_t i = 0; i < n_new; ++i) {
-    const int q = owner(edges[i]);
+    const int q = owners[i];
     if (q != rank) {
       id[i] = replies[q][at[q]++];
       index[i] = replies[q][at[q]++];
     }
-    const auto cell = coarse.cells.cell(edges[i].cell);
-    fine.X.push_back(0.5 * (coarse.X[cell[edges[i].a]] + coarse.X[cell[edges[i].b]]));
+    const auto cell = coarse.cells.cell(nodes[i].mean.cell);
+    Eigen::Vector3d X = Eigen::Vector3d::Zero();
+    for (int k = 0; k < nodes[i].mean.count; ++k) X += coarse.X[cell[nodes[i].mean.corners[k]]];
+    fine.X.push_back(X / nodes[i].mean.count);
     fine.global_node.push_back(id[i]);
     fine.node_owner.push_back(q);
     fine.owner_index.push_back(index[i]);
   }
   fine.global_nodes = G + total;
-  return edges;
+  return nodes;
 }
 
 double volume(const Mesh& m, const std::array<std::int64_t, 4>& t) {
@@ -187,14 +248,13 @@ void split_tetrahedron(const Mesh& fine, const std::array<std::int64_t, 10>& v, 
 
 Refinement refine_uniformly(const Mesh& coarse, MPI_Comm comm) {
   const CellType type = coarse.cells.type;
-  const bool tets = type == CellType::Tet4 || type == CellType::Tet10;
-  if (!tets && type != CellType::Tri3 && type != CellType::Tri6)
-    throw InputError(coarse.source + ": only tetrahedra and triangles can be refined, and this mesh has " +
-                     std::string(cell_name(type)) + " cells");
+  if (type != CellType::Tet4 && type != CellType::Tet10 && type != CellType::Tri3 && type != CellType::Tri6 &&
+      !is_box(type))
+    throw InputError(coarse.source + ": " + std::string(cell_name(type)) + " cells cannot be refined");
   const bool quadratic = type == CellType::Tet10 || type == CellType::Tri6;
-  const int nc = corner_count(type), ne = tets ? 6 : 3;
+  const int dim = cell_dimension(type);
   Refinement r;
-  r.children = tets ? 8 : 4;
+  r.children = dim == 3 ? 8 : 4;
   Mesh& fine = r.mesh;
   fine.dim = coarse.dim;
   fine.region_names = coarse.region_names;
@@ -207,29 +267,51 @@ Refinement refine_uniformly(const Mesh& coarse, MPI_Comm comm) {
   fine.global_nodes = coarse.global_nodes;
   fine.global_cells = coarse.global_cells * r.children;
 
-  // The mid node of each edge: a quadratic cell's own, else a new one.
-  std::vector<Edge> edges;
+  std::vector<NewNode> added;
   if (!quadratic) {
-    edges = add_edge_nodes(coarse, fine, comm);
-    for (const Edge& e : edges) r.new_nodes.push_back({e.cell, e.a, e.b});
+    added = add_new_nodes(coarse, fine, comm);
+    for (const NewNode& n : added) r.new_nodes.push_back(n.mean);
   }
   const auto n_coarse = static_cast<std::int64_t>(coarse.X.size());
-  auto mid = [&](std::span<const std::int64_t> nodes, int corners, int e, int a, int b) {
-    if (quadratic) return nodes[corners + e];
-    const std::int64_t ga = coarse.global_node[nodes[a]], gb = coarse.global_node[nodes[b]];
-    return n_coarse + static_cast<std::int64_t>(edge_index(edges, {std::min(ga, gb), std::max(ga, gb)}));
+  // The node of the refined part at the centre of these corners of a coarse cell or facet.
+  auto node_at = [&](std::span<const std::int64_t> nodes, const Refinement::CornerMean& m) {
+    if (m.count == 1) return nodes[m.corners[0]];
+    return n_coarse + static_cast<std::int64_t>(index_of(added, key_of(coarse, nodes, m)));
   };
-  const auto table = mid_edge_corners(tets ? CellType::Tet10 : CellType::Tri6);
+  // A box's children (hexahedra, quadrilaterals, segments), each a scaled copy of it: child
+  // (i, j, k)'s corner a at lattice point (i, j, k) + a's place in the reference box.
+  auto split_box = [&](CellType t, std::span<const std::int64_t> nodes, std::vector<std::int64_t>& out) {
+    const int d = box_dim(t);
+    for (int k = 0; k < (d == 3 ? 2 : 1); ++k)
+      for (int j = 0; j < (d >= 2 ? 2 : 1); ++j)
+        for (int i = 0; i < 2; ++i)
+          for (int a = 0; a < corner_count(t); ++a) {
+            const std::array<int, 3> p{i + kBoxCorners[a][0], j + kBoxCorners[a][1], k + kBoxCorners[a][2]};
+            out.push_back(node_at(nodes, box_corners(t, 0, p)));
+          }
+  };
+  // A simplex's corners and its edges' mid nodes (Tet10 / Tri6 order).
+  auto with_mids = [&](CellType t, std::span<const std::int64_t> nodes) {
+    std::array<std::int64_t, 10> v{};
+    const int corners = corner_count(t);
+    const auto edges = mid_edge_corners(t == CellType::Tet4 || t == CellType::Tet10   ? CellType::Tet10
+                                        : t == CellType::Tri3 || t == CellType::Tri6 ? CellType::Tri6
+                                                                                     : CellType::Line3);
+    for (int a = 0; a < corners; ++a) v[a] = nodes[a];
+    for (std::size_t e = 0; e < edges.size(); ++e)
+      v[corners + e] = quadratic ? nodes[corners + e] : node_at(nodes, {0, {edges[e][0], edges[e][1]}, 2});
+    return v;
+  };
 
   fine.cells.type = linear_type(type);
   for (std::size_t c = 0; c < coarse.cells.size(); ++c) {
     const auto cell = coarse.cells.cell(c);
-    std::array<std::int64_t, 10> v{};
-    for (int a = 0; a < nc; ++a) v[a] = cell[a];
-    for (int e = 0; e < ne; ++e) v[nc + e] = mid(cell, nc, e, table[e][0], table[e][1]);
-    if (tets) {
-      split_tetrahedron(fine, v, fine.cells.nodes);
+    if (is_box(type)) {
+      split_box(type, cell, fine.cells.nodes);
+    } else if (dim == 3) {
+      split_tetrahedron(fine, with_mids(type, cell), fine.cells.nodes);
     } else {
+      const auto v = with_mids(type, cell);
       for (const auto& t : kTriangles) fine.cells.nodes.insert(fine.cells.nodes.end(), {v[t[0]], v[t[1]], v[t[2]]});
     }
     for (int k = 0; k < r.children; ++k) {
@@ -239,21 +321,22 @@ Refinement refine_uniformly(const Mesh& coarse, MPI_Comm comm) {
     }
   }
 
-  fine.facets.type = linear_type(coarse.facets.type);
-  const int fc = corner_count(coarse.facets.type);
-  const auto facet_table = mid_edge_corners(tets ? CellType::Tri6 : CellType::Line3);
+  const CellType facet = coarse.facets.type;
+  fine.facets.type = linear_type(facet);
+  const int facet_children = cell_dimension(facet) == 2 ? 4 : 2;
   for (std::size_t f = 0; f < coarse.facets.size(); ++f) {
-    const auto facet = coarse.facets.cell(f);
-    std::array<std::int64_t, 6> v{};
-    for (int a = 0; a < fc; ++a) v[a] = facet[a];
-    for (std::size_t e = 0; e < facet_table.size(); ++e)
-      v[fc + e] = mid(facet, fc, static_cast<int>(e), facet_table[e][0], facet_table[e][1]);
-    if (tets) {
-      for (const auto& t : kTriangles) fine.facets.nodes.insert(fine.facets.nodes.end(), {v[t[0]], v[t[1]], v[t[2]]});
+    const auto nodes = coarse.facets.cell(f);
+    if (facet == CellType::Quad4) {
+      split_box(facet, nodes, fine.facets.nodes);
     } else {
-      for (const auto& s : kSegments) fine.facets.nodes.insert(fine.facets.nodes.end(), {v[s[0]], v[s[1]]});
+      const auto v = with_mids(facet, nodes);
+      if (cell_dimension(facet) == 2) {
+        for (const auto& t : kTriangles) fine.facets.nodes.insert(fine.facets.nodes.end(), {v[t[0]], v[t[1]], v[t[2]]});
+      } else {
+        for (const auto& s : kSegments) fine.facets.nodes.insert(fine.facets.nodes.end(), {v[s[0]], v[s[1]]});
+      }
     }
-    for (int k = 0; k < (tets ? 4 : 2); ++k) fine.facets.tags.push_back(coarse.facets.tags[f]);
+    for (int k = 0; k < facet_children; ++k) fine.facets.tags.push_back(coarse.facets.tags[f]);
   }
   return r;
 }
@@ -262,31 +345,11 @@ std::vector<double> refined_node_values(const Mesh& coarse, const Refinement& r,
   std::vector<double> out(values);
   for (const auto& n : r.new_nodes) {
     const auto cell = coarse.cells.cell(n.cell);
-    out.push_back(0.5 * (values[cell[n.a]] + values[cell[n.b]]));
+    double sum = 0.0;
+    for (int k = 0; k < n.count; ++k) sum += values[cell[n.corners[k]]];
+    out.push_back(sum / n.count);
   }
   return out;
-}
-
-std::pair<std::size_t, Eigen::VectorXd> child_holding(const Mesh& fine, int children, std::size_t cell,
-                                                     const Eigen::Vector3d& X) {
-  const int dim = fine.dim, nn = dim + 1;
-  std::pair<std::size_t, Eigen::VectorXd> best{0, Eigen::VectorXd()};
-  double best_min = -1e300;
-  for (int k = 0; k < children; ++k) {
-    const std::size_t c = cell * static_cast<std::size_t>(children) + static_cast<std::size_t>(k);
-    const auto nodes = fine.cells.cell(c);
-    Eigen::MatrixXd J(dim, dim);
-    for (int a = 1; a < nn; ++a) J.col(a - 1) = (fine.X[nodes[a]] - fine.X[nodes[0]]).head(dim);
-    const Eigen::VectorXd xi = J.partialPivLu().solve((X - fine.X[nodes[0]]).head(dim));
-    Eigen::VectorXd N(nn);
-    N(0) = 1.0 - xi.sum();
-    N.tail(dim) = xi;
-    if (N.minCoeff() > best_min) {
-      best_min = N.minCoeff();
-      best = {c, N};
-    }
-  }
-  return best;
 }
 
 }  // namespace poroheart

@@ -3,20 +3,22 @@
 // mesh than the rest of the scene (electrophysiology's front): each tetrahedron into eight (Bey
 // 1995: the four corner tetrahedra and the inner octahedron cut along its shortest diagonal), each
 // triangle into four, through the mid-edge nodes: a quadratic cell's own (Tet10 -> 8 Tet4 on its
-// ten nodes), else new nodes at the edge midpoints. Boundary facets are refined with their cells
-// and keep their tags. The children of cell c are cells c k ... c k + k - 1 of the refined part
-// (k = 8 or 4), on the rank that assembled c, so that a field moves between the two meshes with no
+// ten nodes), else new nodes at the edge midpoints; each hexahedron into eight and quadrilateral
+// into four through new nodes at the centres of its edges, faces and itself (the mean of their
+// corners: the trilinear map's points there). Boundary facets are refined with their cells and
+// keep their tags. The children of cell c are cells c k ... c k + k - 1 of the refined part (k = 8
+// or 4), on the rank that assembled c, so that a field moves between the two meshes with no
 // communication.
 //
-// A new node is numbered after the file's nodes in the order of its edge's end ids (lower, then
-// upper), so that the numbering, and checkpoints with it, do not depend on the rank count; it is
-// owned by the owner of the edge's end with the lower id, whose part holds every cell around that
-// end (one layer of overlap), hence every cell around the edge.
+// A new node is numbered after the file's nodes in the order of the sorted file ids of its
+// corners (an edge's two, a face's four, a hexahedron's eight), so that the numbering, and
+// checkpoints with it, do not depend on the rank count; it is owned by the owner of its corner
+// with the lowest id, whose part holds every cell around that corner (one layer of overlap),
+// hence every cell that has the new node.
 #include <mpi.h>
 
-#include <Eigen/Dense>
+#include <array>
 #include <cstddef>
-#include <utility>
 #include <vector>
 
 #include "mesh/mesh.hpp"
@@ -26,22 +28,20 @@ namespace poroheart {
 struct Refinement {
   Mesh mesh;          // the refined part: the coarse part's nodes first, in their order, then the new ones
   int children = 1;   // cells of `mesh` per cell of the coarse part
-  struct EdgeNode {   // a new node: the midpoint of corners a and b of this cell of the coarse part
+  struct CornerMean {  // a new node: the centre of `count` corners of this cell of the coarse part
     std::size_t cell;
-    int a, b;
+    std::array<int, 8> corners;
+    int count;
   };
-  std::vector<EdgeNode> new_nodes;  // node coarse.X.size() + i
+  std::vector<CornerMean> new_nodes;  // node coarse.X.size() + i
 };
 
-// Collective over comm. InputError (naming the mesh) for cells other than tetrahedra and triangles.
+// Collective over comm. Tet4, Tet10, Tri3, Tri6, Hex8, Quad4 cells (InputError naming the mesh for
+// others).
 Refinement refine_uniformly(const Mesh& coarse, MPI_Comm comm);
 
-// A field given at the coarse part's nodes, at the refined part's nodes (linear along the edges).
+// A field given at the coarse part's nodes, at the refined part's nodes (the mean of the new
+// node's corners: the linear or multilinear interpolation there).
 std::vector<double> refined_node_values(const Mesh& coarse, const Refinement& r, const std::vector<double>& values);
-
-// The cell of `fine` (a refinement with `children` cells per coarse cell) among the children of
-// coarse cell `cell` that holds reference point X, and its shape functions there (P1).
-std::pair<std::size_t, Eigen::VectorXd> child_holding(const Mesh& fine, int children, std::size_t cell,
-                                                     const Eigen::Vector3d& X);
 
 }  // namespace poroheart

@@ -10,6 +10,7 @@
 #include "core/collectively.hpp"
 #include "core/errors.hpp"
 #include "core/petsc_error.hpp"
+#include "fem/locate_point.hpp"
 #include "fem/reference_element.hpp"
 #include "fibers/rule_ldrb.hpp"
 #include "fibers/refined_fibers.hpp"

@@ -108,8 +108,8 @@ struct ElectrophysiologyOptions {
 // With options.refine the monodomain runs on its own refinement of the solid's mesh: each solid
 // cell's children on the same rank, the fibers and the transmural values carried onto it. What it
 // hands the solid per cell (tension, V_m and Ca_i) is then the mean over the cell's children (its
-// L2 projection on the cell: the children have equal volumes), and its node fields at the solid's
-// nodes are those of the same nodes of the refinement.
+// L2 projection on the cell where the children have equal volumes, as in straight-sided cells),
+// and its node fields at the solid's nodes are those of the same nodes of the refinement.
 class Monodomain {
  public:
   // Assembles M and K on the cells this rank owns (same partition as the solid).

@@ -26,7 +26,7 @@
 //     capacitance: 1.0           # C_m (uF/cm^2)
 //     dt: 1.0e-5                 # splitting step (s)
 //     refine: 0                  # on the scene's mesh refined uniformly this many times (each halves h;
-//                                # tetrahedra and triangles; a Tet10 mesh's first refinement uses its nodes)
+//                                # a Tet10 mesh's first refinement uses its nodes)
 //     theta: 0.5                 # diffusion
 //     mass: consistent | lumped
 //     threshold: 0.0             # activation time: first upward crossing (mV)
@@ -219,10 +219,6 @@ ElectrophysiologyOptions read_electrophysiology(const ConfigNode& node, const Me
   ep.dt = node.number("dt", Range::positive());
   ep.refine = node.integer("refine", 0, Range::closed(0, 4));
   const CellType type = mesh.cells.type;
-  const bool simplices = type == CellType::Tet4 || type == CellType::Tet10 || type == CellType::Tri3 || type == CellType::Tri6;
-  if (ep.refine > 0 && !simplices)
-    node.child("refine").fail("only tetrahedra and triangles can be refined; " + mesh.source + " has " +
-                              std::string(cell_name(type)) + " cells");
   if (ep.refine == 0 && (type == CellType::Tet10 || type == CellType::Tri6))
     node.fail("electrophysiology runs on linear cells (P1), and " + mesh.source + " has " + std::string(cell_name(type)) +
               " cells: set refine: 1 (the monodomain on the " + std::string(cell_name(type)) +

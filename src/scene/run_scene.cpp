@@ -28,11 +28,13 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options, MPI_Comm com
   // The fields the scene names, and the stages that advance them (only those).
   Mesh mesh = scene.mesh;  // build_topology orients its facets outward
   const Topology topo = build_topology(mesh);
-  // An imaged geometry under load: the run starts from its stress-free reference.
+  // An imaged geometry under load: the run starts from its stress-free reference, with the
+  // fibers pulled back to it.
+  std::shared_ptr<const FiberField> fibers = scene.solid.fibers;
   if (scene.unloading) {
     s.unloading.emplace();
     try {
-      unload(scene, mesh, topo, options, comm, *s.unloading);
+      fibers = unload(scene, mesh, topo, options, comm, *s.unloading);
     } catch (const SolveError& e) {
       s.status = "solve_failed";
       s.message = e.what();
@@ -51,7 +53,7 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options, MPI_Comm com
       return s;
     }
   }
-  SceneStages fields = build_scene_stages(scene, mesh, topo, comm);
+  SceneStages fields = build_scene_stages(scene, mesh, topo, comm, fibers);
   // Fields are written on the solid's mesh; electrophysiology alone writes the mesh it runs on.
   const Mesh& written = fields.problem ? mesh : fields.ep->mesh();
   if (fields.dofs) {

@@ -10,15 +10,18 @@ std::vector<Stage*> SceneStages::in_order() const {
   return stages;
 }
 
-SceneStages build_scene_stages(const Scene& scene, const Mesh& mesh, const Topology& topo, MPI_Comm comm) {
+SceneStages build_scene_stages(const Scene& scene, const Mesh& mesh, const Topology& topo, MPI_Comm comm,
+                               std::shared_ptr<const FiberField> fibers) {
   SceneStages s;
+  SolidOptions solid = scene.solid;
+  solid.fibers = fibers;
   if (scene.mechanics) {
     const int globals = scene.circulation ? static_cast<int>(scene.circulation->model->states().size())
                         : scene.contact ? static_cast<int>(contact_slave_nodes(mesh, scene.contact->slave_tag, comm))
                                         : 0;
     s.dofs = std::make_unique<DofLayout>(build_dof_layout(mesh, topo, scene.solid.has_pressure(), comm, globals,
                                                          pressure_cells(mesh, scene.materials, scene.solid)));
-    s.problem = std::make_unique<SolidProblem>(mesh, topo, *s.dofs, scene.materials, scene.bcs, scene.solid);
+    s.problem = std::make_unique<SolidProblem>(mesh, topo, *s.dofs, scene.materials, scene.bcs, solid);
     if (scene.circulation)
       s.circulation = std::make_unique<CirculationProblem>(*s.problem, scene.circulation->model,
                                                            scene.circulation->cavities, scene.circulation->preload);
@@ -34,7 +37,9 @@ SceneStages build_scene_stages(const Scene& scene, const Mesh& mesh, const Topol
                                                    s.tying.get(), s.contact.get());
   }
   if (scene.electrophysiology) {
-    s.ep = std::make_unique<Monodomain>(mesh, *scene.electrophysiology, comm);
+    ElectrophysiologyOptions ep = *scene.electrophysiology;
+    if (ep.fibers) ep.fibers = fibers;  // else the block's uniform frame
+    s.ep = std::make_unique<Monodomain>(mesh, std::move(ep), comm);
     s.electrophysiology = std::make_unique<MonodomainStage>(*s.ep, s.problem.get());
   }
   return s;

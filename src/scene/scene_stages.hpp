@@ -32,7 +32,9 @@ struct SceneStages {
 };
 
 // Collective over comm. mesh and topo (of the scene's mesh, build_topology) must outlive the
-// result.
-SceneStages build_scene_stages(const Scene& scene, const Mesh& mesh, const Topology& topo, MPI_Comm comm);
+// result. fibers: the field the solid and the monodomain use, the scene's (scene.solid.fibers) or
+// that field on an unloaded reference (fibers/pull_back.hpp).
+SceneStages build_scene_stages(const Scene& scene, const Mesh& mesh, const Topology& topo, MPI_Comm comm,
+                               std::shared_ptr<const FiberField> fibers);
 
 }  // namespace poroheart

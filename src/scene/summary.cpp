@@ -97,6 +97,7 @@ void write_summary(const std::filesystem::path& file, const Scene& scene, const 
                       {"inflations", s.unloading->distances_mm.size()},
                       {"distances_mm", s.unloading->distances_mm},
                       {"relaxation", s.unloading->relaxation},
+                      {"fiber_rotation_deg", s.unloading->fiber_rotation_deg},
                       {"wall_time_s", s.unloading->wall_time_s}};
   }
   nlohmann::ordered_json pj = nlohmann::ordered_json::object();

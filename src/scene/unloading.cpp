@@ -3,9 +3,11 @@
 #include <chrono>
 #include <cmath>
 #include <iostream>
+#include <numbers>
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "fibers/pull_back.hpp"
 #include "mesh/node_exchange.hpp"
 #include "output/solid_fields.hpp"
 #include "scene/scene_stages.hpp"
@@ -18,9 +20,9 @@ namespace {
 // reference mesh.X with the scene's stages (all but the output).
 // Empty when a stop (signal, wall-time limit) ended the inflation; `stopped` then says why.
 std::vector<double> inflate(const Scene& scene, const Mesh& mesh, const Topology& topo, const NodeExchange& nodes,
-                            double load_time, int iteration, const RunOptions& stop, MPI_Comm comm,
-                            std::string& stopped) {
-  SceneStages fields = build_scene_stages(scene, mesh, topo, comm);
+                            std::shared_ptr<const FiberField> fibers, double load_time, int iteration,
+                            const RunOptions& stop, MPI_Comm comm, std::string& stopped) {
+  SceneStages fields = build_scene_stages(scene, mesh, topo, comm, std::move(fibers));
   TimeOptions time = scene.time;
   time.t_end = load_time;
   time.dt = std::min(time.dt, load_time);
@@ -55,10 +57,20 @@ std::vector<double> inflate(const Scene& scene, const Mesh& mesh, const Topology
   return u;
 }
 
+// The largest angle (degrees) between the fibres of two fields on this rank's part (collective).
+double largest_rotation(const FiberField& a, const FiberField& b, MPI_Comm comm) {
+  double cos_min = 1.0;
+  for (std::size_t i = 0; i < a.frames.size(); ++i)
+    cos_min = std::min(cos_min, std::abs(a.frames[i].f.dot(b.frames[i].f)));
+  double global = 1.0;
+  MPI_Allreduce(&cos_min, &global, 1, MPI_DOUBLE, MPI_MIN, comm);
+  return std::acos(std::min(1.0, global)) * 180.0 / std::numbers::pi;
+}
+
 }  // namespace
 
-void unload(const Scene& scene, Mesh& mesh, const Topology& topo, const RunOptions& run, MPI_Comm comm,
-            UnloadingReport& report) {
+std::shared_ptr<const FiberField> unload(const Scene& scene, Mesh& mesh, const Topology& topo, const RunOptions& run,
+                                         MPI_Comm comm, UnloadingReport& report) {
   const auto t0 = std::chrono::steady_clock::now();
   const UnloadingOptions& options = *scene.unloading;
   int rank = 0;
@@ -66,7 +78,7 @@ void unload(const Scene& scene, Mesh& mesh, const Topology& topo, const RunOptio
   const NodeExchange nodes(mesh, comm);
   const std::vector<Eigen::Vector3d> imaged = mesh.X;
   const std::size_t n_nodes = mesh.X.size();
-  // Sums and maxima over the owned nodes (each node once over the ranks).
+  // Dot products over the owned nodes (each node once over the ranks).
   auto owned_dot = [&](const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b) {
     double local = 0.0;
     for (std::size_t n = 0; n < n_nodes; ++n)
@@ -78,10 +90,17 @@ void unload(const Scene& scene, Mesh& mesh, const Topology& topo, const RunOptio
   std::vector<Eigen::Vector3d> r(n_nodes), r_previous, difference(n_nodes);
   double w = 1.0;
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
-  for (int k = 0; k <= options.max_iterations; ++k) {
+  const auto& imaged_fibers = scene.solid.fibers;
+  const bool pull_back = imaged_fibers && imaged_fibers->location != FiberField::Location::Rule;
+  std::shared_ptr<const FiberField> fibers = imaged_fibers;
+  for (int k = 0;; ++k) {  // ends at the tolerance, or throws after max_iterations
+    if (pull_back && k > 0) {
+      fibers = std::make_shared<const FiberField>(pulled_back_fibers(*imaged_fibers, mesh, imaged, nodes));
+      report.fiber_rotation_deg = largest_rotation(*fibers, *imaged_fibers, comm);
+    }
+    const std::vector<double> u = inflate(scene, mesh, topo, nodes, fibers, options.load_time, k, run, comm, report.stopped);
     report.wall_time_s = elapsed();
-    const std::vector<double> u = inflate(scene, mesh, topo, nodes, options.load_time, k, run, comm, report.stopped);
-    if (!report.stopped.empty()) return;
+    if (!report.stopped.empty()) return nullptr;
     double local_max = 0.0;
     for (std::size_t n = 0; n < n_nodes; ++n) {
       r[n] = mesh.X[n] + Eigen::Vector3d(u[3 * n], u[3 * n + 1], u[3 * n + 2]) - imaged[n];
@@ -90,12 +109,11 @@ void unload(const Scene& scene, Mesh& mesh, const Topology& topo, const RunOptio
     double distance = 0.0;
     MPI_Allreduce(&local_max, &distance, 1, MPI_DOUBLE, MPI_MAX, comm);
     report.distances_mm.push_back(distance);
-    report.wall_time_s = elapsed();
     if (!run.quiet && rank == 0)
       std::cout << "unloading: iteration " << k << ": inflated geometry " << distance << " mm from the imaged one ("
                 << report.wall_time_s << " s)" << std::endl;
     if (!std::isfinite(distance)) throw SolveError("unloading: iteration " + std::to_string(k) + " gave NaN");
-    if (distance <= options.tolerance) break;
+    if (distance <= options.tolerance) return fibers;
     if (k == options.max_iterations) {
       std::ostringstream msg;
       msg << "unloading did not converge: after " << k << " iterations the inflated geometry is still "

@@ -10,8 +10,13 @@
 // relaxation (Irons and Tuck 1969; Kuttler and Wall 2008, Comput. Mech. 43:61; for unloading,
 // Rausch et al. 2017, J. Biomech. 58:227)
 //   w_k = -w_{k-1} r_{k-1} . (r_k - r_{k-1}) / |r_k - r_{k-1}|^2.
-// It stops when max_nodes |r_k| <= tolerance: X_k is the unloaded reference.
+// It stops when max_nodes |r_k| <= tolerance: X_k is the unloaded reference. The scene's fibers
+// are those seen in the imaged geometry: each inflation from X_k uses them pulled back to X_k by
+// F = Grad_{X_k} x_img (fibers/pull_back.hpp), so that the converged reference carries the
+// fibres that its inflation turns into the imaged ones.
 #include <mpi.h>
+
+#include <memory>
 
 #include "scene/scene.hpp"
 #include "time/run_summary.hpp"
@@ -23,7 +28,8 @@ namespace poroheart {
 // an inflation fails or the iteration does not reach the tolerance in max_iterations; report
 // holds the iterations done either way. A stop (signal, run.max_wall_time_s) ends it with
 // report.stopped set and no checkpoint. Unless run.quiet, rank 0 prints a line per iteration.
-void unload(const Scene& scene, Mesh& mesh, const Topology& topo, const RunOptions& run, MPI_Comm comm,
-            UnloadingReport& report);
+// Returns the fibers on the unloaded reference (scene.solid.fibers pulled back; null without).
+std::shared_ptr<const FiberField> unload(const Scene& scene, Mesh& mesh, const Topology& topo, const RunOptions& run,
+                                         MPI_Comm comm, UnloadingReport& report);
 
 }  // namespace poroheart

@@ -26,6 +26,7 @@ struct RunOptions {
 struct UnloadingReport {
   std::vector<double> distances_mm;  // max over the nodes of |x(load_time) - x_imaged|
   std::vector<double> relaxation;    // the step taken after it (1: Sellier's plain update)
+  double fiber_rotation_deg = 0.0;   // the largest angle between an imaged fibre and its pulled-back one
   double wall_time_s = 0.0;
   std::string stopped;  // why a stop (signal, wall-time limit) ended it: the run stops, no checkpoint
 };

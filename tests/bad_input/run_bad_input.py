@@ -988,12 +988,12 @@ def make_cases(base, geo, order2_mesh, sphere_geo, boxes_geo, squares_geo):
              err=["'potential' needs an electrophysiology block"]))
     add(Case("ep_quadratic_mesh", edited(EP, ("mesh", order2_mesh)),
              err=["electrophysiology runs on linear cells (P1)", "Tet10 cells", "set refine: 1"]))
-    # Its own refinement of the mesh: a Tet10 mesh split on its nodes runs; hexahedra are not refined.
+    # Its own refinement of the mesh: a Tet10 mesh split on its nodes runs, and so do hexahedra.
     add(Case("control_ep_quadratic_refined", edited(EP, ("mesh", order2_mesh), ("electrophysiology.refine", 1)), rc=0,
              results=True))
-    add(Case("ep_refine_hexahedra", edited(EP, ("mesh", {"geo": geo, "parameters": {"N": 10, "hexahedra": 1}, "order": 1}),
-                                           ("electrophysiology.refine", 1)),
-             err=["only tetrahedra and triangles can be refined", "Hex8 cells"], at=("electrophysiology.refine", r"refine: 1")))
+    add(Case("control_ep_hexahedra_refined",
+             edited(EP, ("mesh", {"geo": geo, "parameters": {"N": 10, "hexahedra": 1}, "order": 1}),
+                    ("electrophysiology.refine", 1)), rc=0, results=True))
     add(Case("ep_refine_out_of_range", edited(EP, ("electrophysiology.refine", 5)),
              err=["electrophysiology.refine", "[0, 4]"]))
     add(Case("ep_refine_not_integer", edited(EP, ("electrophysiology.refine", 1.5)),

@@ -1,15 +1,16 @@
 // Uniform refinement (mesh/refine.hpp): conforming children that fill their parents, boundary
-// facets refined with their tags, new nodes where linear fields are exact, and the child that
-// holds a point.
+// facets refined with their tags, new nodes where linear fields are exact, structured meshes
+// refined into the grids of half their h, and the child that holds a point (fem/locate_point.hpp).
 #include <gtest/gtest.h>
 #include <mpi.h>
 
 #include <algorithm>
 #include <filesystem>
 #include <map>
+#include <cmath>
 #include <random>
 
-#include "core/errors.hpp"
+#include "fem/locate_point.hpp"
 #include "fibers/refined_fibers.hpp"
 #include "mesh/read_mesh.hpp"
 #include "mesh/refine.hpp"
@@ -28,8 +29,13 @@ Mesh generated(const std::string& geo, const std::map<std::string, double>& para
   return m;
 }
 
+// The signed volume (area) of a simplex; of a box, the volume of the parallelepiped on its first
+// corner's edges (a box's own volume on the structured meshes these tests refine).
 double signed_volume(const Mesh& m, std::size_t c) {
   const auto n = m.cells.cell(c);
+  const CellType t = m.cells.type;
+  if (t == CellType::Quad4) return (m.X[n[1]] - m.X[n[0]]).cross(m.X[n[3]] - m.X[n[0]]).z();
+  if (t == CellType::Hex8) return (m.X[n[1]] - m.X[n[0]]).cross(m.X[n[3]] - m.X[n[0]]).dot(m.X[n[4]] - m.X[n[0]]);
   if (m.dim == 2) return 0.5 * (m.X[n[1]] - m.X[n[0]]).cross(m.X[n[2]] - m.X[n[0]]).z();
   return (m.X[n[1]] - m.X[n[0]]).cross(m.X[n[2]] - m.X[n[0]]).dot(m.X[n[3]] - m.X[n[0]]) / 6.0;
 }
@@ -62,7 +68,7 @@ void expect_conforming_children(const Mesh& coarse, const Refinement& r) {
       children += v;
       EXPECT_EQ(fine.cells.tags[f], coarse.cells.tags[c]);
     }
-    if (coarse.cells.type == CellType::Tet4 || coarse.cells.type == CellType::Tri3)
+    if (coarse.cells.type != CellType::Tet10)
       EXPECT_NEAR(children, signed_volume(coarse, c), 1e-12 * std::abs(signed_volume(coarse, c)));
   }
   // Conforming: no face is shared by more than two cells, and those with one (the boundary) are
@@ -102,6 +108,26 @@ TEST(Refine, TrianglesIntoFour) {
   EXPECT_EQ(r.mesh.X.size(), 7u * 7u);  // the structured 3 x 3 square refined: a 6 x 6 grid of squares
 }
 
+TEST(Refine, HexahedraIntoTheGridOfHalfTheirSize) {
+  const Mesh coarse = generated("unit_box", {{"n", 2.0}, {"hex", 1.0}}, 1);
+  const Refinement r = refine_uniformly(coarse, MPI_COMM_SELF);
+  EXPECT_EQ(r.children, 8);
+  EXPECT_EQ(r.mesh.cells.type, CellType::Hex8);
+  EXPECT_EQ(r.mesh.facets.type, CellType::Quad4);
+  EXPECT_EQ(r.mesh.X.size(), 5u * 5u * 5u);  // edges, faces and centres of the 2 x 2 x 2 cubes
+  expect_conforming_children(coarse, r);
+  for (const auto& X : r.mesh.X)  // every node on the grid of spacing 1/4
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(4.0 * X(k), std::round(4.0 * X(k)), 1e-12);
+}
+
+TEST(Refine, QuadrilateralsIntoFour) {
+  const Mesh coarse = generated("unit_square", {{"n", 3.0}, {"quad", 1.0}}, 1);
+  const Refinement r = refine_uniformly(coarse, MPI_COMM_SELF);
+  EXPECT_EQ(r.children, 4);
+  EXPECT_EQ(r.mesh.X.size(), 7u * 7u);
+  expect_conforming_children(coarse, r);
+}
+
 TEST(Refine, QuadraticTetrahedraOnTheirOwnNodes) {
   const Mesh coarse = generated("land_ellipsoid", {{"h", 5.0}}, 2);
   const Refinement r = refine_uniformly(coarse, MPI_COMM_SELF);
@@ -112,14 +138,15 @@ TEST(Refine, QuadraticTetrahedraOnTheirOwnNodes) {
 }
 
 TEST(Refine, LinearFieldsExactAtNewNodes) {
-  const Mesh coarse = generated("land_ellipsoid", {{"h", 4.0}}, 1);
-  const Refinement r = refine_uniformly(coarse, MPI_COMM_SELF);
-  auto f = [](const Vec3& X) { return 0.3 * X.x() - 1.7 * X.y() + 0.25 * X.z() + 2.0; };
-  std::vector<double> values;
-  for (const auto& X : coarse.X) values.push_back(f(X));
-  const std::vector<double> fine = refined_node_values(coarse, r, values);
-  ASSERT_EQ(fine.size(), r.mesh.X.size());
-  for (std::size_t n = 0; n < fine.size(); ++n) EXPECT_NEAR(fine[n], f(r.mesh.X[n]), 1e-10);
+  for (const Mesh& coarse : {generated("land_ellipsoid", {{"h", 4.0}}, 1), generated("unit_box", {{"n", 2.0}, {"hex", 1.0}}, 1)}) {
+    const Refinement r = refine_uniformly(coarse, MPI_COMM_SELF);
+    auto f = [](const Vec3& X) { return 0.3 * X.x() - 1.7 * X.y() + 0.25 * X.z() + 2.0; };
+    std::vector<double> values;
+    for (const auto& X : coarse.X) values.push_back(f(X));
+    const std::vector<double> fine = refined_node_values(coarse, r, values);
+    ASSERT_EQ(fine.size(), r.mesh.X.size());
+    for (std::size_t n = 0; n < fine.size(); ++n) EXPECT_NEAR(fine[n], f(r.mesh.X[n]), 1e-10);
+  }
 }
 
 TEST(Refine, ChildHoldingAPoint) {
@@ -160,7 +187,27 @@ TEST(Refine, NodeFibersInterpolatedOrthonormal) {
   }
 }
 
-TEST(Refine, HexahedraRefused) {
-  Mesh hex = generated("unit_box", {{"n", 2.0}, {"hex", 1.0}}, 1);
-  EXPECT_THROW(refine_uniformly(hex, MPI_COMM_SELF), InputError);
+TEST(Refine, ChildOfAHexahedronHoldingAPoint) {
+  const Mesh coarse = generated("unit_box", {{"n", 2.0}, {"hex", 1.0}}, 1);
+  const Refinement r = refine_uniformly(coarse, MPI_COMM_SELF);
+  const Vec3 X(0.3, 0.1, 0.2);  // in the coarse cube [0, 0.5]^3, its child [0.25, 0.5] x [0, 0.25] x [0, 0.25]
+  auto holds = [&](std::size_t c) {  // the coarse cube's box holds X
+    Vec3 lo = Vec3::Constant(1e9), hi = Vec3::Constant(-1e9);
+    for (auto n : coarse.cells.cell(c)) {
+      lo = lo.cwiseMin(coarse.X[n]);
+      hi = hi.cwiseMax(coarse.X[n]);
+    }
+    return (X.array() > lo.array()).all() && (X.array() < hi.array()).all();
+  };
+  std::size_t c = 0;
+  while (c < coarse.cells.size() && !holds(c)) ++c;
+  ASSERT_LT(c, coarse.cells.size());
+  const auto [child, N] = child_holding(r.mesh, 8, c, X);
+  Vec3 lo = Vec3::Constant(1e9), back = Vec3::Zero();
+  for (int a = 0; a < 8; ++a) {
+    lo = lo.cwiseMin(r.mesh.X[r.mesh.cells.cell(child)[a]]);
+    back += N(a) * r.mesh.X[r.mesh.cells.cell(child)[a]];
+  }
+  EXPECT_LT((lo - Vec3(0.25, 0.0, 0.0)).norm(), 1e-12);
+  EXPECT_LT((back - X).norm(), 1e-10);
 }

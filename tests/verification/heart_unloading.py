@@ -8,7 +8,10 @@ preload's pressures (LV 1.0, RV 0.5 kPa at 0.1 s). Two runs:
 Checks: the unloading converges; the unloaded cavities are smaller than the imaged ones; at the
 end of the preload the unloaded run's nodes are back on the imaged mesh's (the fields written
 at 0.1 s against the imaged run's mesh) and its cavity volumes on the imaged volumes (the
-imaged run's at t = 0), far closer than the imaged run, which the preload inflates beyond them.
+imaged run's at t = 0), far closer than the imaged run, which the preload inflates beyond them;
+the unloaded run's fibres (cell frames of its reference), carried forward by the deformation
+gradient of its displacement at 0.1 s (computed here from the written fields), point along the
+imaged run's to less than half their turn: the pull-back undone, to the jump of F between cells.
 
   heart_unloading.py EXE OUTDIR ROOT
 """
@@ -23,7 +26,7 @@ import numpy as np
 from checks import report, vtu_points
 
 LOAD_TIME, TOLERANCE = 0.1, 1e-3
-SETS = ["mesh.parameters.h=5", "time.t_end=0.12", "output.every=100", "output.fields=[displacement]"]
+SETS = ["mesh.parameters.h=5", "time.t_end=0.12", "output.every=100", "output.fields=[displacement, fibers]"]
 
 
 def run(exe, root, out, sets):
@@ -45,6 +48,34 @@ def run(exe, root, out, sets):
 def points(out, step):
     """The reference points and the displacement of the fields written at `step` (one rank)."""
     return vtu_points(os.path.join(out, f"heart_circulation_electromechanics_{step:06d}.vtu"), "displacement [mm]")
+
+
+def fibres(out, step):
+    """The reference points, displacement, tetrahedra and cell fibres of the fields written at `step`."""
+    import vtk
+    from vtk.util.numpy_support import vtk_to_numpy
+    reader = vtk.vtkXMLUnstructuredGridReader()
+    reader.SetFileName(os.path.join(out, f"heart_circulation_electromechanics_{step:06d}.vtu"))
+    reader.Update()
+    g = reader.GetOutput()
+    return (vtk_to_numpy(g.GetPoints().GetData()).astype(float),
+            vtk_to_numpy(g.GetPointData().GetArray("displacement [mm]")).astype(float),
+            vtk_to_numpy(g.GetCells().GetConnectivityArray()).reshape(-1, 4),
+            vtk_to_numpy(g.GetCellData().GetArray("fiber")).astype(float))
+
+
+def angles_deg(a, b):
+    return np.degrees(np.arccos(np.clip(np.abs(np.sum(a * b, axis=1)), 0.0, 1.0)))
+
+
+def pushed_forward(X, u, tets, f0):
+    """F f0 / |F f0| per tetrahedron, F = dx/dX of its corners (P1)."""
+    dX = np.stack([X[tets[:, k]] - X[tets[:, 0]] for k in (1, 2, 3)], axis=2)
+    x = X + u
+    dx = np.stack([x[tets[:, k]] - x[tets[:, 0]] for k in (1, 2, 3)], axis=2)
+    F = dx @ np.linalg.inv(dX)
+    g = np.einsum("cij,cj->ci", F, f0)
+    return g / np.linalg.norm(g, axis=1)[:, None]
 
 
 def at(rows, t):
@@ -78,6 +109,19 @@ def main():
                        f"{v_end:.1f} (relative {err:.1e}), where the imaged mesh inflates to {v_naive:.1f} "
                        f"({naive:.1e}): <= 1e-4 and < naive / 20",
                        v_unloaded < v_img and err <= 1e-4 and err < naive / 20))
+    _, _, _, f_img = fibres(imaged_dir, 0)
+    X, d, tets, f0 = fibres(unloaded_dir, step)
+    turn, back = angles_deg(f0, f_img), angles_deg(pushed_forward(X, d, tets, f0), f_img)
+    # Node frames are pulled back with the volume-weighted mean F of their cells, the cells' frames
+    # here pushed forward with each cell's own F: they differ by the jump of F between P1 cells
+    # (less on finer meshes). Without the pull-back what is left would be the turn itself; pulled
+    # back the wrong way, twice it.
+    m_turn, m_back = np.median(turn), np.median(back)
+    checks.append((f"fibres pulled back: the reference's turn from the imaged ones by {m_turn:.3f} deg (median; 90 % "
+                   f"below {np.percentile(turn, 90):.3f}; summary's largest node turn {u['fiber_rotation_deg']:.2f}); "
+                   f"carried forward by F at {LOAD_TIME} s they point along the imaged ones to {m_back:.3f} deg (90 % "
+                   f"below {np.percentile(back, 90):.3f}): median < half the turn",
+                   m_back < 0.5 * m_turn and u["fiber_rotation_deg"] > 0))
     return report(checks)
 
 

@@ -66,6 +66,12 @@ step mms_plots   $py "$root/tools/mms/plot_mms.py" "$out"
 step check_logs  bash "$root/tools/bench/check_logs.sh" --out "$out/checks"
 step ep_regions  $py "$root/tests/verification/ep_regions.py" "$exe" "$runs/ep_regions" "$root" --csv "$out/ep_regions.csv"
 step heart_activation $py "$root/tools/bench/heart_activation.py" --out "$out" --runs "$runs/heart_activation" --exe "$exe"
+# EP at its own resolution (issue 24): the Niederer slab refined (about 7 min) and the heart at
+# physiological conductivities on its refinements, with the solid's cost (about 10 min; full runs only).
+step niederer_refined $py "$root/tools/bench/niederer_refined.py" --out "$out" --runs "$runs/niederer_refined" --exe "$exe"
+if [ -z "$quick" ]; then
+  step heart_ep_resolution $py "$root/tools/bench/heart_ep_resolution.py" --out "$out" --runs "$runs/heart_ep_resolution" --exe "$exe"
+fi
 step land_twitch $py "$root/tests/verification/land_twitch.py" "$exe" "$runs/land_twitch" --csv "$out/land_twitch.csv"
 step fibre_twitch $py "$root/tests/verification/fibre_twitch.py" "$exe" "$runs/fibre_twitch" --csv "$out/fibre_twitch.csv"
 step heart_electromechanics $py "$root/tools/bench/heart_electromechanics.py" --out "$out" --runs "$runs/heart_electromechanics" --exe "$exe"
