@@ -21,8 +21,6 @@ About 15 min on one core.
                                        [--runs out/bench_heart_ep_resolution]
 """
 import argparse
-import csv
-import glob
 import os
 import sys
 
@@ -30,22 +28,13 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import common  # noqa: E402
+from heart_activation import activation  # noqa: E402  (the last VTU's points and activation times)
 
 PHYSIOLOGICAL = ["electrophysiology.conductivity={fiber: 0.1334, sheet: 0.0176, normal: 0.0176}",
                  "electrophysiology.transmural_conductivity=[{until: 0.1, fiber: 0.5336, sheet: 0.176, normal: 0.176}]"]
 EP_DT = "electrophysiology.dt=5.0e-5"
 H = 4.0
 LEVELS = (0, 1, 2)
-
-
-def activation(rundir):
-    import vtk
-    from vtk.util.numpy_support import vtk_to_numpy
-    reader = vtk.vtkXMLUnstructuredGridReader()
-    reader.SetFileName(sorted(glob.glob(os.path.join(rundir, "*.vtu")))[-1])
-    reader.Update()
-    grid = reader.GetOutput()
-    return vtk_to_numpy(grid.GetPoints().GetData()), vtk_to_numpy(grid.GetPointData().GetArray("activation_time [s]"))
 
 
 def run(exe, config, rundir, sets):
