@@ -467,8 +467,8 @@ int Monodomain::track_point(bool here, std::size_t cell, const Eigen::VectorXd& 
   // Its initial potential, interpolated from its cell's nodes (whose cell models may differ).
   double V0 = 0.0;
   if (here) {
-    const auto nodes = mesh_->cells.cell(cell);
-    for (std::size_t a = 0; a < nodes.size(); ++a) V0 += N(static_cast<Eigen::Index>(a)) * local_value(nodes[a]);
+    const auto nodes = mesh_->cells.cell(p.cell);
+    for (std::size_t a = 0; a < nodes.size(); ++a) V0 += p.N(static_cast<Eigen::Index>(a)) * local_value(nodes[a]);
   }
   MPI_Bcast(&V0, 1, MPI_DOUBLE, p.owner, dofs_.comm);
   p.value = p.value_n = V0;
