@@ -37,7 +37,7 @@ struct TissuePoint {
 
 struct TissueResponse {
   Mat3 S = Mat3::Zero();     // 2nd Piola–Kirchhoff stress (kPa)
-  Mat6 dS_dE = Mat6::Zero();  // tangent (kPa), written only when TissuePoint::tangent
+  Mat6 dS_dE;                 // tangent (kPa), written (and set) only when TissuePoint::tangent
   double psi = 0.0;           // stored energy density (kPa = mJ/mm^3·1e3), 0 where not defined
 };
 
@@ -52,6 +52,10 @@ class TissueModel {
   virtual bool volumetric() const { return false; }
   // True for active parts (stress from a tension, not from a stored energy of the passive tissue).
   virtual bool active() const { return false; }
+  // True for parts whose stress depends on F and the point's own history only: not on the fibre
+  // frame, the tension, the pressure or the point. On a cell where F is the same at every point
+  // (Tet4, Tri3) the assembly evaluates such a part once per cell.
+  virtual bool isotropic() const { return false; }
 };
 
 // Voigt index of tensor component (i, j).

@@ -14,6 +14,7 @@ namespace {
 class MooneyRivlinIsochoric : public HyperelasticModel<MooneyRivlinIsochoric> {
  public:
   explicit MooneyRivlinIsochoric(const Params& p) : c1_(p["c1"]), c2_(p["c2"]) {}
+  bool isotropic() const override { return true; }
 
   double energy(const Mat3& E, const TissuePoint&) const {
     const Kinematics<double> k(E);

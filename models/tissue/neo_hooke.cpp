@@ -19,6 +19,7 @@ namespace {
 class NeoHooke : public HyperelasticModel<NeoHooke> {
  public:
   explicit NeoHooke(const Params& p) : mu_(p["mu"]), lambda_(p["lambda"]) {}
+  bool isotropic() const override { return true; }
 
   double energy(const Mat3& E, const TissuePoint&) const {
     const Kinematics<double> k(E);
@@ -40,6 +41,7 @@ class NeoHooke : public HyperelasticModel<NeoHooke> {
 class NeoHookeIsochoric : public HyperelasticModel<NeoHookeIsochoric> {
  public:
   explicit NeoHookeIsochoric(const Params& p) : mu_(p["mu"]) {}
+  bool isotropic() const override { return true; }
 
   double energy(const Mat3& E, const TissuePoint&) const {
     const Kinematics<double> k(E);
@@ -60,6 +62,7 @@ class NeoHookeBeta : public HyperelasticModel<NeoHookeBeta> {
  public:
   explicit NeoHookeBeta(const Params& p)
       : c_(p["E"] / (4.0 * (1.0 + p["nu"]))), beta_(p["nu"] / (1.0 - 2.0 * p["nu"])) {}
+  bool isotropic() const override { return true; }
 
   double energy(const Mat3& E, const TissuePoint&) const {
     const Kinematics<double> k(E);

@@ -10,6 +10,7 @@ namespace {
 class SaintVenantKirchhoff : public TissueModel {
  public:
   explicit SaintVenantKirchhoff(const Params& p) : mu_(p["mu"]), lambda_(p["lambda"]) {}
+  bool isotropic() const override { return true; }
 
   void evaluate(const TissuePoint& pt, TissueResponse& out) const override {
     const Mat3 E = 0.5 * (pt.F.transpose() * pt.F - Mat3::Identity());

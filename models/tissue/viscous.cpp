@@ -18,6 +18,7 @@ Mat3 from_voigt(std::span<const double> v) {
 class Viscous : public TissueModel {
  public:
   explicit Viscous(const Params& p) : eta_(p["eta"]) {}
+  bool isotropic() const override { return true; }
 
   int state_size() const override { return 6; }
   void initial_state(std::span<double> s) const override {

@@ -12,6 +12,7 @@ namespace {
 class VolumetricPenalty : public TissueModel {
  public:
   explicit VolumetricPenalty(const Params& p) : eps_(p["eps"]), gamma_(p["gamma"]) {}
+  bool isotropic() const override { return true; }
 
   // Closed form (Holzapfel 2000, eq. 6.166 with p = -W'): with g = J W'(J) and dJ/dE = J C^-1,
   //   S = g C^-1,   dS/dE = (g + J^2 W'') C^-1 (x) C^-1 - 2 g I_{C^-1},

@@ -12,6 +12,7 @@ namespace {
 class VolumetricST91 : public HyperelasticModel<VolumetricST91> {
  public:
   explicit VolumetricST91(const Params& p) : kappa_(p["kappa"]) {}
+  bool isotropic() const override { return true; }
 
   bool volumetric() const override { return true; }
 

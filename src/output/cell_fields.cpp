@@ -17,7 +17,9 @@ void cell_stress(const SolidCellInput& in, bool perfusion, Mat3& sigma, double& 
   if (energy) *energy = 0.0;
   double volume = 0.0;
   for (std::size_t q = 0; q < tab.rule->weights.size(); ++q) {
-    point_kinematics(tab, q, in.X, in.u, in.ncomp, {.strain_matrix = false, .inverse_C = has_p}, k);
+    const KinematicsNeeds needs{.strain_matrix = false, .inverse_C = has_p};
+    if (in.geometry) point_kinematics(*in.geometry, in.u, in.ncomp, needs, k);
+    else point_kinematics(tab, q, in.X, in.u, in.ncomp, needs, k);
     const double w = tab.rule->weights[q] * k.detJ0;
     tissue_stress(in, q, k, has_p && !perfusion, false, energy != nullptr, resp);
     Mat3 S = resp.S;
@@ -41,7 +43,8 @@ void perfusion_cell_fields(const SolidCellInput& in, const Perfusion& perfusion,
   const bool constant_geometry = affine(in.type);
   for (std::size_t q = 0; q < tab.rule->weights.size(); ++q) {
     if (q == 0 || !constant_geometry) {
-      point_kinematics(tab, q, in.X, in.u, in.ncomp, {}, k);
+      if (in.geometry) point_kinematics(*in.geometry, in.u, in.ncomp, {}, k);
+      else point_kinematics(tab, q, in.X, in.u, in.ncomp, {}, k);
       pressure_gradients(in.p_space->dN[q], k.jac_inv, G);
       grad_p = G.transpose() * in.p;
     }

@@ -39,11 +39,26 @@ struct Material {
     }
   }
 
+  // Copies the isotropic summands' history from one point's slice to another's: where F is the
+  // same at every point of a cell they are evaluated at its first point only (solid_cell).
+  void copy_isotropic_state(std::span<const double> from, std::span<double> to) const {
+    std::size_t offset = 0;
+    for (const auto& m : parts) {
+      const std::size_t n = static_cast<std::size_t>(m->state_size());
+      if (m->isotropic()) std::copy_n(from.subspan(offset, n).begin(), n, to.subspan(offset, n).begin());
+      offset += n;
+    }
+  }
+
+  // Which summands evaluate() sums: all of them, only the isotropic ones (TissueModel::isotropic:
+  // the same stress at every point of a cell where F is constant), or only the others.
+  enum class Parts { all, isotropic, directional };
+
   // Sum of the summands' responses; `skip_volumetric` for the mixed formulation. Each summand
   // sees its own slice of the point's history (pt.state_n / pt.state may be empty: no history).
   // dS_dE only when pt.tangent. psi is the stored energy of the passive summands: an active
   // part's stress comes from a tension, and the energy it does work with is not stored.
-  void evaluate(const TissuePoint& pt, bool skip_volumetric, TissueResponse& out) const {
+  void evaluate(const TissuePoint& pt, bool skip_volumetric, TissueResponse& out, Parts which = Parts::all) const {
     out.S.setZero();
     if (pt.tangent) out.dS_dE.setZero();
     out.psi = 0.0;
@@ -57,6 +72,7 @@ struct Material {
       own.state = has_history ? pt.state.subspan(offset, n) : std::span<double>{};
       offset += n;
       if (skip_volumetric && m->volumetric()) continue;
+      if (which != Parts::all && m->isotropic() != (which == Parts::isotropic)) continue;
       part.psi = 0.0;
       m->evaluate(own, part);
       out.S += part.S;

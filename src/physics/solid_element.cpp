@@ -11,10 +11,26 @@ void point_history(const SolidCellInput& in, std::size_t q, TissuePoint& pt) {
   pt.state = in.state.subspan(k, n);
 }
 
+// The active tension at point q: the stretch-dependent one at the fibre stretch |F f0| (recorded
+// in in.stretch), else the cell's or the point's prescribed value.
+double point_tension(const SolidCellInput& in, std::size_t q, const Mat3& F, const FiberFrame& frame,
+                     double& dTa_dlambda) {
+  if (!in.stretch_tension) return tension_of(in, q);
+  const double lambda = (F * frame.f).norm();
+  if (!in.stretch.empty()) in.stretch[q] = lambda;
+  return in.stretch_tension->tension(in.first_point + q, lambda, dTa_dlambda);
+}
+
+// The isotropic parts' history of point q is that of the first point (evaluated there only).
+void copy_point_state(const SolidCellInput& in, std::size_t q) {
+  const std::size_t n = static_cast<std::size_t>(in.state_stride);
+  in.material->copy_isotropic_state(in.state.first(n), in.state.subspan(q * n, n));
+}
+
 }  // namespace
 
 void tissue_stress(const SolidCellInput& in, std::size_t q, const PointKinematics& k, bool mixed, bool tangent,
-                   bool energy, TissueResponse& out) {
+                   bool energy, TissueResponse& out, Material::Parts parts) {
   TissuePoint pt;
   pt.t = in.t;
   pt.dt = in.dt;
@@ -22,15 +38,10 @@ void tissue_stress(const SolidCellInput& in, std::size_t q, const PointKinematic
   pt.energy = energy;
   pt.F = k.F;
   pt.frame = frame_of(in, q);
-  if (in.stretch_tension) {
-    const double lambda = (k.F * pt.frame.f).norm();
-    if (!in.stretch.empty()) in.stretch[q] = lambda;
-    pt.Ta = in.stretch_tension->tension(in.first_point + q, lambda, pt.dTa_dlambda);
-  } else {
-    pt.Ta = tension_of(in, q);
-  }
+  // The isotropic parts use no tension (a stretch-dependent one is not evaluated for them).
+  if (parts != Material::Parts::isotropic) pt.Ta = point_tension(in, q, k.F, pt.frame, pt.dTa_dlambda);
   point_history(in, q, pt);
-  in.material->evaluate(pt, mixed, out);
+  in.material->evaluate(pt, mixed, out, parts);
 }
 
 void solid_cell(const SolidCellInput& in, const DarcyCellInput* darcy, bool want_tangent, SolidCellOutput& out) {
@@ -45,10 +56,17 @@ void solid_cell(const SolidCellInput& in, const DarcyCellInput* darcy, bool want
   out.porosity_ok = true;
 
   const KinematicsNeeds needs{.strain_matrix = true, .inverse_C = has_p};
+  // Where F is the same at every point (affine cells), the isotropic tissue parts are evaluated at
+  // the first point only, and the stress is integrated before its divergence: B is the same at
+  // every point, so sum_q w_q B^T S_q = B^T sum_q w_q S_q (and likewise for the tangent).
   const bool constant_geometry = affine(in.type);
   PointKinematics k;
   MassBalancePoint mb;
-  TissueResponse stress;
+  TissueResponse stress, isotropic, integrated;
+  if (constant_geometry) {
+    integrated.S.setZero();
+    if (want_tangent) integrated.dS_dE.setZero();
+  }
   DofVector dJ_du;
   CouplingBlock K_up;
   double J_n = 1.0, volume = 0.0;
@@ -81,14 +99,27 @@ void solid_cell(const SolidCellInput& in, const DarcyCellInput* darcy, bool want
     out.min_J = std::min(out.min_J, k.J);
     if (!(k.J > 0.0)) continue;  // reported through min_J; the caller rejects the state
 
-    tissue_stress(in, q, k, mixed, want_tangent, false, stress);
+    if (constant_geometry) {
+      if (q == 0) tissue_stress(in, q, k, mixed, want_tangent, false, isotropic, Material::Parts::isotropic);
+      else if (in.state_stride > 0 && !in.state.empty()) copy_point_state(in, q);
+      tissue_stress(in, q, k, mixed, want_tangent, false, stress, Material::Parts::directional);
+      stress.S += isotropic.S;
+      if (want_tangent) stress.dS_dE += isotropic.dS_dE;
+    } else {
+      tissue_stress(in, q, k, mixed, want_tangent, false, stress);
+    }
     const double p = has_p ? in.p.dot(in.p_space->N[q]) : 0.0;
     if (has_p) add_pressure_stress(k, p, want_tangent, stress);
-    stress_divergence(k, stress, w, in.ncomp, want_tangent, out);
+    if (constant_geometry) {
+      integrated.S += w * stress.S;
+      if (want_tangent) integrated.dS_dE += w * stress.dS_dE;
+    } else {
+      stress_divergence(k, stress, w, in.ncomp, want_tangent, out);
+    }
     if (!has_p) continue;
 
     if (want_tangent) {
-      volume_change_gradient(k, dJ_du);
+      if (q == 0 || !constant_geometry) volume_change_gradient(k, dJ_du);
       pressure_coupling(dJ_du, in.p_space->N[q], w, K_up);
       add_pressure_coupling(K_up, out);
     }
@@ -105,6 +136,7 @@ void solid_cell(const SolidCellInput& in, const DarcyCellInput* darcy, bool want
     mb.p_n = darcy->p_n.dot(*mb.N);
     if (!mass_balance_point(*darcy, mb, want_tangent ? &dJ_du : nullptr, out)) out.porosity_ok = false;
   }
+  if (constant_geometry && out.min_J > 0.0) stress_divergence(k, integrated, 1.0, in.ncomp, want_tangent, out);
   if (!projected) return;
   if (summed) projection_from_sums(M_pp, m_p, volume, S_pp);
   else simplex_projection(volume, cell_dimension(in.type), np, S_pp);

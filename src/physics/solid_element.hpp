@@ -51,10 +51,10 @@ inline double tension_of(const SolidCellInput& in, std::size_t q) {
   return in.point_Ta.empty() ? in.Ta : in.point_Ta[q];
 }
 
-// The tissue at point q with kinematics k: its stress and tangent (and history update).
-// `mixed`: the pressure field replaces the volumetric parts.
+// The tissue at point q with kinematics k: its stress and tangent (and history update), of the
+// material's summands that `parts` selects. `mixed`: the pressure field replaces the volumetric parts.
 void tissue_stress(const SolidCellInput& in, std::size_t q, const PointKinematics& k, bool mixed, bool tangent,
-                   bool energy, TissueResponse& out);
+                   bool energy, TissueResponse& out, Material::Parts parts = Material::Parts::all);
 
 // Residual (and tangent when want_tangent) of one cell. With a pressure field, `darcy` makes it
 // the pore pressure of Darcy flow; without, the incompressibility multiplier.

@@ -854,6 +854,81 @@ TEST(SolidKernels, ResidualIsBitIdenticalWithoutTangent) {
   check(c.in, &c.darcy, state_n);
 }
 
+// On a Tet4 F is the same at every point, and solid_cell evaluates the isotropic parts there once
+// and integrates the stress before its divergence. Against the plain quadrature written out here:
+// R_a = sum_q w_q det J0 (F S_q) Grad N_a, with S_q the sum of every part at point q (its own
+// fibre frame and tension), Grad N from the corners' edge matrix; each point keeps its history.
+TEST(SolidKernels, LinearCellMatchesPlainQuadratureOfItsPoints) {
+  std::mt19937 rng(77);
+  const Material material = make_material({"mooney_rivlin_isochoric", "viscous", "volumetric_penalty", "active_fiber_stress"});
+  SolidCellInput in;
+  in.type = CellType::Tet4;
+  in.u_space = &tabulate(CellType::Tet4, 2);
+  in.material = &material;
+  in.X = random_geometry(CellType::Tet4, 3, 1.0, 0.05, rng);
+  in.u = smooth_displacement(in.X, 3, rng);
+  in.t = 0.2;
+  in.dt = 1e-3;
+  const std::size_t nq = in.u_space->rule->weights.size();
+  ASSERT_EQ(nq, 4u);
+  std::vector<FiberFrame> frames;
+  for (std::size_t q = 0; q < nq; ++q) frames.push_back(random_frame(rng));
+  const std::vector<double> tensions = {10.0, 25.0, 40.0, 55.0};
+  in.frames = frames;
+  in.point_Ta = tensions;
+  in.state_stride = material.state_size();
+  ASSERT_EQ(in.state_stride, 6);
+  // The last step's C, the same at every point (an affine cell): C_n = F_n^T F_n, F_n = I + 0.01 A.
+  Mat3 A = Mat3::Random();
+  const Mat3 Fn = Mat3::Identity() + 0.01 * A, Cn = Fn.transpose() * Fn;
+  std::vector<double> state_n, state(nq * 6, 0.0);
+  for (std::size_t q = 0; q < nq; ++q) state_n.insert(state_n.end(), {Cn(0, 0), Cn(1, 1), Cn(2, 2), Cn(0, 1), Cn(1, 2), Cn(0, 2)});
+  in.state_n = state_n;
+  in.state = state;
+  SolidCellOutput out;
+  solid_cell(in, nullptr, false, out);
+
+  Mat3 J0;  // columns X_a - X_0
+  for (int a = 1; a < 4; ++a) J0.col(a - 1) = (in.X.row(a) - in.X.row(0)).transpose();
+  const Mat3 G = J0.inverse();  // row a - 1: Grad N_a, a = 1..3; Grad N_0 = -(their sum)
+  Eigen::Matrix<double, 4, 3> grad;
+  grad.bottomRows(3) = G;
+  grad.row(0) = -G.colwise().sum();
+  const Mat3 F = Mat3::Identity() + in.u.transpose() * grad;
+  Eigen::VectorXd expected = Eigen::VectorXd::Zero(12);
+  for (std::size_t q = 0; q < nq; ++q) {
+    Mat3 S = Mat3::Zero();
+    for (const auto& part : material.parts) {
+      TissuePoint pt;
+      pt.F = F;
+      pt.frame = frames[q];
+      pt.Ta = tensions[q];
+      pt.t = in.t;
+      pt.dt = in.dt;
+      pt.tangent = false;
+      std::vector<double> own(static_cast<std::size_t>(part->state_size()));
+      if (!own.empty()) {
+        pt.state_n = std::span<const double>(state_n).subspan(q * 6, 6);
+        pt.state = own;
+      }
+      TissueResponse r;
+      part->evaluate(pt, r);
+      S += r.S;
+    }
+    const Mat3 P = F * S;
+    const double w = in.u_space->rule->weights[q] * J0.determinant();
+    for (int a = 0; a < 4; ++a) expected.segment<3>(3 * a) += w * P * grad.row(a).transpose();
+  }
+  ASSERT_GT(expected.norm(), 0.0);
+  EXPECT_LT((out.R - expected).norm() / expected.norm(), 1e-12);
+  const Mat3 C = F.transpose() * F;
+  for (std::size_t q = 0; q < nq; ++q) {
+    SCOPED_TRACE(q);
+    const double c[6] = {C(0, 0), C(1, 1), C(2, 2), C(0, 1), C(1, 2), C(0, 2)};
+    for (int k = 0; k < 6; ++k) EXPECT_NEAR(state[q * 6 + static_cast<std::size_t>(k)], c[k], 1e-14);
+  }
+}
+
 // P1-P1 with the pressure projection (solid_terms.hpp): the pressure block is -S/mu with S the
 // cell's mass matrix minus its mean part, against an independent S built here by Gauss
 // quadrature of (N_a - 1/4)(N_b - 1/4) (exact for the linear N); the tangent matches finite

@@ -60,6 +60,7 @@ def main():
         diff = max((abs(a - b) / max(abs(a), abs(b), 1e-300) for a, b in zip(old_p, new_p)), default=0.0)
         summary[case] = {b: {"wall_time_s_min": min(r["wall_time_s"] for r in by[b]),
                              "wall_time_s": [r["wall_time_s"] for r in by[b]],
+                             "assembly_s_min": min(r["assembly_s"] for r in by[b]),
                              "newton_iterations": by[b][0]["newton_iterations"]} for b in by}
         summary[case]["probes_max_relative_difference"] = diff
         summary[case]["new_over_old"] = summary[case]["new"]["wall_time_s_min"] / summary[case]["old"]["wall_time_s_min"]
@@ -69,11 +70,13 @@ def main():
     with open(args.out + ".md", "w") as f:
         f.write(f"# Old binary against new binary ({result['machine']['date']}, "
                 f"{result['machine'].get('Model name', '?')}, load {result['machine']['load_average']})\n\n")
-        f.write("| case | old: wall time (s) | new: wall time (s) | new / old (best of each) | Newton its old / new | "
-                "probes: max rel. difference |\n|---|---|---|---|---|---|\n")
+        f.write("| case | old: wall time (s) | new: wall time (s) | new / old (best of each) | "
+                "assembly (s, best) old / new | Newton its old / new | probes: max rel. difference |\n"
+                "|---|---|---|---|---|---|---|\n")
         for case, c in summary.items():
             f.write(f"| {case} | {', '.join(f'{x:.2f}' for x in c['old']['wall_time_s'])} | "
                     f"{', '.join(f'{x:.2f}' for x in c['new']['wall_time_s'])} | {c['new_over_old']:.3f} | "
+                    f"{c['old']['assembly_s_min']:.2f} / {c['new']['assembly_s_min']:.2f} | "
                     f"{c['old']['newton_iterations']} / {c['new']['newton_iterations']} | "
                     f"{c['probes_max_relative_difference']:.1e} |\n")
     print(json.dumps(summary, indent=1))
