@@ -51,7 +51,10 @@ def main():
                 t = s["timings"]
                 rows.append({"case": case, "binary": label, "repeat": rep, **common.metrics(s),
                              "assembly_s": round(t["assembly"], 3), "solve_s": round(t["solve"], 3),
-                             "output_s": round(t["output"], 3), "probes": flat_probes(s)})
+                             "output_s": round(t["output"], 3),
+                             "residual_assembly_s": round(t.get("residual_assembly", float("nan")), 3),
+                             "residual_assemblies": s.get("assemblies", {}).get("residual"),
+                             "probes": flat_probes(s)})
                 print(f"{case:20s} {label}  {s['wall_time_s']:8.2f} s  newton {s['newton_iterations']}", flush=True)
     summary = {}
     for case in CASES:
@@ -61,6 +64,8 @@ def main():
         summary[case] = {b: {"wall_time_s_min": min(r["wall_time_s"] for r in by[b]),
                              "wall_time_s": [r["wall_time_s"] for r in by[b]],
                              "assembly_s_min": min(r["assembly_s"] for r in by[b]),
+                             "ms_per_residual_min": min(1e3 * r["residual_assembly_s"] / r["residual_assemblies"]
+                                                        for r in by[b]),
                              "newton_iterations": by[b][0]["newton_iterations"]} for b in by}
         summary[case]["probes_max_relative_difference"] = diff
         summary[case]["new_over_old"] = summary[case]["new"]["wall_time_s_min"] / summary[case]["old"]["wall_time_s_min"]
@@ -71,12 +76,13 @@ def main():
         f.write(f"# Old binary against new binary ({result['machine']['date']}, "
                 f"{result['machine'].get('Model name', '?')}, load {result['machine']['load_average']})\n\n")
         f.write("| case | old: wall time (s) | new: wall time (s) | new / old (best of each) | "
-                "assembly (s, best) old / new | Newton its old / new | probes: max rel. difference |\n"
-                "|---|---|---|---|---|---|---|\n")
+                "assembly (s, best) old / new | ms per residual (best) old / new | Newton its old / new | "
+                "probes: max rel. difference |\n|---|---|---|---|---|---|---|---|\n")
         for case, c in summary.items():
             f.write(f"| {case} | {', '.join(f'{x:.2f}' for x in c['old']['wall_time_s'])} | "
                     f"{', '.join(f'{x:.2f}' for x in c['new']['wall_time_s'])} | {c['new_over_old']:.3f} | "
                     f"{c['old']['assembly_s_min']:.2f} / {c['new']['assembly_s_min']:.2f} | "
+                    f"{c['old']['ms_per_residual_min']:.2f} / {c['new']['ms_per_residual_min']:.2f} | "
                     f"{c['old']['newton_iterations']} / {c['new']['newton_iterations']} | "
                     f"{c['probes_max_relative_difference']:.1e} |\n")
     print(json.dumps(summary, indent=1))
