@@ -201,8 +201,7 @@ SolidProblem::SolidProblem(const Mesh& mesh, const Topology& topo, const DofLayo
     PH_PETSC(VecZeroEntries(local_u_n_));
   }
   if (options.inertia) assemble_mass();
-  if (std::any_of(bcs_.begin(), bcs_.end(), [](const BoundaryCondition& bc) { return bc.damping > 0.0; }))
-    assemble_damping();
+  assemble_springs();
 }
 
 void SolidProblem::begin_step(const ThetaStep& step) {
@@ -353,28 +352,53 @@ void SolidProblem::assemble_mass() {
   PH_PETSC(MatAssemblyEnd(mass_, MAT_FINAL_ASSEMBLY));
 }
 
-void SolidProblem::assemble_damping() {
-  damping_.reset(create_matrix());
-  velocity_.reset(create_vector());
+Mat SolidProblem::spring_matrix(const std::function<double(const BoundaryCondition&)>& coefficient) const {
+  Mat pattern, A;  // a MATPREALLOCATOR pass over the facets gives A the surface's pattern
+  PH_PETSC(MatCreate(dofs_.comm, &pattern));
+  PH_PETSC(MatSetType(pattern, MATPREALLOCATOR));
+  PH_PETSC(MatSetSizes(pattern, dofs_.n_owned, dofs_.n_owned, dofs_.n_global, dofs_.n_global));
+  PH_PETSC(MatSetUp(pattern));
+  PH_PETSC(MatCreate(dofs_.comm, &A));
+  PH_PETSC(MatSetType(A, MATAIJ));
+  PH_PETSC(MatSetSizes(A, dofs_.n_owned, dofs_.n_owned, dofs_.n_global, dofs_.n_global));
   FacetInput fin = facet_input();
   const int nf = static_cast<int>(fin.X.rows());
   fin.u.setZero();
   SolidCellOutput out;
   std::vector<PetscInt> idx;
-  for (const auto& bc : bcs_) {
-    if (bc.kind != BcKind::Spring || bc.damping <= 0.0) continue;
-    for (auto k : dofs_.my_facets) {
-      if (mesh_.facets.tags[k] != bc.tag) continue;
-      const auto f = mesh_.facets.cell(k);
-      for (int a = 0; a < nf; ++a) fin.X.row(a) = mesh_.X[f[a]].transpose();
-      spring(fin, bc.damping, bc.direction, true, out);  // linear in u: its tangent is C's block
-      facet_dofs(k, idx);
-      const PetscInt n = static_cast<PetscInt>(idx.size());
-      PH_PETSC(MatSetValues(damping_, n, idx.data(), n, idx.data(), out.K.data(), ADD_VALUES));
+  for (Mat M : {pattern, A}) {
+    if (M == A) PH_PETSC(MatPreallocatorPreallocate(pattern, PETSC_TRUE, A));
+    for (const auto& bc : bcs_) {
+      const double c = bc.kind == BcKind::Spring ? coefficient(bc) : 0.0;
+      if (c == 0.0) continue;
+      for (auto k : dofs_.my_facets) {
+        if (mesh_.facets.tags[k] != bc.tag) continue;
+        const auto f = mesh_.facets.cell(k);
+        for (int a = 0; a < nf; ++a) fin.X.row(a) = mesh_.X[f[a]].transpose();
+        spring(fin, c, bc.direction, true, out);  // linear in u: its tangent is the matrix's block
+        facet_dofs(k, idx);
+        const PetscInt n = static_cast<PetscInt>(idx.size());
+        PH_PETSC(MatSetValues(M, n, idx.data(), n, idx.data(), out.K.data(), ADD_VALUES));
+      }
     }
+    PH_PETSC(MatAssemblyBegin(M, MAT_FINAL_ASSEMBLY));
+    PH_PETSC(MatAssemblyEnd(M, MAT_FINAL_ASSEMBLY));
   }
-  PH_PETSC(MatAssemblyBegin(damping_, MAT_FINAL_ASSEMBLY));
-  PH_PETSC(MatAssemblyEnd(damping_, MAT_FINAL_ASSEMBLY));
+  PH_PETSC(MatDestroy(&pattern));
+  return A;
+}
+
+void SolidProblem::assemble_springs() {
+  for (std::size_t b = 0; b < bcs_.size(); ++b) {
+    if (bcs_[b].kind != BcKind::Spring) continue;
+    const BoundaryCondition* spring_bc = &bcs_[b];
+    springs_.emplace_back(b, spring_matrix([&](const BoundaryCondition& bc) { return &bc == spring_bc ? bc.magnitude : 0.0; }));
+  }
+  if (!springs_.empty()) spring_force_.reset(create_vector());
+  if (std::any_of(bcs_.begin(), bcs_.end(), [](const BoundaryCondition& bc) { return bc.damping > 0.0; })) {
+    damping_.reset(spring_matrix([](const BoundaryCondition& bc) { return bc.damping; }));
+    velocity_.reset(create_vector());
+  }
 }
 
 void SolidProblem::initial_acceleration(Vec U, double t, Vec A) {
@@ -537,7 +561,8 @@ void SolidProblem::assemble(Vec U, double t, bool want_tangent, Sink&& sink) {
   FacetInput fin = facet_input();
   const int nf = static_cast<int>(fin.X.rows());
   for (const auto& bc : bcs_) {
-    if (bc.kind == BcKind::Dirichlet || bc.kind == BcKind::FluidPressure) continue;
+    // Prescribed values are rows of their own; springs are matrices (assemble_springs).
+    if (bc.kind == BcKind::Dirichlet || bc.kind == BcKind::FluidPressure || bc.kind == BcKind::Spring) continue;
     if (bc.kind == BcKind::FluidInflow) {
       assemble_inflow(bc, t, want_tangent, sink);
       continue;
@@ -554,7 +579,6 @@ void SolidProblem::assemble(Vec U, double t, bool want_tangent, Sink&& sink) {
       switch (bc.kind) {
         case BcKind::Pressure: follower_pressure(fin, s * bc.magnitude, want_tangent, out); break;
         case BcKind::Traction: dead_traction(fin, s * bc.value, want_tangent, out); break;
-        case BcKind::Spring: spring(fin, s * bc.magnitude, bc.direction, want_tangent, out); break;
         default: break;
       }
       facet_dofs(k, idx);
@@ -575,6 +599,10 @@ bool SolidProblem::assemble_residual(Vec U, double t, Vec R, bool raw) {
   if (mass_ && inertia_history_) {  // + M a, a = shift U + a_hist
     PH_PETSC(VecWAXPY(acceleration_, inertia_shift_, U, inertia_history_));
     PH_PETSC(MatMultAdd(mass_, acceleration_, R, R));
+  }
+  for (const auto& [b, K] : springs_) {  // + scale(t) K U
+    PH_PETSC(MatMult(K, U, spring_force_));
+    PH_PETSC(VecAXPY(R, bcs_[b].scale(t), spring_force_));
   }
   if (damping_ && velocity_history_) {  // + C v, v = v_shift U + v_hist
     PH_PETSC(VecWAXPY(velocity_, velocity_shift_, U, velocity_history_));
@@ -612,6 +640,7 @@ void SolidProblem::jacobian(Vec U, double t, Mat J, const std::function<void(Mat
   PH_PETSC(MatAssemblyEnd(J, MAT_FINAL_ASSEMBLY));
   // The mass matrix couples displacements only: its pattern is a subset of the Jacobian's.
   if (mass_ && inertia_history_) PH_PETSC(MatAXPY(J, inertia_shift_, mass_, SUBSET_NONZERO_PATTERN));
+  for (const auto& [b, K] : springs_) PH_PETSC(MatAXPY(J, bcs_[b].scale(t), K, SUBSET_NONZERO_PATTERN));
   if (damping_ && velocity_history_) PH_PETSC(MatAXPY(J, velocity_shift_, damping_, SUBSET_NONZERO_PATTERN));
   PH_PETSC(MatZeroRowsColumns(J, static_cast<PetscInt>(dirichlet_rows_.size()), dirichlet_rows_.data(), 1.0,
                            nullptr, nullptr));

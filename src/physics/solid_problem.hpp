@@ -195,6 +195,10 @@ class SolidProblem : public ImplicitProblem {
   double inertia_shift_ = 0.0;
   Vec inertia_history_ = nullptr;          // not owned
   PetscHandle<Mat> damping_;               // the dashpots' C (springs with damping)
+  // The springs' stiffness, one matrix per spring condition (bcs_ index): linear in u on the
+  // reference facets, so assembled once; the residual adds scale(t) K U, the Jacobian scale(t) K.
+  std::vector<std::pair<std::size_t, PetscHandle<Mat>>> springs_;
+  PetscHandle<Vec> spring_force_;
   PetscHandle<Vec> velocity_;
   double velocity_shift_ = 0.0;
   Vec velocity_history_ = nullptr;         // not owned
@@ -219,9 +223,11 @@ class SolidProblem : public ImplicitProblem {
   bool has_pressure(std::size_t cell) const;  // mixed, or a porous region's cell
   bool assemble_residual(Vec U, double t, Vec R, bool raw);
   void assemble_mass();
-  // C of the springs' dashpots, c int N_a N_b dA (I or N N^T) on the reference facets: constant,
-  // assembled once like the mass.
-  void assemble_damping();
+  // The matrix of the spring kernel c int N_a N_b dA (I, N N^T or I - N N^T) on the reference
+  // facets of the spring conditions, c = coefficient(bc) (0: not that condition), on the surface's
+  // own nonzero pattern: the springs' stiffness K and the dashpots' C, constant, assembled once.
+  Mat spring_matrix(const std::function<double(const BoundaryCondition&)>& coefficient) const;
+  void assemble_springs();
   template <class Sink>
   void assemble(Vec U, double t, bool want_tangent, Sink&& sink);
   template <class Sink>
