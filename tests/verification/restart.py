@@ -58,12 +58,29 @@ def rows(run):
     return csv_rows(os.path.join(run, "probes.csv"))
 
 
-def close(a, b, rtol=1e-12):
+def column_scales(a, header=None):
+    """Each column's largest magnitude. Given the header, the components of a vector probe (NAMEx,
+    NAMEy and NAMEz where present) share the largest of them: a component that stays near zero
+    (the x-force on Mandel's plate) is compared on the scale of its vector, not of its round-off."""
+    scale = [max(max(abs(r[j]) for r in a), 1e-300) for j in range(len(a[0]))] if a else []
+    if header:
+        stems = {}
+        for j, name in enumerate(header):
+            if name[-1:] in ("x", "y", "z") and len(name) > 1:
+                stems.setdefault(name[:-1], []).append(j)
+        for cols in stems.values():
+            if len(cols) > 1:
+                for j in cols:
+                    scale[j] = max(scale[k] for k in cols)
+    return scale
+
+
+def close(a, b, rtol=1e-12, header=None):
     """Same shape, and every value within rtol of the largest magnitude of its column (a probe
-    that passes through zero, like p_min, is compared at its own scale)."""
+    that passes through zero, like p_min, is compared at its own scale; see column_scales)."""
     if len(a) != len(b) or any(len(x) != len(y) for x, y in zip(a, b)):
         return False
-    scale = [max(max(abs(r[j]) for r in a), 1e-300) for j in range(len(a[0]))] if a else []
+    scale = column_scales(a, header)
     return all(abs(u - v) <= rtol * scale[j] for x, y in zip(a, b) for j, (u, v) in enumerate(zip(x, y)))
 
 
