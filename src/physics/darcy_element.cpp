@@ -5,18 +5,13 @@ namespace poroheart {
 bool mass_balance_point(const DarcyCellInput& in, const MassBalancePoint& pt, const DofVector* dJ_du,
                         SolidCellOutput& out) {
   const Perfusion& perf = *in.perfusion;
-  Porosity now, before;
-  if (!perf.porosity->evaluate(pt.J, pt.p, now) || !perf.porosity->evaluate(pt.J_n, pt.p_n, before)) return false;
-  const double m = pt.J * now.phi, m_n = pt.J_n * before.phi;
-  const double a = in.dt * in.theta / perf.viscosity, b = in.dt * (1.0 - in.theta) / perf.viscosity;
+  Porosity now;
+  if (!perf.porosity->evaluate(pt.J, pt.p, now)) return false;
+  const double m = pt.J * now.phi, m_n = pt.previous->m;
+  const double a = in.dt * in.theta / perf.viscosity;
   Permeability k;
   perf.permeability->evaluate(now.phi, *pt.frame, k);
-  Vec3 flux = a * (k.K * pt.grad_p) + in.tau * (pt.grad_p - pt.grad_p_n);
-  if (b != 0.0) {  // the last step's flux (not for backward Euler, theta = 1)
-    Permeability k_n;
-    perf.permeability->evaluate(before.phi, *pt.frame, k_n);
-    flux += b * (k_n.K * pt.grad_p_n);
-  }
+  const Vec3 flux = a * (k.K * pt.grad_p) + in.tau * (pt.grad_p - pt.previous->grad_p) + pt.previous->flux;
 
   const Eigen::VectorXd& N = *pt.N;
   const int np = static_cast<int>(N.size());
@@ -37,6 +32,23 @@ bool mass_balance_point(const DarcyCellInput& in, const MassBalancePoint& pt, co
   Kpp.noalias() -= (pt.w * now.dphi_dp) * G_dflux * N.transpose();
   const Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxNodes, 1> row = dm_dJ * N + now.dphi_dJ * G_dflux;
   out.K.bottomLeftCorner(np, nu).noalias() -= pt.w * row * dJ_du->transpose();
+  return true;
+}
+
+bool previous_point(const DarcyCellInput& in, const FiberFrame& frame, double J_n, double p_n, const Vec3& grad_p_n,
+                    PreviousPoint& out) {
+  const Perfusion& perf = *in.perfusion;
+  Porosity before;
+  if (!perf.porosity->evaluate(J_n, p_n, before)) return false;
+  out.m = J_n * before.phi;
+  out.grad_p = grad_p_n;
+  out.flux.setZero();
+  const double b = in.dt * (1.0 - in.theta) / perf.viscosity;
+  if (b != 0.0) {  // the last step's flux (not for backward Euler, theta = 1)
+    Permeability k_n;
+    perf.permeability->evaluate(before.phi, frame, k_n);
+    out.flux = b * (k_n.K * grad_p_n);
+  }
   return true;
 }
 

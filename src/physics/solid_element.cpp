@@ -69,7 +69,7 @@ void solid_cell(const SolidCellInput& in, const DarcyCellInput* darcy, bool want
   }
   DofVector dJ_du;
   CouplingBlock K_up;
-  double J_n = 1.0, volume = 0.0;
+  double volume = 0.0;
   // The pressure mass sums of the projection on cells that are not simplices (solid_terms.hpp).
   const bool projected = mixed && in.pressure_projection > 0.0, summed = projected && !constant_geometry;
   ProjectionMatrix M_pp, S_pp;
@@ -84,9 +84,7 @@ void solid_cell(const SolidCellInput& in, const DarcyCellInput* darcy, bool want
       else point_kinematics(tab, q, in.X, in.u, in.ncomp, needs, k);
       if (darcy) {
         pressure_gradients(in.p_space->dN[q], k.jac_inv, mb.G);
-        J_n = (Mat3::Identity() + darcy->u_n.transpose() * k.grad).determinant();
         mb.grad_p = mb.G.transpose() * in.p;
-        mb.grad_p_n = mb.G.transpose() * darcy->p_n;
       }
     }
     const double w = tab.rule->weights[q] * k.detJ0;
@@ -131,9 +129,8 @@ void solid_cell(const SolidCellInput& in, const DarcyCellInput* darcy, bool want
     mb.frame = &frame_of(in, q);
     mb.N = &in.p_space->N[q];
     mb.J = k.J;
-    mb.J_n = J_n;
     mb.p = p;
-    mb.p_n = darcy->p_n.dot(*mb.N);
+    mb.previous = &darcy->previous[q];
     if (!mass_balance_point(*darcy, mb, want_tangent ? &dJ_du : nullptr, out)) out.porosity_ok = false;
   }
   if (constant_geometry && out.min_J > 0.0) stress_divergence(k, integrated, 1.0, in.ncomp, want_tangent, out);
@@ -141,6 +138,26 @@ void solid_cell(const SolidCellInput& in, const DarcyCellInput* darcy, bool want
   if (summed) projection_from_sums(M_pp, m_p, volume, S_pp);
   else simplex_projection(volume, cell_dimension(in.type), np, S_pp);
   pressure_projection(S_pp, in.pressure_projection, in.p, want_tangent, out);
+}
+
+bool previous_points(const SolidCellInput& in, const DarcyCellInput& darcy, const NodeMatrix& u_n,
+                     const Eigen::VectorXd& p_n, std::span<PreviousPoint> out) {
+  const Tabulation& tab = *in.u_space;
+  const bool constant_geometry = affine(in.type);
+  PointKinematics k;
+  GradientMatrix G;
+  Vec3 grad_p_n = Vec3::Zero();
+  bool ok = true;
+  for (std::size_t q = 0; q < tab.rule->weights.size(); ++q) {
+    if (q == 0 || !constant_geometry) {
+      if (in.geometry) point_kinematics(*in.geometry, u_n, in.ncomp, {}, k);
+      else point_kinematics(tab, q, in.X, u_n, in.ncomp, {}, k);
+      pressure_gradients(in.p_space->dN[q], k.jac_inv, G);
+      grad_p_n = G.transpose() * p_n;
+    }
+    ok = previous_point(darcy, frame_of(in, q), k.J, p_n.dot(in.p_space->N[q]), grad_p_n, out[q]) && ok;
+  }
+  return ok;
 }
 
 void mass_cell(const SolidCellInput& in, double density, ElementMatrix& M) {

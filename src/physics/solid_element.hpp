@@ -60,6 +60,12 @@ void tissue_stress(const SolidCellInput& in, std::size_t q, const PointKinematic
 // the pore pressure of Darcy flow; without, the incompressibility multiplier.
 void solid_cell(const SolidCellInput& in, const DarcyCellInput* darcy, bool want_tangent, SolidCellOutput& out);
 
+// The last accepted step's part of the mass balance at each quadrature point of a porous cell,
+// from its displacement u_n and corner pressures p_n then (X, spaces and frames as in `in`);
+// false if the porosity law has no solution at a point.
+bool previous_points(const SolidCellInput& in, const DarcyCellInput& darcy, const NodeMatrix& u_n,
+                     const Eigen::VectorXd& p_n, std::span<PreviousPoint> out);
+
 // Consistent mass matrix rho int N_a N_b dV I (displacement dofs only).
 void mass_cell(const SolidCellInput& in, double density, ElementMatrix& M);
 

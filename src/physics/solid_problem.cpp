@@ -196,12 +196,9 @@ SolidProblem::SolidProblem(const Mesh& mesh, const Topology& topo, const DofLayo
   }
   PH_PETSC(VecCreateGhost(dofs_.comm, dofs.n_owned, PETSC_DECIDE, static_cast<PetscInt>(dofs.ghosts.size()),
                        dofs.ghosts.data(), local_u_.out()));
-  if (options.perfusion) {
-    PH_PETSC(VecDuplicate(local_u_, local_u_n_.out()));
-    PH_PETSC(VecZeroEntries(local_u_n_));
-  }
   if (options.inertia) assemble_mass();
   assemble_springs();
+  if (options.perfusion) set_previous_state(nullptr);
 }
 
 void SolidProblem::begin_step(const ThetaStep& step) {
@@ -211,10 +208,21 @@ void SolidProblem::begin_step(const ThetaStep& step) {
   inertia_history_ = step.a_hist;
   velocity_shift_ = step.v_shift;
   velocity_history_ = step.v_hist;
-  if (!local_u_n_) return;  // the fluid mass balance starts from U_n
-  PH_PETSC(VecCopy(step.U_n, local_u_n_));
-  PH_PETSC(VecGhostUpdateBegin(local_u_n_, INSERT_VALUES, SCATTER_FORWARD));
-  PH_PETSC(VecGhostUpdateEnd(local_u_n_, INSERT_VALUES, SCATTER_FORWARD));
+  if (options_.perfusion) set_previous_state(step.U_n);  // the fluid mass balance starts from U_n
+}
+
+void SolidProblem::set_previous_state(Vec U_n) {
+  const std::size_t nq = u_space_->rule->weights.size();
+  previous_.assign(dofs_.my_cells.size() * nq, PreviousPoint{});
+  previous_failed_ = false;
+  DarcyCellInput darcy = darcy_input();
+  visit_cells(U_n, 0.0, [&](std::size_t i, const SolidCellInput& in) {
+    if (!in.material->perfusion) return;
+    darcy.perfusion = in.material->perfusion.get();
+    darcy.tau = tau_[i];
+    if (!previous_points(in, darcy, in.u, in.p, std::span<PreviousPoint>(previous_).subspan(i * nq, nq)))
+      previous_failed_ = true;
+  });
 }
 
 
@@ -248,8 +256,6 @@ DarcyCellInput SolidProblem::darcy_input() const {
   DarcyCellInput in;
   in.dt = dt_;
   in.theta = theta_;
-  in.u_n.resize(nodes_per_cell(mesh_.cells.type), 3);
-  in.p_n.resize(corner_count(mesh_.cells.type));
   return in;
 }
 
@@ -319,15 +325,6 @@ std::vector<SolidProblem::QuadraturePoint> SolidProblem::region_points(int tag) 
     }
   }
   return points;
-}
-
-template <class Value>
-void SolidProblem::gather_previous(std::size_t cell, Value&& value, DarcyCellInput& in) const {
-  const auto c = mesh_.cells.cell(cell);
-  in.u_n.setZero();
-  for (std::size_t a = 0; a < c.size(); ++a)
-    for (int k = 0; k < dofs_.ncomp; ++k) in.u_n(a, k) = value(dofs_.u_dof[c[a]] + k);
-  for (int a = 0; a < in.p_n.size(); ++a) in.p_n(a) = value(dofs_.p_dof[c[a]]);
 }
 
 void SolidProblem::assemble_mass() {
@@ -517,30 +514,22 @@ void SolidProblem::assemble(Vec U, double t, bool want_tangent, Sink&& sink) {
   const double* lu = read_local_u(U, loc);
   auto value = [&](PetscInt g) { return lu[dofs_.local(g)]; };
 
-  Vec loc_n = nullptr;
-  const double* lu_n = nullptr;
-  if (local_u_n_) {
-    PH_PETSC(VecGhostGetLocalForm(local_u_n_, &loc_n));
-    PH_PETSC(VecGetArrayRead(loc_n, &lu_n));
-  }
-  auto value_n = [&](PetscInt g) { return lu_n[dofs_.local(g)]; };
-
   worst_J_ = 1e300;
   worst_cell_ = -1;
-  porosity_failed_ = false;
+  porosity_failed_ = previous_failed_;
   SolidCellInput in = cell_input(t);
   DarcyCellInput darcy;
-  if (lu_n) darcy = darcy_input();
+  if (options_.perfusion) darcy = darcy_input();
   SolidCellOutput out;
   std::vector<PetscInt> idx;
   const std::size_t stride = cell_state_size();
   for (std::size_t i = 0; i < dofs_.my_cells.size(); ++i) {
     const std::size_t cell = dofs_.my_cells[i];
     gather_cell(cell, value, in);
-    const bool porous = lu_n && in.material->perfusion;
+    const bool porous = options_.perfusion && in.material->perfusion;
     if (porous) {
       darcy.perfusion = in.material->perfusion.get();
-      gather_previous(cell, value_n, darcy);
+      darcy.previous = std::span<const PreviousPoint>(previous_).subspan(i * points_per_cell(), points_per_cell());
       darcy.tau = tau_[i];
     }
     in.state_n = std::span<const double>(state_n_).subspan(i * stride, stride);
@@ -552,10 +541,6 @@ void SolidProblem::assemble(Vec U, double t, bool want_tangent, Sink&& sink) {
     if (!out.porosity_ok) porosity_failed_ = true;
     cell_dofs(cell, idx);
     sink(idx, out);
-  }
-  if (lu_n) {
-    PH_PETSC(VecRestoreArrayRead(loc_n, &lu_n));
-    PH_PETSC(VecGhostRestoreLocalForm(local_u_n_, &loc_n));
   }
 
   FacetInput fin = facet_input();

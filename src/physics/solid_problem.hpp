@@ -206,7 +206,8 @@ class SolidProblem : public ImplicitProblem {
   double worst_J_ = 1.0;
   AssemblyTimings timings_;
   double dt_ = 0.0, theta_ = 1.0;
-  PetscHandle<Vec> local_u_n_;             // ghosted last accepted state (perfusion)
+  std::vector<PreviousPoint> previous_;    // per my cell, per quadrature point (perfusion)
+  bool previous_failed_ = false;           // the porosity law has no solution at the last state
   std::vector<double> tau_;                // per my cell: P1-P1 stabilisation (perfusion)
   std::vector<AffineGeometry> geometry_;   // per my cell: reference gradients of affine cells (else empty)
   std::vector<FiberFrame> point_frames_;   // per my cell, per quadrature point (with options.fibers)
@@ -233,13 +234,14 @@ class SolidProblem : public ImplicitProblem {
   template <class Sink>
   void assemble_inflow(const BoundaryCondition& bc, double t, bool want_tangent, Sink&& sink);
   SolidCellInput cell_input(double t) const;  // sized for this mesh, no cell yet
-  DarcyCellInput darcy_input() const;         // the same, for the Darcy term (perfusion only)
+  DarcyCellInput darcy_input() const;         // the step's Darcy input, no cell yet (perfusion only)
+  // The last accepted step's part of the mass balance at the points of the porous cells, from U_n
+  // (nullptr: the rest state); once per step, not at every residual.
+  void set_previous_state(Vec U_n);
   FacetInput facet_input() const;            // the same, for the boundary terms
   // Reads cell's coordinates, displacement and pressure; value(g) is the value of global dof g.
   template <class Value>
   void gather_cell(std::size_t cell, Value&& value, SolidCellInput& in) const;
-  template <class Value>
-  void gather_previous(std::size_t cell, Value&& value, DarcyCellInput& in) const;
   // The global dofs of a cell / facet, into idx (its capacity kept: no allocation per cell).
   void cell_dofs(std::size_t cell, std::vector<PetscInt>& idx) const;
   void facet_dofs(std::size_t facet, std::vector<PetscInt>& idx) const;

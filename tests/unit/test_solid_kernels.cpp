@@ -703,8 +703,21 @@ struct PoroCase {
   Material material;
   Perfusion perfusion;
   DarcyCellInput darcy;
+  NodeMatrix u_n;            // the last accepted step's displacement and corner pressures
+  Eigen::VectorXd p_n;
+  std::vector<PreviousPoint> previous;  // what darcy.previous views
   bool symmetric = false;  // incompressible constituents, constant K: the u/p tangent is symmetric
 };
+
+// Points the case's input at its own material and laws, and sets the last accepted step's part of
+// the mass balance from its u_n and p_n (call again after changing them).
+void prepare(PoroCase& c) {
+  c.in.material = &c.material;
+  c.darcy.perfusion = &c.perfusion;
+  c.previous.assign(c.in.u_space->rule->weights.size(), PreviousPoint{});
+  EXPECT_TRUE(previous_points(c.in, c.darcy, c.u_n, c.p_n, c.previous));
+  c.darcy.previous = c.previous;
+}
 
 Perfusion make_perfusion(const std::string& porosity, const std::string& permeability) {
   Perfusion p;
@@ -728,10 +741,10 @@ std::vector<PoroCase> poro_cases(std::mt19937& rng) {
     c.in.p_space = &tabulate(p, 4);
     c.in.X = random_geometry(u, dim, 1.0, 0.03, rng);
     c.in.u = smooth_displacement(c.in.X, dim, rng);
-    c.darcy.u_n = 0.5 * smooth_displacement(c.in.X, dim, rng);
+    c.u_n = 0.5 * smooth_displacement(c.in.X, dim, rng);
     const int np = corner_count(u);
     c.in.p = Eigen::VectorXd::Random(np);  // kPa
-    c.darcy.p_n = Eigen::VectorXd::Random(np);
+    c.p_n = Eigen::VectorXd::Random(np);
     c.in.dt = c.darcy.dt = 0.3;
     c.darcy.theta = 0.66;
     c.darcy.tau = tau;
@@ -758,8 +771,7 @@ TEST(DarcyKernels, CellTangentMatchesFiniteDifferences) {
   auto cases = poro_cases(rng);
   for (auto& c : cases) {
     SCOPED_TRACE(c.name);
-    c.in.material = &c.material;
-    c.darcy.perfusion = &c.perfusion;
+    prepare(c);
     const Eigen::VectorXd x0 = cell_dofs(c.in);
     const SolidCellOutput out = run_cell(c.in, x0, true, &c.darcy);
     ASSERT_TRUE(out.porosity_ok);
@@ -787,12 +799,11 @@ TEST(DarcyKernels, UniformPressureAtRestHasNoFlux) {
   auto cases = poro_cases(rng);
   for (auto& c : cases) {
     SCOPED_TRACE(c.name);
-    c.in.material = &c.material;
-    c.darcy.perfusion = &c.perfusion;
     c.in.u.setZero();
-    c.darcy.u_n.setZero();
+    c.u_n.setZero();
     c.in.p.setConstant(0.7);
-    c.darcy.p_n = c.in.p;
+    c.p_n = c.in.p;
+    prepare(c);
     SolidCellOutput out;
     solid_cell(c.in, &c.darcy, false, out);
     const Eigen::Index np = c.in.p.size();
@@ -800,7 +811,8 @@ TEST(DarcyKernels, UniformPressureAtRestHasNoFlux) {
     EXPECT_GT(out.R.head(out.R.size() - np).norm(), 1e-3);
     // A pressure gradient drives a flux: the rows no longer vanish (the check above can fail).
     c.in.p(0) += 1.0;
-    c.darcy.p_n(0) += 1.0;
+    c.p_n(0) += 1.0;
+    prepare(c);
     solid_cell(c.in, &c.darcy, false, out);
     EXPECT_GT(out.R.tail(np).norm(), 1e-8);
   }
@@ -836,8 +848,7 @@ TEST(SolidKernels, ResidualIsBitIdenticalWithoutTangent) {
   auto poro = poro_cases(rng);
   for (auto& c : poro) {
     SCOPED_TRACE(c.name);
-    c.in.material = &c.material;
-    c.darcy.perfusion = &c.perfusion;
+    prepare(c);
     check(c.in, &c.darcy, {});
   }
   SCOPED_TRACE("porous heart tissue, Tet4 P1-P1");
@@ -847,6 +858,7 @@ TEST(SolidKernels, ResidualIsBitIdenticalWithoutTangent) {
   c.in.Ta = 35.0;
   c.in.t = 0.2;
   c.in.state_stride = c.material.state_size();
+  prepare(c);
   const std::size_t stride = static_cast<std::size_t>(c.in.state_stride);
   std::vector<double> state_n(c.in.u_space->rule->weights.size() * stride);
   for (std::size_t k = 0; k < state_n.size(); k += stride)
