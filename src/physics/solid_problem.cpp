@@ -388,8 +388,9 @@ Mat SolidProblem::spring_matrix(const std::function<double(const BoundaryConditi
 void SolidProblem::assemble_springs() {
   for (std::size_t b = 0; b < bcs_.size(); ++b) {
     if (bcs_[b].kind != BcKind::Spring) continue;
-    const BoundaryCondition* spring_bc = &bcs_[b];
-    springs_.emplace_back(b, spring_matrix([&](const BoundaryCondition& bc) { return &bc == spring_bc ? bc.magnitude : 0.0; }));
+    const BoundaryCondition* own = &bcs_[b];
+    auto stiffness = [&](const BoundaryCondition& bc) { return &bc == own ? bc.magnitude : 0.0; };
+    springs_.emplace_back(b, spring_matrix(stiffness));
   }
   if (!springs_.empty()) spring_force_.reset(create_vector());
   if (std::any_of(bcs_.begin(), bcs_.end(), [](const BoundaryCondition& bc) { return bc.damping > 0.0; })) {

@@ -872,7 +872,8 @@ TEST(SolidKernels, ResidualIsBitIdenticalWithoutTangent) {
 // fibre frame and tension), Grad N from the corners' edge matrix; each point keeps its history.
 TEST(SolidKernels, LinearCellMatchesPlainQuadratureOfItsPoints) {
   std::mt19937 rng(77);
-  const Material material = make_material({"mooney_rivlin_isochoric", "viscous", "volumetric_penalty", "active_fiber_stress"});
+  const Material material =
+      make_material({"mooney_rivlin_isochoric", "viscous", "volumetric_penalty", "active_fiber_stress"});
   SolidCellInput in;
   in.type = CellType::Tet4;
   in.u_space = &tabulate(CellType::Tet4, 2);
@@ -894,7 +895,8 @@ TEST(SolidKernels, LinearCellMatchesPlainQuadratureOfItsPoints) {
   Mat3 A = Mat3::Random();
   const Mat3 Fn = Mat3::Identity() + 0.01 * A, Cn = Fn.transpose() * Fn;
   std::vector<double> state_n, state(nq * 6, 0.0);
-  for (std::size_t q = 0; q < nq; ++q) state_n.insert(state_n.end(), {Cn(0, 0), Cn(1, 1), Cn(2, 2), Cn(0, 1), Cn(1, 2), Cn(0, 2)});
+  for (std::size_t q = 0; q < nq; ++q)
+    state_n.insert(state_n.end(), {Cn(0, 0), Cn(1, 1), Cn(2, 2), Cn(0, 1), Cn(1, 2), Cn(0, 2)});
   in.state_n = state_n;
   in.state = state;
   SolidCellOutput out;
