@@ -18,8 +18,7 @@ void cell_stress(const SolidCellInput& in, bool perfusion, Mat3& sigma, double& 
   double volume = 0.0;
   for (std::size_t q = 0; q < tab.rule->weights.size(); ++q) {
     const KinematicsNeeds needs{.strain_matrix = false, .inverse_C = has_p};
-    if (in.geometry) point_kinematics(*in.geometry, in.u, in.ncomp, needs, k);
-    else point_kinematics(tab, q, in.X, in.u, in.ncomp, needs, k);
+    cell_kinematics(in, q, in.u, needs, k);
     const double w = tab.rule->weights[q] * k.detJ0;
     tissue_stress(in, q, k, has_p && !perfusion, false, energy != nullptr, resp);
     Mat3 S = resp.S;
@@ -43,8 +42,7 @@ void perfusion_cell_fields(const SolidCellInput& in, const Perfusion& perfusion,
   const bool constant_geometry = affine(in.type);
   for (std::size_t q = 0; q < tab.rule->weights.size(); ++q) {
     if (q == 0 || !constant_geometry) {
-      if (in.geometry) point_kinematics(*in.geometry, in.u, in.ncomp, {}, k);
-      else point_kinematics(tab, q, in.X, in.u, in.ncomp, {}, k);
+      cell_kinematics(in, q, in.u, {}, k);
       pressure_gradients(in.p_space->dN[q], k.jac_inv, G);
       grad_p = G.transpose() * in.p;
     }

@@ -80,8 +80,7 @@ void solid_cell(const SolidCellInput& in, const DarcyCellInput* darcy, bool want
   }
   for (std::size_t q = 0; q < tab.rule->weights.size(); ++q) {
     if (q == 0 || !constant_geometry) {
-      if (in.geometry) point_kinematics(*in.geometry, in.u, in.ncomp, needs, k);
-      else point_kinematics(tab, q, in.X, in.u, in.ncomp, needs, k);
+      cell_kinematics(in, q, in.u, needs, k);
       if (darcy) {
         pressure_gradients(in.p_space->dN[q], k.jac_inv, mb.G);
         mb.grad_p = mb.G.transpose() * in.p;
@@ -150,8 +149,7 @@ bool previous_points(const SolidCellInput& in, const DarcyCellInput& darcy, cons
   bool ok = true;
   for (std::size_t q = 0; q < tab.rule->weights.size(); ++q) {
     if (q == 0 || !constant_geometry) {
-      if (in.geometry) point_kinematics(*in.geometry, u_n, in.ncomp, {}, k);
-      else point_kinematics(tab, q, in.X, u_n, in.ncomp, {}, k);
+      cell_kinematics(in, q, u_n, {}, k);
       pressure_gradients(in.p_space->dN[q], k.jac_inv, G);
       grad_p_n = G.transpose() * p_n;
     }

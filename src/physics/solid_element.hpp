@@ -51,6 +51,14 @@ inline double tension_of(const SolidCellInput& in, std::size_t q) {
   return in.point_Ta.empty() ? in.Ta : in.point_Ta[q];
 }
 
+// The kinematics at point q of the cell for displacement u: from the kept geometry of an affine
+// cell where there is one, else from its coordinates.
+inline void cell_kinematics(const SolidCellInput& in, std::size_t q, const NodeMatrix& u, KinematicsNeeds needs,
+                            PointKinematics& k) {
+  if (in.geometry) point_kinematics(*in.geometry, u, in.ncomp, needs, k);
+  else point_kinematics(*in.u_space, q, in.X, u, in.ncomp, needs, k);
+}
+
 // The tissue at point q with kinematics k: its stress and tangent (and history update), of the
 // material's summands that `parts` selects. `mixed`: the pressure field replaces the volumetric parts.
 void tissue_stress(const SolidCellInput& in, std::size_t q, const PointKinematics& k, bool mixed, bool tangent,
