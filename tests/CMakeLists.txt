@@ -13,8 +13,12 @@ gtest_discover_tests(unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 set(CHECK_RUN /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verification/check_run.py)
 set(BENCH ${CMAKE_SOURCE_DIR}/configs/benchmarks)
 set(VOUT ${CMAKE_CURRENT_BINARY_DIR}/verification)
+# land_p1.yaml keeps the LU as GMRES's preconditioner (solver.linear.refactor_after): fewer LU
+# factorisations than Newton iterations, and more Krylov than Newton iterations (the LU is not
+# refreshed behind the count's back), at the published tip.
 add_test(NAME land_p1_coarse COMMAND ${CHECK_RUN} expect $<TARGET_FILE:poroheart> ${BENCH}/land_p1.yaml
-         ${VOUT}/land_p1_coarse --set mesh.parameters.N=20 --expect tip.z=4.17:0.05)
+         ${VOUT}/land_p1_coarse --set mesh.parameters.N=20 --expect tip.z=4.17:0.05
+         --fewer factorisations newton_iterations --fewer newton_iterations linear_iterations)
 add_test(NAME land_p2_coarse COMMAND ${CHECK_RUN} expect $<TARGET_FILE:poroheart> ${BENCH}/land_p2.yaml
          ${VOUT}/land_p2_coarse --set mesh.parameters.h=3 --expect apex_endo.z=-26.612:0.15
          --expect apex_epi.z=-28.279:0.35 --expect cavity=10734:100)

@@ -20,10 +20,15 @@ solid:
 boundary_conditions:
   - {surface: x0, type: dirichlet}
   - {surface: z0, type: pressure, value: 0.004, scale: linear}
-time: {t_end: 1.0, dt: 0.25}
+# One load step, and the LU kept as GMRES's preconditioner of the new Jacobians (a fresh one after
+# a solve of more than 6 Krylov iterations): the same tip to 1e-10 mm, 8.5 s instead of 28.4 s
+# (7 Newton iterations and 2 LU instead of 15 and 15; tools/bench/newton_reuse.py --kept-lu,
+# results/newton_strategies.md, 2026-12-23: 4 steps with the kept LU 19.0 s, 1 step with an LU
+# per iteration 15.9 s).
+time: {t_end: 1.0, dt: 1.0}
 solver:
   newton: {rtol: 1.0e-9, atol: 1.0e-12, max_iterations: 20}
-  linear: {type: direct}
+  linear: {type: direct, refactor_after: 6, rtol: 1.0e-3}
 output:
   directory: out/land_p1
   every: 8

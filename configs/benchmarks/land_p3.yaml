@@ -24,11 +24,12 @@ boundary_conditions:
   - {surface: endo, type: pressure, value: 15.0, scale: linear}
 time: {t_end: 1.0, dt: 0.1}
 solver:
-  # Modified Newton: keep the Jacobian and its LU while each step cuts the residual tenfold. Same
-  # result to 1e-6 mm, 54.7 s instead of 62.0 s (tools/bench/newton_reuse.py,
-  # results/newton_reuse.md, 2026-12-22: 0.3 gives 55.4 s, 0.5 61.1 s).
-  newton: {rtol: 1.0e-9, atol: 1.0e-10, max_iterations: 20, jacobian_reuse: 0.1}
-  linear: {type: direct}
+  # Newton with the LU kept as GMRES's preconditioner of the new Jacobians (a fresh one after a
+  # solve of more than 6 Krylov iterations): same result to 1e-6 mm, 40.6 s instead of 53.8 s with
+  # modified Newton (jacobian_reuse 0.1: 45 LU) and 60.8 s with an LU per iteration; 9 LU
+  # (tools/bench/newton_reuse.py --kept-lu, results/newton_strategies.md, 2026-12-23).
+  newton: {rtol: 1.0e-9, atol: 1.0e-10, max_iterations: 20}
+  linear: {type: direct, refactor_after: 6, rtol: 1.0e-3}
 output:
   directory: out/land_p3
   every: 10

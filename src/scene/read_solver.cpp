@@ -17,6 +17,9 @@ void read_solver(const ConfigNode& node, Scene& scene) {
     scene.linear.type = l->choice("type", scene.linear.type, {"direct", "gamg", "hypre", "fieldsplit"});
     scene.linear.rtol = l->number("rtol", scene.linear.rtol, {0.0, 1.0, true, true});
     scene.linear.petsc_options = l->string("petsc_options", "");
+    scene.linear.refactor_after = l->integer("refactor_after", 0, Range::closed(0, 1000));
+    if (scene.linear.refactor_after > 0 && scene.linear.type != "direct")
+      l->child("refactor_after").fail("refactor_after keeps an LU factorisation: it needs type direct");
     if (scene.linear.type == "fieldsplit" && !scene.solid.has_pressure())
       l->child("type").fail("fieldsplit needs a pressure field to split off (the mixed formulation or perfusion)");
     if (scene.linear.type == "gamg" && scene.solid.has_pressure())

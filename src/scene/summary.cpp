@@ -53,6 +53,7 @@ void write_summary(const std::filesystem::path& file, const Scene& scene, const 
     j["timings"]["residual_assembly"] = s.residual_assembly_s;
     j["timings"]["jacobian_assembly"] = s.jacobian_assembly_s;
     j["assemblies"] = {{"residual", s.residual_assemblies}, {"jacobian", s.jacobian_assemblies}};
+    j["factorisations"] = s.factorisations;
   }
   if (scene.verification) j["timings"]["verification"] = s.verification_s;
   if (scene.electrophysiology) {

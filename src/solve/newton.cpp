@@ -47,7 +47,16 @@ void NewtonSolver::configure_linear_solver(const LinearSolverOptions& linear) {
   PH_PETSC(SNESGetKSP(snes_, &ksp));
   PH_PETSC(KSPGetPC(ksp, &pc));
   if (linear.type == "direct") {
-    PH_PETSC(KSPSetType(ksp, KSPPREONLY));
+    refactor_after_ = linear.refactor_after;
+    if (refactor_after_ > 0) {
+      // GMRES preconditioned by a kept LU; past 3x the refactoring threshold the direction found
+      // so far is taken (the line search judges it) and the next Jacobian is factorised.
+      PH_PETSC(KSPSetType(ksp, KSPGMRES));
+      PH_PETSC(KSPSetTolerances(ksp, linear.rtol, PETSC_DEFAULT, PETSC_DEFAULT, 3 * refactor_after_));
+      PH_PETSC(SNESSetMaxLinearSolveFailures(snes_, 1000000));
+    } else {
+      PH_PETSC(KSPSetType(ksp, KSPPREONLY));
+    }
     PH_PETSC(PCSetType(pc, PCLU));
     PH_PETSC(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
   } else if (linear.type == "gamg" || linear.type == "hypre") {
@@ -105,17 +114,37 @@ PetscErrorCode NewtonSolver::form_residual(SNES snes, Vec x, Vec f, void* ctx) {
   return 0;
 }
 
-PetscErrorCode NewtonSolver::form_jacobian(SNES, Vec x, Mat, Mat P, void* ctx) {
+PetscErrorCode NewtonSolver::form_jacobian(SNES snes, Vec x, Mat, Mat P, void* ctx) {
   auto* self = static_cast<NewtonSolver*>(ctx);
   if (self->keep_jacobian()) return 0;  // P untouched: the PC keeps its factorisation too
   try {
     self->problem_.jacobian(x, self->t_, P);
     self->jacobian_valid_ = true;
     self->jacobian_parameter_ = self->problem_.jacobian_parameter();
+    self->choose_factorisation(snes);
   } catch (const std::exception&) {
     return PETSC_ERR_LIB;
   }
   return 0;
+}
+
+// With refactor_after: the PC keeps its factorisation (of an earlier Jacobian) while the last
+// linear solve converged within refactor_after Krylov iterations.
+void NewtonSolver::choose_factorisation(SNES snes) {
+  KSP ksp;
+  PH_PETSC(SNESGetKSP(snes, &ksp));
+  bool keep = false;
+  if (refactor_after_ > 0 && !factor_stale_) {
+    PetscInt its = 0;
+    KSPConvergedReason reason;
+    PH_PETSC(KSPGetIterationNumber(ksp, &its));
+    PH_PETSC(KSPGetConvergedReason(ksp, &reason));
+    keep = reason > 0 && its <= refactor_after_;
+  }
+  // SNES decides on reuse after this callback, from its preconditioner lag: -2 rebuilds once, -1 keeps.
+  PH_PETSC(SNESSetLagPreconditioner(snes, keep ? -1 : -2));
+  factor_stale_ = false;
+  if (!keep) ++factorisations_;
 }
 
 // A Newton step that reduced ||R|| by less than the reuse factor retires the Jacobian it used.
@@ -198,7 +227,10 @@ NewtonResult NewtonSolver::solve_once(Vec U, double t) {
       res.reason = "inverted element in the converged state";
     }
   }
-  if (!res.converged) jacobian_valid_ = false;  // the retry (a shorter step) starts afresh
+  if (!res.converged) {  // the retry (a shorter step) starts afresh
+    jacobian_valid_ = false;
+    factor_stale_ = true;
+  }
   return res;
 }
 

@@ -34,6 +34,13 @@ struct LinearSolverOptions {
   std::string type = "direct";     // direct (MUMPS LU) | gamg | hypre | fieldsplit
   double rtol = 1e-8;              // iterative solvers
   std::string petsc_options;       // passed to PETSc's options database as given
+  // With type direct: keep the LU factorisation of an earlier Jacobian as the preconditioner of
+  // GMRES on the current Jacobian (Newton-Krylov, Knoll & Keyes 2004 sec. 3.1, "lagging" the
+  // preconditioner), and factorise anew only after a linear solve that took more than this many
+  // Krylov iterations or failed. The Jacobian is still assembled every iteration, so Newton's
+  // convergence stays that of Newton proper to the Krylov tolerance rtol. 0: factorise every
+  // Jacobian (preonly). Config key solver.linear.refactor_after.
+  int refactor_after = 0;
 };
 
 struct NewtonResult {
@@ -56,10 +63,14 @@ class NewtonSolver {
   // Solves R(U, t) = 0; U holds the initial guess (with Dirichlet values set) and the result.
   NewtonResult solve(Vec U, double t);
   double linear_solve_seconds() const { return linear_s_; }
+  long long factorisations() const { return factorisations_; }  // LU or preconditioner set-ups
   double jacobian_megabytes() const;  // this rank's part of the Jacobian: its values, columns, rows
   // The next iteration assembles a fresh Jacobian (after a checkpoint: a restarted run, which
   // starts without a kept Jacobian, then takes exactly the same iterations).
-  void forget_jacobian() { jacobian_valid_ = false; }
+  void forget_jacobian() {
+    jacobian_valid_ = false;
+    factor_stale_ = true;
+  }
   // The kept Jacobian (modified Newton) in a checkpoint, so that a run restarted from it takes the
   // same iterations as the uninterrupted run (used where a run stops early: a stop checkpoint).
   // Nothing is written when no Jacobian is kept; a checkpoint without one is read as such.
@@ -80,6 +91,11 @@ class NewtonSolver {
   bool jacobian_valid_ = false;
   double jacobian_parameter_ = 0.0;
   bool keep_jacobian() const;
+  // solver.linear.refactor_after, and whether the kept factorisation must go (a failed solve).
+  int refactor_after_ = 0;
+  bool factor_stale_ = true;
+  long long factorisations_ = 0;
+  void choose_factorisation(SNES snes);
   // The state of the last residual evaluation and whether it was admissible (saves evaluating
   // the converged state once more).
   PetscHandle<Vec> last_state_;

@@ -93,6 +93,7 @@ void MechanicsStage::report(RunSummary& s) const {
   s.residual_assemblies = a.residuals;
   s.jacobian_assemblies = a.jacobians;
   s.solve_s = newton_.linear_solve_seconds();
+  s.factorisations = newton_.factorisations();
 }
 
 }  // namespace poroheart

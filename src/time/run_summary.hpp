@@ -38,7 +38,7 @@ struct RunSummary {
   int steps = 0, step_cuts = 0, newton_iterations = 0, linear_iterations = 0;
   double wall_time_s = 0.0, assembly_s = 0.0, solve_s = 0.0, output_s = 0.0;
   double residual_assembly_s = 0.0, jacobian_assembly_s = 0.0;  // the two parts of assembly_s
-  long long residual_assemblies = 0, jacobian_assemblies = 0;
+  long long residual_assemblies = 0, jacobian_assemblies = 0, factorisations = 0;
   double verification_s = 0.0;  // comparing with the analytic solution (inside wall_time_s)
   double cell_stage_s = 0.0, ep_diffusion_s = 0.0;  // electrophysiology (inside wall_time_s)
   int ep_linear_iterations = 0;

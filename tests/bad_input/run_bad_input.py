@@ -614,6 +614,12 @@ def make_cases(base, geo, order2_mesh, sphere_geo, boxes_geo, squares_geo):
              err=["gamg is for displacement-only systems"], at=("solver.linear.type", r"type: gamg")))
     add(Case("fieldsplit_without_mixed", edited(B, ("solver.linear.type", "fieldsplit")),
              err=["fieldsplit needs a pressure field"], at=("solver.linear.type", r"type: fieldsplit")))
+    add(Case("refactor_after_with_gamg", edited(B, ("solver.linear.type", "gamg"), ("solver.linear.refactor_after", 5)),
+             err=["refactor_after keeps an LU factorisation: it needs type direct"],
+             at=("solver.linear.refactor_after", r"refactor_after: 5")))
+    add(Case("refactor_after_negative", edited(B, ("solver.linear.refactor_after", -1)),
+             err=["value -1 is out of range: expected in [0, 1000]"],
+             at=("solver.linear.refactor_after", r"refactor_after: -1")))
     add(Case("linear_unknown_type", edited(B, ("solver.linear.type", "lu")),
              err=["unknown value 'lu'", "direct, gamg, hypre, fieldsplit"], at=("solver.linear.type", r"type: lu")))
 

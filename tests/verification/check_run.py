@@ -65,6 +65,8 @@ def main():
     ap.add_argument("out")
     ap.add_argument("--set", action="append", default=[])
     ap.add_argument("--expect", action="append", default=[])
+    ap.add_argument("--fewer", nargs=2, action="append", default=[], metavar=("A", "B"),
+                    help="summary.json's count A must be below its count B (e.g. factorisations newton_iterations)")
     ap.add_argument("--np", type=int, default=2)
     ap.add_argument("--rtol", type=float, default=1e-8)
     a = ap.parse_args()
@@ -80,7 +82,11 @@ def main():
             failed += not ok
             print(f"{'ok  ' if ok else 'FAIL'} {name} = {got:.6f} (reference {ref} +- {tol}); "
                   f"{s['dofs']['total']} dofs, {s['wall_time_s']:.1f} s")
-        print(f"{len(a.expect) - failed} passed, {failed} failed")
+        for smaller, larger in a.fewer:
+            ok = s[smaller] < s[larger]
+            failed += not ok
+            print(f"{'ok  ' if ok else 'FAIL'} {smaller} = {s[smaller]} < {larger} = {s[larger]}")
+        print(f"{len(a.expect) + len(a.fewer) - failed} passed, {failed} failed")
         sys.exit(1 if failed else 0)
 
     serial = run(a.exe, a.config, a.out + "_np1", a.set)

@@ -20,7 +20,7 @@ from restart import close, csv_rows, rows
 
 RTOL = 1e-10
 CASES = {
-    "land_p1": ("benchmarks/land_p1.yaml", ["mesh.parameters.N=20"]),
+    "land_p1": ("benchmarks/land_p1.yaml", ["mesh.parameters.N=20", "time.dt=0.25", "solver.linear.refactor_after=0"]),
     "land_p2": ("benchmarks/land_p2.yaml", ["mesh.parameters.h=3", "solver.newton.jacobian_reuse=0"]),
     "terzaghi": ("benchmarks/terzaghi.yaml", ["mesh.parameters.ny=20", "time.t_end=20"]),
     "mandel": ("benchmarks/mandel.yaml", ["mesh.parameters.nx=16", "mesh.parameters.ny=4", "mesh.order=1"]),

@@ -1,12 +1,18 @@
 #!/usr/bin/env python3
-"""Modified Newton on the Land benchmarks (issue 22): the shipped configs of Problems 1-3 with
-solver.newton.jacobian_reuse = 0 (Newton proper), 0.1, 0.3 and 0.5, one process, one run each,
-one after the other. Records wall time, Newton iterations, Jacobians and residuals assembled, the
+"""Newton strategies on the Land benchmarks (issue 22): the shipped configs of Problems 1-3, one
+process, one run each, one after the other, with
+  - solver.newton.jacobian_reuse = 0 (Newton proper), 0.1, 0.3 and 0.5 (modified Newton: the
+    Jacobian and its LU kept while each step cuts the residual by that factor), and
+  - with --kept-lu: Newton proper with the LU kept as GMRES's preconditioner
+    (solver.linear.refactor_after 6, Krylov rtol 1e-3), at the shipped load steps and in one
+    load step (time.dt = 1), with the shipped modified Newton and with Newton proper,
+    and each shipped config as it is.
+Records wall time, Newton and Krylov iterations, Jacobians, residuals and factorisations, the
 assembly and solve times, and the results against Land et al. 2015's references (P1 tip z 4.17;
 P2 endo / epi apex z -26.612 / -28.279; P3 -12.347 / -15.452).
 
     tools/bench/newton_reuse.py [--exe build/poroheart] [--out tools/bench/results/newton_reuse]
-                                [--values 0,0.1,0.3,0.5]
+                                [--values 0,0.1,0.3,0.5] [--kept-lu]
 
 Results: OUT.csv and OUT.md.
 """
@@ -25,43 +31,62 @@ RESULTS = {
 }
 
 
+KEPT_LU = ["solver.linear.refactor_after=6", "solver.linear.rtol=1e-3"]
+
+
+def variants(args):
+    """(label, --set list) per run."""
+    if not args.kept_lu:
+        return [(f"jacobian_reuse {v}", [f"solver.newton.jacobian_reuse={v}"]) for v in args.values.split(",")]
+    proper = ["solver.newton.jacobian_reuse=0", "solver.linear.refactor_after=0"]
+    return [("shipped", []),
+            ("Newton, LU each iteration", proper),
+            ("Newton, LU each iteration, 1 step", proper + ["time.dt=1"]),
+            ("Newton, kept LU", ["solver.newton.jacobian_reuse=0"] + KEPT_LU),
+            ("Newton, kept LU, 1 step", ["solver.newton.jacobian_reuse=0", "time.dt=1"] + KEPT_LU),
+            ("modified Newton 0.3, kept LU", ["solver.newton.jacobian_reuse=0.3"] + KEPT_LU)]
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--exe", default=common.DEFAULT_EXE)
     ap.add_argument("--out", default=os.path.join(common.ROOT, "tools", "bench", "results", "newton_reuse"))
     ap.add_argument("--values", default="0,0.1,0.3,0.5")
+    ap.add_argument("--kept-lu", action="store_true", help="the kept-LU variants instead of the reuse factors")
     args = ap.parse_args()
-    values = [float(v) for v in args.values.split(",")]
     work = os.path.join(common.ROOT, "out", "bench_newton_reuse")
     rows = []
     for problem, results in RESULTS.items():
-        for reuse in values:
-            run = common.run_poroheart(args.exe, common.config_path(problem), os.path.join(work, f"{problem}_{reuse:g}"),
-                                       [f"solver.newton.jacobian_reuse={reuse:g}"])
+        for k, (label, sets) in enumerate(variants(args)):
+            run = common.run_poroheart(args.exe, common.config_path(problem), os.path.join(work, f"{problem}_{k}"),
+                                       sets + ["output.vtu=false"])
             if run["rc"] != 0 or not run["summary"]:
-                sys.exit(f"{problem} with jacobian_reuse {reuse:g} failed: {common.first_line(run['stderr'])}")
+                sys.exit(f"{problem} with {label} failed: {common.first_line(run['stderr'])}")
             s = run["summary"]
-            row = {"problem": problem, "jacobian_reuse": reuse, **common.metrics(s),
+            row = {"problem": problem, "setting": label, **common.metrics(s),
                    "jacobians": s["assemblies"]["jacobian"], "residuals": s["assemblies"]["residual"],
+                   "factorisations": s.get("factorisations"),
                    "assembly_s": round(s["timings"]["assembly"], 3), "solve_s": round(s["timings"]["solve"], 3)}
             for name, comp, ref in results:
                 value = s["probes"][name][comp]
                 row[f"{name}_z"] = value
                 row[f"{name}_error"] = abs(value - ref)
             rows.append(row)
-            print(f"{problem} reuse {reuse:g}: {row['wall_time_s']:.2f} s, newton {row['newton_iterations']}, "
-                  f"jacobians {row['jacobians']}", flush=True)
+            print(f"{problem} {label}: {row['wall_time_s']:.2f} s, newton {row['newton_iterations']}, "
+                  f"jacobians {row['jacobians']}, factorisations {row['factorisations']}", flush=True)
     common.write_csv(args.out + ".csv", rows)
     m = common.machine_info()
     with open(args.out + ".md", "w") as f:
-        f.write(f"# Modified Newton on the Land benchmarks ({m['date']}, {m.get('Model name', '?')}, 1 process, "
+        f.write(f"# Newton strategies on the Land benchmarks ({m['date']}, {m.get('Model name', '?')}, 1 process, "
                 f"load {m['load_average']})\n\n")
-        f.write("| problem | jacobian_reuse | wall time (s) | Newton its | Jacobians | residuals | assembly (s) | "
-                "solve (s) | results (z, mm) |\n|---|---|---|---|---|---|---|---|---|\n")
+        f.write("| problem | setting | wall time (s) | Newton its | Krylov its | Jacobians | residuals | "
+                "factorisations | step cuts | assembly (s) | solve (s) | results (z, mm) |\n"
+                "|---|---|---|---|---|---|---|---|---|---|---|---|\n")
         for r in rows:
             res = ", ".join(f"{n} {r[n + '_z']:.6f}" for n, _, _ in RESULTS[r["problem"]])
-            f.write(f"| {r['problem']} | {r['jacobian_reuse']:g} | {r['wall_time_s']:.2f} | {r['newton_iterations']} | "
-                    f"{r['jacobians']} | {r['residuals']} | {r['assembly_s']:.2f} | {r['solve_s']:.2f} | {res} |\n")
+            f.write(f"| {r['problem']} | {r['setting']} | {r['wall_time_s']:.2f} | {r['newton_iterations']} | "
+                    f"{r['linear_iterations']} | {r['jacobians']} | {r['residuals']} | {r['factorisations']} | "
+                    f"{r['step_cuts']} | {r['assembly_s']:.2f} | {r['solve_s']:.2f} | {res} |\n")
 
 
 if __name__ == "__main__":
