@@ -53,15 +53,28 @@ inline void stress_divergence(const PointKinematics& k, const TissueResponse& st
   out.R.head(nu).noalias() += w * (k.B.transpose() * detail::to_voigt(stress.S));
   if (!tangent) return;
   StrainMatrix DB(6, nu);
-  DB.noalias() = stress.dS_dE * k.B;
-  out.K.topLeftCorner(nu, nu).noalias() += w * k.B.transpose().lazyProduct(DB);
+  DB.noalias() = w * stress.dS_dE * k.B;
   // Geometric stiffness: (Grad N_a . S Grad N_b) I.
-  const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::ColMajor, kMaxNodes, 3> gS = k.grad * stress.S;
+  const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::ColMajor, kMaxNodes, 3> gS = w * k.grad * stress.S;
   const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxNodes, kMaxNodes> GS =
       gS.lazyProduct(k.grad.transpose());
+  if (ncomp != 3) {
+    out.K.topLeftCorner(nu, nu).noalias() += k.B.transpose().lazyProduct(DB);
+    for (int a = 0; a < n; ++a)
+      for (int b = 0; b < n; ++b)
+        for (int c = 0; c < ncomp; ++c) out.K(a * ncomp + c, b * ncomp + c) += GS(a, b);
+    return;
+  }
+  // 3D, node block by node block (fixed 6 x 3 blocks of B). A tangent with the major symmetry of a
+  // hyperelastic law (D = D^T) gives K_ba = K_ab^T: only the blocks b >= a are computed.
+  const bool symmetric = stress.dS_dE.isApprox(stress.dS_dE.transpose(), 1e-14);
   for (int a = 0; a < n; ++a)
-    for (int b = 0; b < n; ++b)
-      for (int c = 0; c < ncomp; ++c) out.K(a * ncomp + c, b * ncomp + c) += w * GS(a, b);
+    for (int b = symmetric ? a : 0; b < n; ++b) {
+      Mat3 K_ab = k.B.middleCols<3>(3 * a).transpose() * DB.middleCols<3>(3 * b);
+      K_ab.diagonal().array() += GS(a, b);
+      out.K.block<3, 3>(3 * a, 3 * b) += K_ab;
+      if (symmetric && b != a) out.K.block<3, 3>(3 * b, 3 * a) += K_ab.transpose();
+    }
 }
 
 // dJ/du = B^T (J C^-1) in Voigt form: how the volume change follows the displacement dofs.
