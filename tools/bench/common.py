@@ -14,6 +14,15 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 DEFAULT_EXE = os.path.join(ROOT, "build", "poroheart")
 
 
+# Land et al. 2015's published references (converged values in VERIFICATION.md): per problem, the
+# (probe, component, value) of each reported result.
+LAND_REFERENCES = {
+    "land_p1": [("tip", 2, 4.17)],
+    "land_p2": [("apex_endo", 2, -26.612), ("apex_epi", 2, -28.279)],
+    "land_p3": [("apex_endo", 2, -12.347), ("apex_epi", 2, -15.452)],
+}
+
+
 def make_heart_fibers(exe=DEFAULT_EXE):
     """The synthetic DTI volume that configs/porous_heart.yaml and its variants load as fibers
     (meshes/generated/heart_dti_*.nii.gz, tools/make_heart_fibers.sh): made if missing or out of

@@ -36,10 +36,7 @@ ROOT = common.ROOT
 PEER = os.path.join(ROOT, "tools", "bench", "peers", "fenicsx_land.py")
 PYTHON = "/usr/bin/python3"  # Debian's: the one python3-dolfinx installs into
 
-# Published references (Land et al. 2015; converged values in VERIFICATION.md): probe, component, value.
-REFERENCE = {"land_p1": [("tip", 2, 4.17)],
-             "land_p2": [("apex_endo", 2, -26.612), ("apex_epi", 2, -28.279)],
-             "land_p3": [("apex_endo", 2, -12.347), ("apex_epi", 2, -15.452)]}
+REFERENCE = common.LAND_REFERENCES
 PARAM = {"land_p1": "N", "land_p2": "h", "land_p3": "h"}
 FULL = {"land_p1": [20, 40, 60], "land_p2": [3.0, 2.0, 1.4], "land_p3": [3.0, 2.5, 2.0]}
 QUICK = {"land_p1": [20], "land_p2": [4.0], "land_p3": [4.0]}

@@ -23,12 +23,7 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import common  # noqa: E402
 
-# problem -> (probe, component, reference) per reported result
-RESULTS = {
-    "land_p1": [("tip", 2, 4.17)],
-    "land_p2": [("apex_endo", 2, -26.612), ("apex_epi", 2, -28.279)],
-    "land_p3": [("apex_endo", 2, -12.347), ("apex_epi", 2, -15.452)],
-}
+RESULTS = common.LAND_REFERENCES
 
 
 KEPT_LU = ["solver.linear.refactor_after=6", "solver.linear.rtol=1e-3"]

@@ -56,6 +56,12 @@ fi
 if [ -z "$quick" ]; then
   step newton_reuse $py "$root/tools/bench/newton_reuse.py" --exe "$exe" --out "$out/newton_reuse"
 fi
+# Newton with the kept LU on the shipped Land configs (about 8 min; full runs only), and Land P1-P3
+# side by side with FEniCSx 0.5 (installs python3-dolfinx; about 13 min, quick: one mesh each).
+if [ -z "$quick" ]; then
+  step newton_strategies $py "$root/tools/bench/newton_reuse.py" --kept-lu --exe "$exe" --out "$out/newton_strategies"
+fi
+step land_vs_fenicsx $py "$root/tools/bench/land_vs_fenicsx.py" $quick --exe "$exe" --out "$out" --runs "$runs/land_vs_fenicsx"
 step p1p1        $py "$root/tools/bench/p1p1_projection.py" --exe "$exe" --out "$out/p1p1_projection.csv"
 # The heart with incompressible tissue on Tet4 (about 7 min; quick: h 5 and 4 only).
 step heart_incompressible $py "$root/tools/bench/heart_incompressible.py" --exe "$exe" --out "$out/heart_incompressible.csv" ${quick:+--h 5,4}
