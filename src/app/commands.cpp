@@ -186,7 +186,7 @@ int check(const std::vector<std::string>& args, const SceneRegistries& reg) {
                                 : (scene.solid.perfusion ? "poroelastic (displacement-pore pressure)" : "displacement"),
               scene.solid.quadrature_degree);
   for (const auto& m : scene.materials)
-    std::printf("material on region '%s': %s%s\n", m.region.c_str(), join(m.part_names, " + ").c_str(),
+    std::printf("material on region '%s': %s%s\n", m.region.c_str(), join(m.part_names(), " + ").c_str(),
                 m.activation ? (", activation " + m.activation_name).c_str() : "");
   if (scene.solid.fibers) std::printf("fibers: %s\n", scene.solid.fibers->source.c_str());
   for (const auto& bc : scene.bcs) {

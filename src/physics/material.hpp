@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "models/activation_model.hpp"
@@ -12,11 +13,26 @@ namespace poroheart {
 
 struct Perfusion;
 
+// One summand of a material and the properties the cell loops test for every summand at every
+// point, asked of the model once here.
+struct MaterialPart {
+  std::shared_ptr<const TissueModel> model;
+  std::string name;  // its registry type
+  int state_size = 0;
+  bool volumetric = false, isotropic = false, active = false;
+  MaterialPart(std::shared_ptr<const TissueModel> m, std::string type)
+      : model(std::move(m)),
+        name(std::move(type)),
+        state_size(model->state_size()),
+        volumetric(model->volumetric()),
+        isotropic(model->isotropic()),
+        active(model->active()) {}
+};
+
 struct Material {
   std::string region;
   int tag = 0;
-  std::vector<std::shared_ptr<const TissueModel>> parts;
-  std::vector<std::string> part_names;
+  std::vector<MaterialPart> parts;
   FiberFrame frame;        // constant per region (fiber import is a later stage)
   double density = 0.0;    // kg/mm^3
   // The region's activation model (its tension Ta reaches the active tissue parts), or none.
@@ -29,14 +45,19 @@ struct Material {
   // History values per point: the summands' states one after the other.
   int state_size() const {
     int n = 0;
-    for (const auto& m : parts) n += m->state_size();
+    for (const auto& m : parts) n += m.state_size;
     return n;
   }
   void initial_state(std::span<double> state) const {
     for (const auto& m : parts) {
-      m->initial_state(state.first(m->state_size()));
-      state = state.subspan(m->state_size());
+      m.model->initial_state(state.first(m.state_size));
+      state = state.subspan(m.state_size);
     }
+  }
+  std::vector<std::string> part_names() const {
+    std::vector<std::string> names;
+    for (const auto& m : parts) names.push_back(m.name);
+    return names;
   }
 
   // Copies the isotropic summands' history from one point's slice to another's: where F is the
@@ -44,8 +65,8 @@ struct Material {
   void copy_isotropic_state(std::span<const double> from, std::span<double> to) const {
     std::size_t offset = 0;
     for (const auto& m : parts) {
-      const std::size_t n = static_cast<std::size_t>(m->state_size());
-      if (m->isotropic()) std::copy_n(from.subspan(offset, n).begin(), n, to.subspan(offset, n).begin());
+      const std::size_t n = static_cast<std::size_t>(m.state_size);
+      if (m.isotropic) std::copy_n(from.subspan(offset, n).begin(), n, to.subspan(offset, n).begin());
       offset += n;
     }
   }
@@ -66,18 +87,18 @@ struct Material {
     TissuePoint own = pt;
     std::size_t offset = 0;
     for (const auto& m : parts) {
-      const std::size_t n = static_cast<std::size_t>(m->state_size());
+      const std::size_t n = static_cast<std::size_t>(m.state_size);
       const bool has_history = pt.state_n.size() >= offset + n;
       own.state_n = has_history ? pt.state_n.subspan(offset, n) : std::span<const double>{};
       own.state = has_history ? pt.state.subspan(offset, n) : std::span<double>{};
       offset += n;
-      if (skip_volumetric && m->volumetric()) continue;
-      if (which != Parts::all && m->isotropic() != (which == Parts::isotropic)) continue;
+      if (skip_volumetric && m.volumetric) continue;
+      if (which != Parts::all && m.isotropic != (which == Parts::isotropic)) continue;
       part.psi = 0.0;
-      m->evaluate(own, part);
+      m.model->evaluate(own, part);
       out.S += part.S;
       if (pt.tangent) out.dS_dE += part.dS_dE;
-      if (!m->active()) out.psi += part.psi;
+      if (!m.active) out.psi += part.psi;
     }
   }
 };

@@ -54,8 +54,7 @@ std::vector<Material> read_materials(const ConfigNode& node, const Mesh& mesh, c
       mat.activation_name = a->string("type");
     }
     for (const auto& part : m.child("tissue").items()) {
-      mat.parts.push_back(registries.tissue.create(part));
-      mat.part_names.push_back(part.string("type"));
+      mat.parts.emplace_back(registries.tissue.create(part), part.string("type"));
     }
     if (mat.parts.empty()) m.child("tissue").fail("expected at least one tissue model");
     for (const auto& name : regions) {

@@ -33,8 +33,7 @@ Material make_material(const std::vector<std::string>& names, const FiberFrame& 
   Material m;
   m.region = "test";
   for (const auto& n : names) {
-    m.parts.emplace_back(builtin().tissue.create_default(n));
-    m.part_names.push_back(n);
+    m.parts.emplace_back(builtin().tissue.create_default(n), n);
   }
   m.frame = frame;
   return m;
@@ -350,7 +349,7 @@ TEST(SolidKernels, MixedFormulationSkipsVolumetricParts) {
   CellCase& c = cases[1];
   ASSERT_TRUE(c.in.p_space != nullptr);
   Material with_vol = c.material;
-  with_vol.parts.emplace_back(builtin().tissue.create_default("volumetric_st91"));
+  with_vol.parts.emplace_back(builtin().tissue.create_default("volumetric_st91"), "volumetric_st91");
   SolidCellOutput a, b;
   c.in.material = &c.material;
   solid_cell(c.in, nullptr, true, a);
@@ -920,13 +919,13 @@ TEST(SolidKernels, LinearCellMatchesPlainQuadratureOfItsPoints) {
       pt.t = in.t;
       pt.dt = in.dt;
       pt.tangent = false;
-      std::vector<double> own(static_cast<std::size_t>(part->state_size()));
+      std::vector<double> own(static_cast<std::size_t>(part.model->state_size()));
       if (!own.empty()) {
         pt.state_n = std::span<const double>(state_n).subspan(q * 6, 6);
         pt.state = own;
       }
       TissueResponse r;
-      part->evaluate(pt, r);
+      part.model->evaluate(pt, r);
       S += r.S;
     }
     const Mat3 P = F * S;

@@ -634,15 +634,16 @@ TEST(TissueModels, ActiveFiberStress) {
 TEST(TissueModels, MaterialStoresThePassiveEnergyOnly) {
   std::mt19937 rng(33);
   Material mat;
-  mat.parts = {make_with("neo_hooke", {{"mu", 3.0}, {"lambda", 5.0}}), make_with("active_fiber_stress", {{"T", 60.0}})};
+  mat.parts.emplace_back(make_with("neo_hooke", {{"mu", 3.0}, {"lambda", 5.0}}), "neo_hooke");
+  mat.parts.emplace_back(make_with("active_fiber_stress", {{"T", 60.0}}), "active_fiber_stress");
   for (int s = 0; s < 3; ++s) {
     TissuePoint pt;
     pt.F = random_F(rng);
     pt.frame = random_frame(rng);
     TissueResponse sum, passive, active;
     mat.evaluate(pt, false, sum);
-    mat.parts[0]->evaluate(pt, passive);
-    mat.parts[1]->evaluate(pt, active);
+    mat.parts[0].model->evaluate(pt, passive);
+    mat.parts[1].model->evaluate(pt, active);
     ASSERT_NE(active.psi, 0.0);
     EXPECT_EQ(sum.psi, passive.psi);
     EXPECT_LT((sum.S - passive.S - active.S).norm(), 1e-12 * sum.S.norm());
