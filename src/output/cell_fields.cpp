@@ -7,13 +7,12 @@
 
 namespace poroheart {
 
-void cell_stress(const SolidCellInput& in, bool perfusion, Mat3& sigma, double& J_avg, double* energy) {
+void cell_stress(const SolidCellInput& in, bool perfusion, Mat3& sigma, double* energy) {
   const Tabulation& tab = *in.u_space;
   const bool has_p = in.p_space != nullptr;
   PointKinematics k;
   TissueResponse resp;
   sigma.setZero();
-  J_avg = 0.0;
   if (energy) *energy = 0.0;
   double volume = 0.0;
   for (std::size_t q = 0; q < tab.rule->weights.size(); ++q) {
@@ -24,12 +23,24 @@ void cell_stress(const SolidCellInput& in, bool perfusion, Mat3& sigma, double& 
     Mat3 S = resp.S;
     if (has_p) S -= in.p.dot(in.p_space->N[q]) * k.J * k.C_inv;
     sigma += w * (k.F * S * k.F.transpose()) / k.J;
-    J_avg += w * k.J;
     if (energy) *energy += w * resp.psi;
     volume += w;
   }
   sigma /= volume;
-  J_avg /= volume;
+}
+
+double cell_volume_ratio(const SolidCellInput& in) {
+  const Tabulation& tab = *in.u_space;
+  PointKinematics k;
+  const bool constant_geometry = affine(in.type);
+  double J = 0.0, volume = 0.0;
+  for (std::size_t q = 0; q < tab.rule->weights.size(); ++q) {
+    if (q == 0 || !constant_geometry) cell_kinematics(in, q, in.u, {}, k);
+    const double w = tab.rule->weights[q] * k.detJ0;
+    J += w * k.J;
+    volume += w;
+  }
+  return J / volume;
 }
 
 void perfusion_cell_fields(const SolidCellInput& in, const Perfusion& perfusion, PerfusionCellFields& out) {
@@ -57,10 +68,23 @@ void perfusion_cell_fields(const SolidCellInput& in, const Perfusion& perfusion,
     out.flux += w * (k.F * Q) / k.J;
     volume += w;
   }
-  out.content = out.fluid_content;
   out.porosity /= volume;
   out.fluid_content /= volume;
   out.flux /= volume;
+}
+
+double cell_fluid_volume(const SolidCellInput& in, const Perfusion& perfusion) {
+  const Tabulation& tab = *in.u_space;
+  PointKinematics k;
+  const bool constant_geometry = affine(in.type);
+  double content = 0.0;
+  for (std::size_t q = 0; q < tab.rule->weights.size(); ++q) {
+    if (q == 0 || !constant_geometry) cell_kinematics(in, q, in.u, {}, k);
+    Porosity phi;
+    if (!perfusion.porosity->evaluate(k.J, in.p.dot(in.p_space->N[q]), phi)) phi.phi = 0.0;
+    content += tab.rule->weights[q] * k.detJ0 * k.J * phi.phi;
+  }
+  return content;
 }
 
 double facet_outflow(const SolidCellInput& in, const Perfusion& perfusion, CellType facet_type, const NodeMatrix& Xf,

@@ -5,18 +5,23 @@
 
 namespace poroheart {
 
-// Cauchy stress sigma = J^-1 F S_total F^T and J, and when `energy` is given the cell's stored
+// Cauchy stress sigma = J^-1 F S_total F^T, and when `energy` is given the cell's stored
 // energy int psi dV (reference volume, kPa mm^3 = uJ; the passive parts, as the formulation uses
 // them: the mixed one has no volumetric part). `perfusion`: the pressure is the pore pressure.
-void cell_stress(const SolidCellInput& in, bool perfusion, Mat3& sigma, double& J, double* energy = nullptr);
+void cell_stress(const SolidCellInput& in, bool perfusion, Mat3& sigma, double* energy = nullptr);
+
+// The cell's mean volume ratio J = det F over its quadrature points (kinematics alone).
+double cell_volume_ratio(const SolidCellInput& in);
 
 // Porosity, fluid content J phi, and the relative Darcy flux in the current configuration,
-// w = J^-1 F Q = -(k / mu_f) grad_x p; `content` is the cell's fluid volume int J phi dV.
+// w = J^-1 F Q = -(k / mu_f) grad_x p.
 struct PerfusionCellFields {
-  double porosity = 0.0, fluid_content = 0.0, content = 0.0;
+  double porosity = 0.0, fluid_content = 0.0;
   Vec3 flux = Vec3::Zero();
 };
 void perfusion_cell_fields(const SolidCellInput& in, const Perfusion& perfusion, PerfusionCellFields& out);
+// The cell's fluid volume int J phi dV alone (a probe's per-step sum: no permeability, no flux).
+double cell_fluid_volume(const SolidCellInput& in, const Perfusion& perfusion);
 
 // The fluid volume rate (mm^3/s) out of the cell through one of its boundary facets (reference
 // nodes Xf, type facet_type): int Q.N dA over the facet with the rule of `degree`, where

@@ -39,12 +39,9 @@ void FieldOutput::write_mechanics(double t, Vec U, io::VtuPiece& piece) {
   node_fields(*problem_, U, nodes_, u, p);
   if (fields.count("displacement")) piece.point_data.push_back({"displacement [mm]", 3, u});
   if (fields.count("pressure") && !p.empty()) piece.point_data.push_back({"pressure [kPa]", 1, p});
-  if (fields.count("J") || fields.count("cauchy_stress")) {
-    std::vector<double> J, sigma;
-    stress_fields(*problem_, U, t, J, sigma);
-    if (fields.count("J")) piece.cell_data.push_back({"J", 1, J});
-    if (fields.count("cauchy_stress")) piece.cell_data.push_back({"cauchy_stress [kPa]", 9, sigma});
-  }
+  if (fields.count("J")) piece.cell_data.push_back({"J", 1, volume_ratios(*problem_, U)});
+  if (fields.count("cauchy_stress"))
+    piece.cell_data.push_back({"cauchy_stress [kPa]", 9, cauchy_stresses(*problem_, U, t)});
   if (fields.count("porosity") || fields.count("fluid_content") || fields.count("darcy_flux")) {
     std::vector<double> phi, content, flux;
     perfusion_fields(*problem_, U, phi, content, flux);

@@ -47,17 +47,22 @@ void node_fields(SolidProblem& problem, Vec U, const std::vector<std::int64_t>& 
   }
 }
 
-void stress_fields(SolidProblem& problem, Vec U, double t, std::vector<double>& J, std::vector<double>& sigma) {
-  const std::size_t n = problem.dofs().my_cells.size();
+std::vector<double> volume_ratios(SolidProblem& problem, Vec U) {
+  std::vector<double> J(problem.dofs().my_cells.size(), 1.0);
+  problem.visit_cells(U, 0.0, [&](std::size_t i, const SolidCellInput& in) { J[i] = cell_volume_ratio(in); });
+  return J;
+}
+
+std::vector<double> cauchy_stresses(SolidProblem& problem, Vec U, double t) {
   const bool perfusion = problem.options().perfusion != nullptr;
-  J.assign(n, 1.0);
-  sigma.assign(9 * n, 0.0);
+  std::vector<double> sigma(9 * problem.dofs().my_cells.size(), 0.0);
   problem.visit_cells(U, t, [&](std::size_t i, const SolidCellInput& in) {
     Mat3 s;
-    cell_stress(in, perfusion, s, J[i]);
+    cell_stress(in, perfusion, s);
     for (int r = 0; r < 3; ++r)
       for (int q = 0; q < 3; ++q) sigma[9 * i + 3 * r + q] = s(r, q);
   });
+  return sigma;
 }
 
 void perfusion_fields(SolidProblem& problem, Vec U, std::vector<double>& phi, std::vector<double>& content,
@@ -118,8 +123,8 @@ double strain_energy(SolidProblem& problem, Vec U, double t) {
   double local = 0.0;
   problem.visit_cells(U, t, [&](std::size_t, const SolidCellInput& in) {
     Mat3 sigma;
-    double J = 1.0, energy = 0.0;
-    cell_stress(in, perfusion, sigma, J, &energy);
+    double energy = 0.0;
+    cell_stress(in, perfusion, sigma, &energy);
     local += energy;
   });
   return sum_over_ranks(problem, local);
@@ -137,12 +142,9 @@ double kinetic_energy(const SolidProblem& problem, Vec V) {
 }
 
 double fluid_mass(SolidProblem& problem, Vec U) {
-  PerfusionCellFields f;
   double local = 0.0;
   problem.visit_cells(U, 0.0, [&](std::size_t, const SolidCellInput& in) {
-    if (!in.material->perfusion) return;
-    perfusion_cell_fields(in, *in.material->perfusion, f);
-    local += in.material->perfusion->density * f.content;
+    if (in.material->perfusion) local += in.material->perfusion->density * cell_fluid_volume(in, *in.material->perfusion);
   });
   return sum_over_ranks(problem, local);
 }

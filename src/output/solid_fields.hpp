@@ -13,8 +13,10 @@ namespace poroheart {
 // nodes interpolate their edge) at `nodes`, which must be nodes of this rank's cells.
 void node_fields(SolidProblem& problem, Vec U, const std::vector<std::int64_t>& nodes, std::vector<double>& u,
                  std::vector<double>& p);
-// Cell-averaged J and Cauchy stress (9 components per cell, row-major), with the committed history.
-void stress_fields(SolidProblem& problem, Vec U, double t, std::vector<double>& J, std::vector<double>& sigma);
+// Cell-averaged J of each cell.
+std::vector<double> volume_ratios(SolidProblem& problem, Vec U);
+// Cell-averaged Cauchy stress (9 components per cell, row-major), with the committed history.
+std::vector<double> cauchy_stresses(SolidProblem& problem, Vec U, double t);
 // Porosity, fluid content J phi, and the relative Darcy flux w (3 per cell, mm/s) of each cell.
 void perfusion_fields(SolidProblem& problem, Vec U, std::vector<double>& phi, std::vector<double>& content,
                       std::vector<double>& flux);
