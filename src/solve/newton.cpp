@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
 
 #include "core/errors.hpp"
 #include "core/petsc_error.hpp"
@@ -216,6 +217,11 @@ PetscErrorCode NewtonSolver::converged(SNES snes, PetscInt it, PetscReal xnorm, 
 
 bool NewtonSolver::keep_jacobian() const {
   return reuse_ratio_ > 0.0 && jacobian_valid_ && jacobian_parameter_ == problem_.jacobian_parameter();
+}
+
+void NewtonSolver::multiply_kept_jacobian(Vec x, Vec y) const {
+  if (!keep_jacobian()) throw std::logic_error("multiply_kept_jacobian: no Jacobian is kept");
+  PH_PETSC(MatMult(jacobian_, x, y));
 }
 
 NewtonResult NewtonSolver::solve(Vec U, double t, double reference, Vec initial) {

@@ -76,6 +76,9 @@ class NewtonSolver {
   // is R at the initial guess, already evaluated.
   NewtonResult solve(Vec U, double t, double reference = 0.0, Vec initial = nullptr);
   bool predictor() const { return predictor_; }
+  // Whether the next iteration will use the kept Jacobian (modified Newton), and y = J x with it.
+  bool keeps_jacobian() const { return keep_jacobian(); }
+  void multiply_kept_jacobian(Vec x, Vec y) const;
   double linear_solve_seconds() const { return linear_s_; }
   long long factorisations() const { return factorisations_; }  // LU or preconditioner set-ups
   // "lu" or "ldlt": the factorisation in use; why LDL^T gave way to LU, if it did.

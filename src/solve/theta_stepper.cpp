@@ -21,7 +21,9 @@ ThetaStepper::ThetaStepper(ImplicitProblem& problem, NewtonSolver& newton, doubl
       theta_(theta),
       U_(problem.create_vector()),
       U_n_(problem.create_vector()),
-      R_(problem.create_vector()) {
+      R_(problem.create_vector()),
+      dU_(problem.create_vector()),
+      JdU_(problem.create_vector()) {
   problem.initial_state(U_);
   if (!problem.second_order()) {
     U_older_.reset(problem.create_vector());
@@ -71,19 +73,35 @@ NewtonResult ThetaStepper::step(double t, double dt) {
 }
 
 // From U_ = U_n (with the Dirichlet values at t_next): the last increment extrapolated (first
-// order) or the last velocity (second order), kept if admissible, with its residual in R_.
+// order) or the step of constant acceleration (second order), kept if admissible, with its
+// residual in R_.
 // `reference`: ||R|| at U_n, what Newton's rtol stays relative to, so that the predictor saves
-// iterations and leaves the tolerance as it was without it.
+// iterations and leaves the tolerance as it was without it; with a kept Jacobian J, its
+// linearisation ||R(U_p) - J (U_p - U_n)|| about the prediction U_p.
 bool ThetaStepper::predict(double t_next, double dt, double& reference) {
-  if (!problem_.residual(U_, t_next, R_)) return false;
-  PH_PETSC(VecNorm(R_, NORM_2, &reference));
+  const bool linearised = newton_.keeps_jacobian();
+  if (linearised) {
+    PH_PETSC(VecCopy(U_, dU_));
+  } else {
+    if (!problem_.residual(U_, t_next, R_)) return false;
+    PH_PETSC(VecNorm(R_, NORM_2, &reference));
+  }
   if (U_older_) {
     PH_PETSC(VecAXPBYPCZ(U_, dt / dt_last_, -dt / dt_last_, 1.0, U_n_, U_older_));
   } else {
     PH_PETSC(VecWAXPY(U_, dt, V_n_, U_n_));
+    PH_PETSC(VecAXPY(U_, theta_ * dt * dt, A_n_));
   }
   problem_.apply_dirichlet(U_, t_next);
-  if (problem_.residual(U_, t_next, R_)) return true;
+  if (problem_.residual(U_, t_next, R_)) {
+    if (linearised) {
+      PH_PETSC(VecAYPX(dU_, -1.0, U_));  // U_p - U_n
+      newton_.multiply_kept_jacobian(dU_, JdU_);
+      PH_PETSC(VecAYPX(JdU_, -1.0, R_));
+      PH_PETSC(VecNorm(JdU_, NORM_2, &reference));
+    }
+    return true;
+  }
   PH_PETSC(VecCopy(U_n_, U_));
   problem_.apply_dirichlet(U_, t_next);
   return false;

@@ -8,8 +8,13 @@
 //   a_hist = -shift u_n - v_n/(theta^2 dt) - (1-theta)/theta a_n.
 // It starts from rest (v_0 = 0) with a_0 in equilibrium with the loads at t = 0.
 // Each step starts from a predictor (without inertia the last accepted increment extrapolated,
-// with inertia u_n + dt v_n), kept only if the predicted state is admissible; Newton's rtol stays
-// relative to the residual of u_n under the step's loads, as without a predictor.
+// with inertia the step of constant acceleration a = a_n: v = v_n + dt a_n in the formulas above
+// gives u = u_n + dt v_n + theta dt^2 a_n), kept only if the predicted state is admissible;
+// Newton's rtol stays relative to the residual of u_n under the step's loads, as without a
+// predictor. Where Newton
+// keeps a Jacobian J (modified Newton) that residual is not evaluated but linearised about the
+// prediction u_p, R(u_n) = R(u_p) - J (u_p - u_n) to first order in the step: one product with
+// J instead of one residual, for the scale of the tolerance.
 #include "core/petsc_handle.hpp"
 #include "io/checkpoint.hpp"
 #include "solve/implicit_problem.hpp"
@@ -38,6 +43,7 @@ class ThetaStepper {
   double theta_;
   PetscHandle<Vec> U_, U_n_, R_;
   PetscHandle<Vec> U_older_;  // u_{n-1}, for the first-order predictor
+  PetscHandle<Vec> dU_, JdU_;   // the prediction's increment and its product with the kept Jacobian
   double dt_last_ = 0.0;
   bool predict(double t_next, double dt, double& reference);
   PetscHandle<Vec> V_, A_, V_n_, A_n_, A_hist_, V_hist_;  // second order

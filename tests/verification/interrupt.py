@@ -212,9 +212,11 @@ def abandoned_step_case(exe, out, config, sets):
     """A Newton solve still running after checkpoint.stop_grace is abandoned: the run stops at the
     last committed step. In Newton proper (no kept Jacobian to lose) the continued run then equals
     the uninterrupted one bit for bit. The signal may land outside a Newton solve (output, cells):
-    up to three tries to see one abandoned. rtol 1e-8 (the round-off floor) keeps Newton busy for
-    most of a step: at the config's rtol with its predictor one iteration often ends the step."""
-    sets = sets + ["solver.newton.jacobian_reuse=0", "solver.newton.rtol=1.0e-8"]
+    up to three tries to see one abandoned. rtol 1e-8 (the round-off floor) from the last state (no
+    predictor) keeps Newton busy for most of a step: at the config's rtol with its predictor one
+    iteration often ends the step, and with the predictor even rtol 1e-8 left too little time in
+    Newton for a signal to land there in three tries."""
+    sets = sets + ["solver.newton.jacobian_reuse=0", "solver.newton.rtol=1.0e-8", "solver.newton.predictor=false"]
     ref, _ = reference(exe, out, "abandon", config, sets)
     use = sets + ["checkpoint.stop_grace=0.001"]
     for attempt in range(1, 4):
