@@ -77,12 +77,12 @@ NewtonResult ThetaStepper::step(double t, double dt) {
 // residual in R_.
 // `reference`: ||R|| at U_n, what Newton's rtol stays relative to, so that the predictor saves
 // iterations and leaves the tolerance as it was without it; with a kept Jacobian J, its
-// linearisation ||R(U_p) - J (U_p - U_n)|| about the prediction U_p.
+// linearisation ||R(U_p) - J (U_p - U_n)|| about the prediction U_p. A prediction equal to U_n
+// (a body at rest) keeps the residual already evaluated there.
 bool ThetaStepper::predict(double t_next, double dt, double& reference) {
   const bool linearised = newton_.keeps_jacobian();
-  if (linearised) {
-    PH_PETSC(VecCopy(U_, dU_));
-  } else {
+  PH_PETSC(VecCopy(U_, dU_));
+  if (!linearised) {
     if (!problem_.residual(U_, t_next, R_)) return false;
     PH_PETSC(VecNorm(R_, NORM_2, &reference));
   }
@@ -93,18 +93,21 @@ bool ThetaStepper::predict(double t_next, double dt, double& reference) {
     PH_PETSC(VecAXPY(U_, theta_ * dt * dt, A_n_));
   }
   problem_.apply_dirichlet(U_, t_next);
-  if (problem_.residual(U_, t_next, R_)) {
-    if (linearised) {
-      PH_PETSC(VecAYPX(dU_, -1.0, U_));  // U_p - U_n
-      newton_.multiply_kept_jacobian(dU_, JdU_);
-      PH_PETSC(VecAYPX(JdU_, -1.0, R_));
-      PH_PETSC(VecNorm(JdU_, NORM_2, &reference));
-    }
-    return true;
+  PH_PETSC(VecAYPX(dU_, -1.0, U_));  // U_p - U_n
+  PetscReal change = 0.0;
+  PH_PETSC(VecNorm(dU_, NORM_INFINITY, &change));
+  if (change == 0.0 && !linearised) return true;  // at rest: R_ is already the prediction's residual
+  if (!problem_.residual(U_, t_next, R_)) {
+    PH_PETSC(VecCopy(U_n_, U_));
+    problem_.apply_dirichlet(U_, t_next);
+    return false;
   }
-  PH_PETSC(VecCopy(U_n_, U_));
-  problem_.apply_dirichlet(U_, t_next);
-  return false;
+  if (linearised) {
+    newton_.multiply_kept_jacobian(dU_, JdU_);
+    PH_PETSC(VecAYPX(JdU_, -1.0, R_));
+    PH_PETSC(VecNorm(JdU_, NORM_2, &reference));
+  }
+  return true;
 }
 
 void ThetaStepper::commit() {

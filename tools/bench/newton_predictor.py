@@ -72,7 +72,8 @@ def main():
              "900 steps, Jacobian reuse 0.1, LDL^T) but for rtol and solver.newton.predictor; the reference is "
              "Newton proper at rtol 1e-8 without the predictor. Probe difference: max over time of |run - reference| "
              "/ max |reference|, worst column. predictor false is the stepper without a predictor (a step starts "
-             "from the last state); true starts from u_n + dt v_n, rtol relative to ||R|| of u_n.",
+             "from the last state); true starts from the step of constant acceleration u_n + dt v_n + theta dt^2 a_n, "
+             "rtol relative to ||R|| of u_n (with a kept Jacobian J: its linearisation ||R(u_p) - J (u_p - u_n)||).",
              "",
              "| " + " | ".join(fields) + " |", "|" + "---|" * len(fields)]
     lines += ["| " + " | ".join(str(r[k]) for k in fields) + " |" for r in rows]
