@@ -43,11 +43,12 @@ solver:
   # jacobian_reuse: the Jacobian and its MUMPS LU are kept over iterations and steps while each
   # Newton step still reduces the residual tenfold (modified Newton; the residual is exact):
   # 4 Jacobians in 900 steps, 3.4x less CPU than Newton proper at equal tolerance.
-  # rtol 1e-5 with the step predictor (u_n + dt v_n; rtol relative to ||R|| of u_n): probes within
-  # 3.1e-6 (relative, worst probe) of Newton proper at rtol 1e-8 (the round-off floor), while
-  # halving the step to 0.5 ms moves them by 4.6e-3 (heart_speed.md): the solver error is 1500x
-  # below the time-discretisation error, for 1551 Newton iterations instead of 2709 at rtol 1e-6
-  # without the predictor (tools/bench/results/newton_predictor.md).
+  # rtol 1e-5 with the step predictor (constant acceleration, u_n + dt v_n + dt^2 a_n; rtol
+  # relative to ||R|| of u_n): probes within 5.1e-6 (relative, worst probe) of Newton proper at
+  # rtol 1e-8 (the round-off floor), while halving the step to 0.5 ms moves them by 4.6e-3
+  # (heart_speed.md): the solver error is 900x below the time-discretisation error, for 878 Newton
+  # iterations instead of 2709 at rtol 1e-6 without the predictor
+  # (tools/bench/results/newton_predictor.md).
   # atol 1e-8: at small steps (0.1 ms) the residual stalls near 1e-9, the round-off of the
   # assembled forces, so 1e-10 could not be met (tools/bench/stress.py).
   newton: {rtol: 1.0e-5, atol: 1.0e-8, max_iterations: 20, jacobian_reuse: 0.1}
