@@ -144,7 +144,8 @@ double kinetic_energy(const SolidProblem& problem, Vec V) {
 double fluid_mass(SolidProblem& problem, Vec U) {
   double local = 0.0;
   problem.visit_cells(U, 0.0, [&](std::size_t, const SolidCellInput& in) {
-    if (in.material->perfusion) local += in.material->perfusion->density * cell_fluid_volume(in, *in.material->perfusion);
+    const Perfusion* perfusion = in.material->perfusion.get();
+    if (perfusion) local += perfusion->density * cell_fluid_volume(in, *perfusion);
   });
   return sum_over_ranks(problem, local);
 }

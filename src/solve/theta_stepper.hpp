@@ -11,10 +11,9 @@
 // with inertia the step of constant acceleration a = a_n: v = v_n + dt a_n in the formulas above
 // gives u = u_n + dt v_n + theta dt^2 a_n), kept only if the predicted state is admissible;
 // Newton's rtol stays relative to the residual of u_n under the step's loads, as without a
-// predictor. Where Newton
-// keeps a Jacobian J (modified Newton) that residual is not evaluated but linearised about the
-// prediction u_p, R(u_n) = R(u_p) - J (u_p - u_n) to first order in the step: one product with
-// J instead of one residual, for the scale of the tolerance.
+// predictor. Where Newton keeps a Jacobian J (modified Newton) that residual is not evaluated but
+// linearised about the prediction u_p, R(u_n) = R(u_p) - J (u_p - u_n) to first order in the
+// step: one product with J instead of one residual, for the scale of the tolerance.
 #include "core/petsc_handle.hpp"
 #include "io/checkpoint.hpp"
 #include "solve/implicit_problem.hpp"

@@ -20,6 +20,7 @@
 #include "physics/material.hpp"
 #include "physics/facet_terms.hpp"
 #include "physics/solid_element.hpp"
+#include "output/cell_fields.hpp"
 
 #include "builtin_registries.hpp"
 
@@ -1025,5 +1026,33 @@ TEST(SolidKernels, StretchTensionTangentMatchesFiniteDifferences) {
     in.stretch = stretch;
     run_cell(in, x0, false);
     for (double l : stretch) EXPECT_GT(std::abs(l - 1.0), 1e-4);  // |F f0| of the displaced cell
+  }
+}
+
+// Output post-processing (output/cell_fields): under a homogeneous deformation u = (F - I) X the
+// cell's mean J is det F, and its fluid volume with the constant porosity law is det F phi0 V, V
+// the straight-sided tetrahedron's volume |det(X1 - X0, X2 - X0, X3 - X0)| / 6; on the affine Tet4
+// (kinematics once) and on Tet10 (at every point).
+TEST(CellFields, VolumeRatioAndFluidVolumeOfAHomogeneousDeformation) {
+  std::mt19937 rng(41);
+  std::uniform_real_distribution<double> u(-0.2, 0.2);
+  Perfusion perfusion = make_perfusion("constant", "isotropic");
+  const double phi0 = perfusion.porosity->reference_porosity();
+  for (CellType type : {CellType::Tet4, CellType::Tet10}) {
+    SolidCellInput in;
+    in.type = type;
+    in.u_space = &tabulate(type, 2);
+    in.p_space = &tabulate(CellType::Tet4, 2);
+    in.X = random_geometry(type, 3, 2.0, 0.0, rng);
+    Mat3 F = Mat3::Identity();
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) F(i, j) += u(rng);
+    in.u = in.X * (F - Mat3::Identity()).transpose();
+    in.p = Eigen::Vector4d::Constant(1.3);
+    Mat3 edges;
+    for (int k = 0; k < 3; ++k) edges.col(k) = (in.X.row(k + 1) - in.X.row(0)).transpose();
+    const double V = std::abs(edges.determinant()) / 6.0;
+    EXPECT_NEAR(cell_volume_ratio(in), F.determinant(), 1e-12) << cell_name(type);
+    EXPECT_NEAR(cell_fluid_volume(in, perfusion), F.determinant() * phi0 * V, 1e-12 * V) << cell_name(type);
   }
 }
