@@ -226,6 +226,12 @@ void NewtonSolver::multiply_kept_jacobian(Vec x, Vec y) const {
 
 NewtonResult NewtonSolver::solve(Vec U, double t, double reference, Vec initial) {
   reference_ = reference;
+  // With a reference, rtol is relative to it alone (converged()): PETSc's own test, relative to
+  // the solve's first residual, would let a poor prediction (a large first residual) loosen it.
+  PetscReal atol, rtol, stol;
+  PetscInt max_it, max_f;
+  PH_PETSC(SNESGetTolerances(snes_, &atol, &rtol, &stol, &max_it, &max_f));
+  PH_PETSC(SNESSetTolerances(snes_, atol, reference > 0.0 ? 0.0 : rtol_, stol, max_it, max_f));
   if (!keep_jacobian()) return solve_once(U, t, initial);
   // Started with a kept Jacobian: if that fails, retry the same step in Newton proper before
   // the caller cuts it.

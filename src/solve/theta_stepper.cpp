@@ -73,8 +73,8 @@ NewtonResult ThetaStepper::step(double t, double dt) {
 }
 
 // From U_ = U_n (with the Dirichlet values at t_next): the last increment extrapolated (first
-// order) or the step of constant acceleration (second order), kept if admissible, with its
-// residual in R_.
+// order) or, second order, the step of constant acceleration (theta = 1; else u_n + dt v_n),
+// kept if admissible, with its residual in R_.
 // `reference`: ||R|| at U_n, what Newton's rtol stays relative to, so that the predictor saves
 // iterations and leaves the tolerance as it was without it; with a kept Jacobian J, its
 // linearisation ||R(U_p) - J (U_p - U_n)|| about the prediction U_p. A prediction equal to U_n
@@ -90,7 +90,7 @@ bool ThetaStepper::predict(double t_next, double dt, double& reference) {
     PH_PETSC(VecAXPBYPCZ(U_, dt / dt_last_, -dt / dt_last_, 1.0, U_n_, U_older_));
   } else {
     PH_PETSC(VecWAXPY(U_, dt, V_n_, U_n_));
-    PH_PETSC(VecAXPY(U_, theta_ * dt * dt, A_n_));
+    if (theta_ == 1.0) PH_PETSC(VecAXPY(U_, dt * dt, A_n_));
   }
   problem_.apply_dirichlet(U_, t_next);
   PH_PETSC(VecAYPX(dU_, -1.0, U_));  // U_p - U_n

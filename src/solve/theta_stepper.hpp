@@ -9,7 +9,10 @@
 // It starts from rest (v_0 = 0) with a_0 in equilibrium with the loads at t = 0.
 // Each step starts from a predictor (without inertia the last accepted increment extrapolated,
 // with inertia the step of constant acceleration a = a_n: v = v_n + dt a_n in the formulas above
-// gives u = u_n + dt v_n + theta dt^2 a_n), kept only if the predicted state is admissible;
+// gives u = u_n + dt v_n + theta dt^2 a_n), kept only if the predicted state is admissible. The
+// acceleration term is for theta = 1 only: for theta < 1 an error in a comes back with the factor
+// -(1-theta)/theta every step (undamped at theta = 1/2), and such a predictor can be far off, so
+// there it is u_n + dt v_n.
 // Newton's rtol stays relative to the residual of u_n under the step's loads, as without a
 // predictor. Where Newton keeps a Jacobian J (modified Newton) that residual is not evaluated but
 // linearised about the prediction u_p, R(u_n) = R(u_p) - J (u_p - u_n) to first order in the
