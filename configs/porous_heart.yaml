@@ -43,10 +43,11 @@ solver:
   # jacobian_reuse: the Jacobian and its MUMPS LU are kept over iterations and steps while each
   # Newton step still reduces the residual tenfold (modified Newton; the residual is exact):
   # 4 Jacobians in 900 steps, 3.4x less CPU than Newton proper at equal tolerance.
-  # rtol 1e-5 with the step predictor (constant acceleration, u_n + dt v_n + dt^2 a_n; rtol
-  # relative to ||R|| of u_n): probes within 5.1e-6 (relative, worst probe) of Newton proper at
+  # rtol 1e-5 with the step predictor (the acceleration extrapolated linearly from the last two
+  # steps, u_n + dt v_n + dt^2 (2 a_n - a_{n-1}): the cubic through the last four states; rtol
+  # relative to ||R|| of u_n): probes within 7.2e-7 (relative, worst probe) of Newton proper at
   # rtol 1e-8 (the round-off floor), while halving the step to 0.5 ms moves them by 4.6e-3
-  # (heart_speed.md): the solver error is 900x below the time-discretisation error, for 878 Newton
+  # (heart_speed.md): the solver error is 6000x below the time-discretisation error, for 748 Newton
   # iterations instead of 2709 at rtol 1e-6 without the predictor
   # (tools/bench/results/newton_predictor.md).
   # atol 1e-8: at small steps (0.1 ms) the residual stalls near 1e-9, the round-off of the

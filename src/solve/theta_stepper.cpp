@@ -29,7 +29,7 @@ ThetaStepper::ThetaStepper(ImplicitProblem& problem, NewtonSolver& newton, doubl
     U_older_.reset(problem.create_vector());
     return;
   }
-  for (PetscHandle<Vec>* v : {&V_, &A_, &V_n_, &A_n_, &A_hist_, &V_hist_}) {
+  for (PetscHandle<Vec>* v : {&V_, &A_, &V_n_, &A_n_, &A_older_, &A_hist_, &V_hist_}) {
     v->reset(problem.create_vector());
     PH_PETSC(VecZeroEntries(*v));
   }
@@ -73,7 +73,8 @@ NewtonResult ThetaStepper::step(double t, double dt) {
 }
 
 // From U_ = U_n (with the Dirichlet values at t_next): the last increment extrapolated (first
-// order) or, second order, the step of constant acceleration (theta = 1; else u_n + dt v_n),
+// order) or, second order, the step with the acceleration extrapolated linearly from the last two
+// (theta = 1; a_n alone until there are two; else u_n + dt v_n),
 // kept if admissible, with its residual in R_.
 // `reference`: ||R|| at U_n, what Newton's rtol stays relative to, so that the predictor saves
 // iterations and leaves the tolerance as it was without it; with a kept Jacobian J, its
@@ -90,7 +91,10 @@ bool ThetaStepper::predict(double t_next, double dt, double& reference) {
     PH_PETSC(VecAXPBYPCZ(U_, dt / dt_last_, -dt / dt_last_, 1.0, U_n_, U_older_));
   } else {
     PH_PETSC(VecWAXPY(U_, dt, V_n_, U_n_));
-    if (theta_ == 1.0) PH_PETSC(VecAXPY(U_, dt * dt, A_n_));
+    if (theta_ == 1.0) {  // u_n + dt v_n + dt^2 a_p, a_p = a_n + dt (a_n - a_{n-1}) / (t_n - t_{n-1})
+      PH_PETSC(VecAXPY(U_, dt * dt, A_n_));
+      if (dt_a_ > 0.0) PH_PETSC(VecAXPBYPCZ(U_, dt * dt * dt / dt_a_, -dt * dt * dt / dt_a_, 1.0, A_n_, A_older_));
+    }
   }
   problem_.apply_dirichlet(U_, t_next);
   PH_PETSC(VecAYPX(dU_, -1.0, U_));  // U_p - U_n
@@ -113,6 +117,8 @@ bool ThetaStepper::predict(double t_next, double dt, double& reference) {
 void ThetaStepper::commit() {
   if (U_older_) PH_PETSC(VecCopy(U_n_, U_older_));
   if (A_hist_) {
+    PH_PETSC(VecCopy(A_n_, A_older_));
+    dt_a_ = dt_last_;
     PH_PETSC(VecCopy(V_, V_n_));
     PH_PETSC(VecCopy(A_, A_n_));
   }
@@ -134,6 +140,8 @@ void ThetaStepper::state(CheckpointState& c) {
   if (A_hist_) {
     c.entry("V", V_n_, order);
     c.entry("A", A_n_, order);
+    c.entry("A_older", A_older_, order);
+    c.entry("dt_a", dt_a_);
   }
   if (c.reading() && A_hist_) {
     PH_PETSC(VecCopy(V_n_, V_));

@@ -72,7 +72,8 @@ def main():
              "900 steps, Jacobian reuse 0.1, LDL^T) but for rtol and solver.newton.predictor; the reference is "
              "Newton proper at rtol 1e-8 without the predictor. Probe difference: max over time of |run - reference| "
              "/ max |reference|, worst column. predictor false is the stepper without a predictor (a step starts "
-             "from the last state); true starts from the step of constant acceleration u_n + dt v_n + theta dt^2 a_n, "
+             "from the last state); true starts from the step with the acceleration extrapolated linearly from the "
+             "last two, u_n + dt v_n + dt^2 (a_n + dt (a_n - a_{n-1}) / (t_n - t_{n-1})) (theta = 1), "
              "rtol relative to ||R|| of u_n (with a kept Jacobian J: its linearisation ||R(u_p) - J (u_p - u_n)||).",
              "",
              "| " + " | ".join(fields) + " |", "|" + "---|" * len(fields)]
