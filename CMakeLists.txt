@@ -35,7 +35,7 @@ function(poroheart_layer name dir)
   file(MAKE_DIRECTORY ${view})
   file(CREATE_LINK ${dir} ${view}/${name} SYMBOLIC)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${dir}/*.cpp)
-  list(FILTER sources EXCLUDE REGEX ".*/src/app/main\\.cpp$")
+  list(FILTER sources EXCLUDE REGEX ".*/src/app/(main|blas_gemv_forwarding)\\.cpp$")
   add_library(ph_${name} STATIC ${sources})
   target_include_directories(ph_${name} PUBLIC ${view})
   target_compile_options(ph_${name} PRIVATE -Wall -Wextra)
@@ -70,8 +70,11 @@ endforeach()
 add_library(poroheart_core INTERFACE)
 target_link_libraries(poroheart_core INTERFACE ph_app)
 
-add_executable(poroheart src/app/main.cpp)
+# The executable's own dgemm_ (DGEMM with one column as DGEMV, for MUMPS's solves) is exported, so
+# that the shared libraries' calls find it before the BLAS (src/app/blas_gemv_forwarding.cpp).
+add_executable(poroheart src/app/main.cpp src/app/blas_gemv_forwarding.cpp)
 target_link_libraries(poroheart PRIVATE ph_app)
+target_link_options(poroheart PRIVATE -Wl,--export-dynamic-symbol=dgemm_)
 set_target_properties(poroheart PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 enable_testing()

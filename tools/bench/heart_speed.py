@@ -1,7 +1,8 @@
 """Speed of the porous heart scene (configs/porous_heart.yaml) and the accuracy of its fast settings.
 
 Runs each case once (one heavy job at a time) and reads its summary.json and probes.csv:
-  fast       the scene as configured (Jacobian reuse, its rtol, the configured linear solver)
+  fast       the scene as configured (Jacobian reuse, its rtol, the configured linear solver);
+             with --full-rtols, the same at other Newton tolerances too (full mesh, 2 ranks)
   reference  quick mesh: Newton proper (a fresh Jacobian every iteration), MUMPS LU, rtol 1e-8: the
              tightest reachable here; the residual of this scene stagnates in round-off about 1e-8
              below its first value (rtol 1e-9 or 1e-10 never converge).
@@ -72,6 +73,8 @@ def main():
     ap.add_argument("--full-only", action="store_true", help="keep the quick rows of an earlier run")
     ap.add_argument("--no-reference", action="store_true", help="full mesh: fast runs only (no probe difference)")
     ap.add_argument("--no-np2", action="store_true")
+    ap.add_argument("--full-rtols", default="", help="full mesh: also the fast settings at these Newton rtols "
+                    "(comma-separated), on 2 ranks")
     a = ap.parse_args()
     # The heart configs' fibers: the synthetic DTI volume (made if missing or out of date, ~10 s).
     subprocess.run(["bash", str(ROOT / "tools" / "make_heart_fibers.sh"), "--exe", a.binary], check=True)
@@ -94,6 +97,10 @@ def main():
             out = Path(a.out) / f"{mesh}_fast_np{ranks}"
             s, load = run(a.binary, a.config, out, h, steps, ranks, [])
             runs.append(("fast", ranks, out, s, load))
+        for rtol in (a.full_rtols.split(",") if mesh == "full" and a.full_rtols else []):
+            out = Path(a.out) / f"full_fast_rtol{rtol}_np2"
+            s, load = run(a.binary, a.config, out, h, steps, 2, [f"solver.newton.rtol={rtol}"])
+            runs.append((f"fast, rtol {rtol}", 2, out, s, load))
         if mesh == "quick":
             out = Path(a.out) / "quick_dt_half_np1"
             s, load = run(a.binary, a.config, out, h, steps, 1, ["time.dt=0.0005"])
