@@ -43,16 +43,18 @@ solver:
   # jacobian_reuse: the Jacobian and its MUMPS LU are kept over iterations and steps while each
   # Newton step still reduces the residual tenfold (modified Newton; the residual is exact):
   # 4 Jacobians in 900 steps, 3.4x less CPU than Newton proper at equal tolerance.
-  # rtol 1e-5 with the step predictor (the acceleration extrapolated linearly from the last two
+  # rtol 5e-6 with the step predictor (the acceleration extrapolated linearly from the last two
   # steps, u_n + dt v_n + dt^2 (2 a_n - a_{n-1}): the cubic through the last four states; rtol
-  # relative to ||R|| of u_n): probes within 7.2e-7 (relative, worst probe) of Newton proper at
-  # rtol 1e-8 (the round-off floor), while halving the step to 0.5 ms moves them by 4.6e-3
-  # (heart_speed.md): the solver error is 6000x below the time-discretisation error, for 748 Newton
-  # iterations instead of 2709 at rtol 1e-6 without the predictor
-  # (tools/bench/results/newton_predictor.md).
+  # relative to ||R|| of u_n): probes within 5.9e-7 (relative, worst probe) of Newton proper at
+  # rtol 1e-8 (the round-off floor) on this mesh and 7.6e-7 of the same solver at rtol 1e-8 on the
+  # full one (h = 1.6; at rtol 1e-5: 7.2e-7 and 1.26e-6, above the speed issue's 1e-6), while
+  # halving the step to 0.5 ms moves them by 4.6e-3: the solver error is 6000x below the
+  # time-discretisation error. 766 Newton iterations here (748 at 1e-5, 2709 at rtol 1e-6 without
+  # the predictor), the full scene 111.3 s on 2 ranks (109.2 s at 1e-5)
+  # (tools/bench/results/newton_predictor.md, heart_speed.md).
   # atol 1e-8: at small steps (0.1 ms) the residual stalls near 1e-9, the round-off of the
   # assembled forces, so 1e-10 could not be met (tools/bench/stress.py).
-  newton: {rtol: 1.0e-5, atol: 1.0e-8, max_iterations: 20, jacobian_reuse: 0.1}
+  newton: {rtol: 5.0e-6, atol: 1.0e-8, max_iterations: 20, jacobian_reuse: 0.1}
   # LDL^T: the Jacobian is symmetric, so MUMPS factorises its upper triangle: the same probes to
   # 3e-13, the linear solves 20 % faster and 28 % less memory on the full mesh (h = 1.6, to
   # t = 0.16 s: 10.2 s instead of 12.8 s, 850 MB instead of 1185 MB; tools/bench/factorization.py,

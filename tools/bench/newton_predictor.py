@@ -25,7 +25,7 @@ from heart_speed import difference, probes  # noqa: E402
 
 CONFIG = os.path.join(common.ROOT, "configs", "porous_heart.yaml")
 REFERENCE = ["solver.newton.rtol=1.0e-8", "solver.newton.jacobian_reuse=0", "solver.newton.predictor=false"]
-RTOLS = ["1.0e-6", "1.0e-5", "1.0e-4"]
+RTOLS = ["1.0e-6", "5.0e-6", "1.0e-5", "1.0e-4"]
 
 
 def run(exe, out, sets):
