@@ -1,11 +1,11 @@
 // DGEMM with one column (N = 1) done as DGEMV, for the BLAS that MUMPS's triangular solves call.
 // With one right-hand side MUMPS multiplies each front's factor block by a single column through
 // DGEMM; Debian 12's OpenBLAS (0.3.21) packs the whole block into its GEMM buffers first, which
-// costs more than the product itself (docs/porous-heart.md#speed has the measurements). Upstream OpenBLAS forwards such calls to GEMV since 0.3.28
-// (OpenMathLib/OpenBLAS pull request 4814); this does the same until Debian's has it. Every other
-// call goes to the BLAS's own DGEMM. The executable exports dgemm_ (CMakeLists.txt), so the
-// libraries' calls (MUMPS, ScaLAPACK, PETSc) come here first; the BLAS is the next definition
-// in the load order.
+// costs more than the product itself (docs/porous-heart.md#speed has the measurements). Upstream
+// OpenBLAS forwards such calls to GEMV since 0.3.28 (OpenMathLib/OpenBLAS pull request 4814); this
+// does the same until Debian's has it. Every other call goes to the BLAS's own DGEMM. The
+// executable exports dgemm_ (CMakeLists.txt), so the libraries' calls (MUMPS, ScaLAPACK, PETSc)
+// come here first; the BLAS is the next definition in the load order.
 #include <dlfcn.h>
 
 #include <cctype>
