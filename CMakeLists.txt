@@ -15,8 +15,6 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel FiltersGeneral IOXML IOLegacy IOImage)
-find_library(GMSH_LIBRARY NAMES gmsh REQUIRED)
-find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
 # Checkpoints through PETSc's HDF5 viewer: parallel HDF5 (Debian libhdf5-openmpi-dev).
 pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5-openmpi)
 # CVODE for the cell models (Debian libsundials-dev; only src/ode/cell_cvode.cpp includes it).
@@ -46,8 +44,7 @@ poroheart_layer(core ${CMAKE_SOURCE_DIR}/src/core PkgConfig::PETSc MPI::MPI_CXX 
 target_link_libraries(ph_core PRIVATE PkgConfig::MUPARSER)
 target_compile_definitions(ph_core PUBLIC PORO_VERSION="${PROJECT_VERSION}" EIGEN_NO_DEBUG)
 poroheart_layer(models ${CMAKE_SOURCE_DIR}/models ph_core)
-poroheart_layer(mesh ${CMAKE_SOURCE_DIR}/src/mesh ph_core ${GMSH_LIBRARY})
-target_include_directories(ph_mesh PRIVATE ${GMSH_INCLUDE_DIR})
+poroheart_layer(mesh ${CMAKE_SOURCE_DIR}/src/mesh ph_core)
 poroheart_layer(io ${CMAKE_SOURCE_DIR}/src/io ph_mesh PkgConfig::HDF5)
 poroheart_layer(fem ${CMAKE_SOURCE_DIR}/src/fem ph_mesh)
 poroheart_layer(fibers ${CMAKE_SOURCE_DIR}/fibers ph_models ph_fem ph_io)

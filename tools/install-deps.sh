@@ -11,7 +11,7 @@ packages=(
   libhdf5-openmpi-dev
   libvtk9-dev
   libyaml-cpp-dev nlohmann-json3-dev libmuparser-dev
-  gmsh libgmsh-dev
+  gmsh
   googletest libgtest-dev
   openmpi-bin
   python3-numpy python3-matplotlib python3-vtk9

@@ -10,6 +10,7 @@
 
 #include "app/commands.hpp"
 #include "core/errors.hpp"
+#include "core/single_process_mpi.hpp"
 
 namespace {
 
@@ -60,6 +61,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   // PETSc reads no options from our command line: solver options come from the config.
+  const poroheart::SingleProcessMpi single_process;  // outlives PetscFinalize below
   if (PetscInitializeNoArguments()) {
     std::fprintf(stderr, "poroheart: PETSc failed to initialise\n");
     return 1;

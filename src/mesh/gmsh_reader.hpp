@@ -25,7 +25,7 @@
 // cells (corner signed volume for Tet4/Tet10, Jacobian at the centre for Hex8/Quad4, signed area
 // for Tri3).
 //
-// It does not use the Gmsh API, so it may be called inside a Gmsh session and from any thread.
+// It needs no Gmsh: it may be called from any thread.
 #include <string>
 
 #include "mesh/mesh.hpp"

@@ -3,12 +3,25 @@
 #include <gtest/gtest.h>
 #include <petscsys.h>
 
+#include <memory>
+
+#include "core/single_process_mpi.hpp"
+
 namespace {
 
 class PetscEnvironment : public ::testing::Environment {
  public:
-  void SetUp() override { PetscInitializeNoArguments(); }
-  void TearDown() override { PetscFinalize(); }
+  void SetUp() override {
+    single_process_ = std::make_unique<poroheart::SingleProcessMpi>();
+    PetscInitializeNoArguments();
+  }
+  void TearDown() override {
+    PetscFinalize();
+    single_process_.reset();
+  }
+
+ private:
+  std::unique_ptr<poroheart::SingleProcessMpi> single_process_;
 };
 
 const auto* const kPetsc = ::testing::AddGlobalTestEnvironment(new PetscEnvironment);

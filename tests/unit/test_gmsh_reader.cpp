@@ -1,19 +1,20 @@
-// Tests of read_gmsh: meshes generated on the fly with the Gmsh API (MSH 2.2 / 4.1, ASCII and
+// Tests of read_gmsh: meshes generated on the fly with the gmsh command (MSH 2.2 / 4.1, ASCII and
 // binary) or written by hand, plus the benchmark .geo files of meshes/.
 #include "mesh/gmsh_reader.hpp"
 
-#include <gmsh.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <Eigen/Dense>
 #include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <map>
 #include <numbers>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -60,28 +61,22 @@ struct Format {
   bool binary;
 };
 
-// Meshes the .geo text `geo` with the Gmsh API and writes it in the given format. The Gmsh
-// session is closed again before returning (read_gmsh opens its own).
+// Runs the gmsh command (as poroheart's generate_mesh does), its output to a log beside the mesh.
+void run_gmsh(const fs::path& geo, const fs::path& msh, std::string options) {
+  const std::string command = "gmsh '" + geo.string() + "' " + options + " -nt 1 -o '" + msh.string() + "' > '" +
+                              msh.string() + ".log' 2>&1";
+  if (std::system(command.c_str()) != 0) throw std::runtime_error("gmsh failed: " + command);
+}
+
+// Meshes the .geo text `geo` with Gmsh and writes it in the given format.
 fs::path generate(const TempDir& dir, const std::string& name, const std::string& geo, int dim,
                   int order, Format fmt) {
   const fs::path geo_path = dir / (name + ".geo");
   const fs::path msh_path = dir / (name + ".msh");
   write_text(geo_path, geo);
-  gmsh::initialize(0, nullptr, false);
-  try {
-    gmsh::option::setNumber("General.Terminal", 0);
-    gmsh::option::setNumber("General.NumThreads", 1);
-    gmsh::open(geo_path.string());
-    gmsh::model::mesh::generate(dim);
-    if (order > 1) gmsh::model::mesh::setOrder(order);
-    gmsh::option::setNumber("Mesh.MshFileVersion", fmt.version);
-    gmsh::option::setNumber("Mesh.Binary", fmt.binary ? 1 : 0);
-    gmsh::write(msh_path.string());
-  } catch (...) {
-    gmsh::finalize();
-    throw;
-  }
-  gmsh::finalize();
+  run_gmsh(geo_path, msh_path,
+           "-" + std::to_string(dim) + " -order " + std::to_string(order) + " -format " +
+               (fmt.version < 3 ? "msh22" : "msh41") + (fmt.binary ? " -bin" : ""));
   return msh_path;
 }
 
@@ -90,26 +85,9 @@ fs::path generate_repo_geo(const TempDir& dir, const std::string& geo_file,
                            const std::map<std::string, double>& numbers, int order) {
   const fs::path src = fs::path(PORO_SOURCE_DIR) / "meshes" / geo_file;
   const fs::path msh_path = dir / (src.stem().string() + ".msh");
-  gmsh::initialize(0, nullptr, false);
-  try {
-    gmsh::option::setNumber("General.Terminal", 0);
-    gmsh::option::setNumber("General.NumThreads", 1);
-    // The equivalent of -setnumber: variables defined before the file's DefineConstant[].
-    std::string defs;
-    for (const auto& [k, v] : numbers) defs += k + " = " + std::to_string(v) + ";\n";
-    const fs::path wrapper = dir / "wrapper.geo";
-    write_text(wrapper, defs + "Include \"" + src.string() + "\";\n");
-    gmsh::open(wrapper.string());
-    gmsh::model::mesh::generate(3);
-    if (order > 1) gmsh::model::mesh::setOrder(order);
-    gmsh::option::setNumber("Mesh.MshFileVersion", 4.1);
-    gmsh::option::setNumber("Mesh.Binary", 0);
-    gmsh::write(msh_path.string());
-  } catch (...) {
-    gmsh::finalize();
-    throw;
-  }
-  gmsh::finalize();
+  std::string options = "-3 -order " + std::to_string(order) + " -format msh41";
+  for (const auto& [k, v] : numbers) options += " -setnumber " + k + " " + std::to_string(v);
+  run_gmsh(src, msh_path, options);
   return msh_path;
 }
 
