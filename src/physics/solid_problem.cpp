@@ -617,10 +617,17 @@ bool SolidProblem::assemble_residual(Vec U, double t, Vec R, bool raw) {
 void SolidProblem::jacobian(Vec U, double t, Mat J, const std::function<void(Mat)>& couple) {
   const auto t0 = std::chrono::steady_clock::now();
   PH_PETSC(MatZeroEntries(J));
+  const bool known = jacobian_positions_.begin(J);
   assemble(U, t, true, [&](const std::vector<PetscInt>& idx, const SolidCellOutput& out) {
+    if (known) {
+      jacobian_positions_.add(idx, out.K.data());
+      return;
+    }
     const PetscInt n = static_cast<PetscInt>(idx.size());
     PH_PETSC(MatSetValues(J, n, idx.data(), n, idx.data(), out.K.data(), ADD_VALUES));
+    jacobian_positions_.record(idx);
   });
+  if (known) jacobian_positions_.end();
   if (couple) couple(J);
   PH_PETSC(MatAssemblyBegin(J, MAT_FINAL_ASSEMBLY));
   PH_PETSC(MatAssemblyEnd(J, MAT_FINAL_ASSEMBLY));

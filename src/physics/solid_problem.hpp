@@ -10,6 +10,7 @@
 
 #include "core/petsc_handle.hpp"
 #include "fem/dof_layout.hpp"
+#include "fem/element_positions.hpp"
 #include "fem/reference_element.hpp"
 #include "physics/boundary_conditions.hpp"
 #include "physics/material.hpp"
@@ -205,6 +206,7 @@ class SolidProblem : public ImplicitProblem {
   std::int64_t worst_cell_ = -1;
   double worst_J_ = 1.0;
   AssemblyTimings timings_;
+  ElementPositions jacobian_positions_;    // where the cells' and facets' blocks go in the Jacobian
   double dt_ = 0.0, theta_ = 1.0;
   std::vector<PreviousPoint> previous_;    // per my cell, per quadrature point (perfusion)
   bool previous_failed_ = false;           // the porosity law has no solution at the last state

@@ -10,7 +10,7 @@ probe values).
 
 Cases: the quick porous heart (configs/porous_heart.yaml as shipped) and Land P2 at h = 1.4
 (configs/benchmarks/land_p2.yaml as shipped) by default; also land_p1 and land_p3 (their configs as
-shipped). Results: OUT.json and OUT.md.
+shipped) and land_p1_N40 (its config at N = 40). Results: OUT.json and OUT.md.
 """
 import argparse
 import json
@@ -20,11 +20,12 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import common  # noqa: E402
 
-CASES = {
-    "porous_heart_quick": os.path.join(common.ROOT, "configs", "porous_heart.yaml"),
-    "land_p2_h1.4": common.config_path("land_p2"),
-    "land_p1": common.config_path("land_p1"),
-    "land_p3": common.config_path("land_p3"),
+CASES = {  # config, settings
+    "porous_heart_quick": (os.path.join(common.ROOT, "configs", "porous_heart.yaml"), []),
+    "land_p2_h1.4": (common.config_path("land_p2"), []),
+    "land_p1": (common.config_path("land_p1"), []),
+    "land_p1_N40": (common.config_path("land_p1"), ["mesh.parameters.N=40"]),
+    "land_p3": (common.config_path("land_p3"), []),
 }
 
 
@@ -47,11 +48,11 @@ def main():
     common.make_heart_fibers(args.new)
     work = os.path.join(common.ROOT, "out", "bench_binaries")
     rows = []
-    for case, config in cases.items():
+    for case, (config, settings) in cases.items():
         for rep in range(args.repeats):
             for label, exe in (("old", args.old), ("new", args.new)):
-                r = common.run_poroheart(exe, config, os.path.join(work, f"{case}_{label}"), ["output.vtu=false"]
-                                         if case.startswith("land") else [])
+                r = common.run_poroheart(exe, config, os.path.join(work, f"{case}_{label}"), settings +
+                                         (["output.vtu=false"] if case.startswith("land") else []))
                 if r["rc"] != 0 or not r["summary"]:
                     sys.exit(f"{case} ({label}) failed: {common.first_line(r['stderr'])}")
                 s = r["summary"]
