@@ -65,9 +65,9 @@ std::string first_error(const std::filesystem::path& log) {
 
 }  // namespace
 
-// Gmsh runs as its own process (Debian's gmsh command): the library would load its ~90 shared
-// libraries (OpenCASCADE, FLTK, X11) into every run, ~0.1 s at start-up, to mesh a script once
-// (the file is kept); a crash or exit inside Gmsh stays Gmsh's.
+// Gmsh runs as its own process (Debian's gmsh command): the library loaded its shared libraries
+// (OpenCASCADE, FLTK, X11: 205 -> 142 without them, tools/bench/results/startup.md) into every run
+// to mesh a script once (the file is kept); a crash or exit inside Gmsh stays Gmsh's.
 void generate_mesh(const std::filesystem::path& geo, const std::map<std::string, double>& parameters, int order,
                    const std::filesystem::path& out) {
   std::error_code ec;
