@@ -337,6 +337,12 @@ add_test(NAME restart COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verif
 set_tests_properties(restart PROPERTIES LABELS "coarse;mpi" TIMEOUT 1200 PROCESSORS 2
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMP_NUM_THREADS=1")
 
+# One-process runs keep Open MPI's session files in a directory of their own, removed at the end,
+# and remove those of killed runs (src/core/single_process_mpi.cpp).
+add_test(NAME mpi_session_dirs COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verification/mpi_session_dirs.py
+         $<TARGET_FILE:poroheart> ${CMAKE_SOURCE_DIR})
+set_tests_properties(mpi_session_dirs PROPERTIES LABELS "coarse" TIMEOUT 600)
+
 # The guard of the engine's refactoring (issue 16): six coarse scenes give the probes recorded
 # with the main before it (tests/data/probe_regression/, commit f6bf853) to 1e-10.
 add_test(NAME probe_regression COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verification/probe_regression.py
