@@ -4,6 +4,7 @@
 //   Grad N_a = dN_a/dxi J0^-1,  F = I + sum_a u_a (x) Grad N_a,  J = det F,  C^-1 = (F^T F)^-1,
 // and the strain-displacement matrix B (dE_voigt = B du, Bonet & Wood eq. 9.4).
 #include <Eigen/Dense>
+#include <span>
 
 #include "fem/reference_element.hpp"
 #include "models/tissue_model.hpp"
@@ -94,6 +95,27 @@ inline void point_kinematics(const AffineGeometry& g, const NodeMatrix& u, int n
   k.grad = g.grad.topRows(u.rows());
   k.jac_inv = g.jac_inv;
   k.detJ0 = g.detJ0;
+  deformation(u, ncomp, needs, k);
+}
+
+// The reference geometry of a cell that is not affine (Tet10, hexahedra, ...), at each of its nq
+// quadrature points, kept per cell for the same reason: nq blocks of n x 3 gradients Grad N_a
+// (row a of a block is node a), nq volume factors and nq inverse geometry Jacobians.
+struct CurvedGeometry {
+  std::span<const double> grad;
+  std::span<const double> detJ0;
+  std::span<const Mat3> jac_inv;
+};
+
+// The kinematics at point q of a curved cell from its kept geometry: the same numbers as
+// point_kinematics from the coordinates.
+inline void point_kinematics(const CurvedGeometry& g, std::size_t q, const NodeMatrix& u, int ncomp,
+                             KinematicsNeeds needs, PointKinematics& k) {
+  const Eigen::Index n = u.rows();
+  k.grad = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>>(
+      g.grad.data() + q * static_cast<std::size_t>(n) * 3, n, 3);
+  k.jac_inv = g.jac_inv[q];
+  k.detJ0 = g.detJ0[q];
   deformation(u, ncomp, needs, k);
 }
 

@@ -55,7 +55,7 @@ void solid_cell(const SolidCellInput& in, const DarcyCellInput* darcy, bool want
   out.min_J = 1e300;
   out.porosity_ok = true;
 
-  const KinematicsNeeds needs{.strain_matrix = true, .inverse_C = has_p};
+  const KinematicsNeeds needs{.strain_matrix = want_tangent, .inverse_C = has_p};
   // Where F is the same at every point (affine cells), the isotropic tissue parts are evaluated at
   // the first point only, and the stress is integrated before its divergence: B is the same at
   // every point, so sum_q w_q B^T S_q = B^T sum_q w_q S_q (and likewise for the tangent).

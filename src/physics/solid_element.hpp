@@ -25,6 +25,7 @@ struct SolidCellInput {
   std::span<const FiberFrame> frames;   // per quadrature point (empty: the material's own frame)
   NodeMatrix X, u;                      // reference coordinates and displacement
   const AffineGeometry* geometry = nullptr;  // X's kept gradients (affine cells), else computed here
+  CurvedGeometry curved;                // or per quadrature point (other cells; empty: computed here)
   Eigen::VectorXd p;                    // corner pressures (mixed or perfusion)
   double t = 0.0, dt = 0.0;
   double Ta = 0.0;  // active tension of the cell's region (kPa), from its activation model
@@ -52,10 +53,11 @@ inline double tension_of(const SolidCellInput& in, std::size_t q) {
 }
 
 // The kinematics at point q of the cell for displacement u: from the kept geometry of an affine
-// cell where there is one, else from its coordinates.
+// or curved cell where there is one, else from its coordinates.
 inline void cell_kinematics(const SolidCellInput& in, std::size_t q, const NodeMatrix& u, KinematicsNeeds needs,
                             PointKinematics& k) {
   if (in.geometry) point_kinematics(*in.geometry, u, in.ncomp, needs, k);
+  else if (!in.curved.detJ0.empty()) point_kinematics(in.curved, q, u, in.ncomp, needs, k);
   else point_kinematics(*in.u_space, q, in.X, u, in.ncomp, needs, k);
 }
 

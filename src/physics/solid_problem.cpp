@@ -117,17 +117,32 @@ SolidProblem::SolidProblem(const Mesh& mesh, const Topology& topo, const DofLayo
   // Fiber frames at the quadrature points of the cells assembled here.
   my_index_.assign(mesh.cells.size(), -1);
   for (std::size_t i = 0; i < dofs.my_cells.size(); ++i) my_index_[dofs.my_cells[i]] = static_cast<std::int64_t>(i);
-  if (affine(mesh.cells.type)) {  // the reference geometry of linear simplices, once
-    geometry_.resize(dofs.my_cells.size());
-    NodeMatrix X(nodes_per_cell(mesh.cells.type), 3);
-    for (std::size_t i = 0; i < dofs.my_cells.size(); ++i) {
-      const auto c = mesh.cells.cell(dofs.my_cells[i]);
-      for (std::size_t a = 0; a < c.size(); ++a) X.row(static_cast<Eigen::Index>(a)) = mesh.X[c[a]].transpose();
-      geometry_[i] = affine_geometry(*u_space_, X);
+  // The reference geometry, once (total Lagrangian): per cell of linear simplices, else per point.
+  const int n = nodes_per_cell(mesh.cells.type);
+  const std::size_t nq = points_per_cell(), cells = dofs.my_cells.size();
+  NodeMatrix cell_X(n, 3);
+  if (affine(mesh.cells.type)) geometry_.resize(cells);
+  else {
+    curved_grad_.resize(cells * nq * static_cast<std::size_t>(3 * n));
+    curved_detJ0_.resize(cells * nq);
+    curved_jac_inv_.resize(cells * nq);
+  }
+  for (std::size_t i = 0; i < cells; ++i) {
+    const auto c = mesh.cells.cell(dofs.my_cells[i]);
+    for (std::size_t a = 0; a < c.size(); ++a) cell_X.row(static_cast<Eigen::Index>(a)) = mesh.X[c[a]].transpose();
+    if (affine(mesh.cells.type)) {
+      geometry_[i] = affine_geometry(*u_space_, cell_X);
+      continue;
+    }
+    for (std::size_t q = 0; q < nq; ++q) {
+      GradientMatrix grad;
+      const std::size_t p = i * nq + q;
+      reference_gradients(u_space_->dN[q], cell_X, grad, curved_detJ0_[p], &curved_jac_inv_[p]);
+      Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>>(curved_grad_.data() + p * 3 * n, n, 3) =
+          grad;
     }
   }
   if (options.fibers) {
-    const std::size_t nq = u_space_->rule->weights.size();
     point_frames_.resize(dofs.my_cells.size() * nq);
     for (std::size_t i = 0; i < dofs.my_cells.size(); ++i) {
       const auto c = mesh.cells.cell(dofs.my_cells[i]);
@@ -147,7 +162,6 @@ SolidProblem::SolidProblem(const Mesh& mesh, const Topology& topo, const DofLayo
   // Point history of the cells assembled here, in the reference state.
   for (const auto& m : materials_) state_stride_ = std::max(state_stride_, m.state_size());
   state_n_.assign(dofs.my_cells.size() * cell_state_size(), 0.0);
-  const std::size_t nq = u_space_->rule->weights.size();
   if (state_stride_ > 0)
     for (std::size_t i = 0; i < dofs.my_cells.size(); ++i)
       for (std::size_t q = 0; q < nq; ++q)
@@ -273,6 +287,13 @@ void SolidProblem::gather_cell(std::size_t cell, Value&& value, SolidCellInput& 
   in.p.resize(has_p ? corner_count(in.type) : 0);
   for (int a = 0; a < in.p.size(); ++a) in.p(a) = value(dofs_.p_dof[c[a]]);
   in.geometry = geometry_.empty() ? nullptr : &geometry_[static_cast<std::size_t>(my_index_[cell])];
+  if (!curved_detJ0_.empty()) {
+    const std::size_t nq = points_per_cell(), first = static_cast<std::size_t>(my_index_[cell]) * nq;
+    const std::size_t values = nq * static_cast<std::size_t>(3 * c.size());
+    in.curved = {std::span<const double>(curved_grad_).subspan(first * 3 * c.size(), values),
+                 std::span<const double>(curved_detJ0_).subspan(first, nq),
+                 std::span<const Mat3>(curved_jac_inv_).subspan(first, nq)};
+  }
   in.Ta = tension_of_cell_.empty() ? tension_of_tag_[mesh_.cells.tags[cell]]
                                    : tension_of_cell_[static_cast<std::size_t>(my_index_[cell])];
   in.point_Ta = {};

@@ -212,6 +212,10 @@ class SolidProblem : public ImplicitProblem {
   bool previous_failed_ = false;           // the porosity law has no solution at the last state
   std::vector<double> tau_;                // per my cell: P1-P1 stabilisation (perfusion)
   std::vector<AffineGeometry> geometry_;   // per my cell: reference gradients of affine cells (else empty)
+  // Per my cell, per quadrature point, of cells that are not affine (else empty): CurvedGeometry's
+  // gradients, volume factors and inverse Jacobians.
+  std::vector<double> curved_grad_, curved_detJ0_;
+  std::vector<Mat3> curved_jac_inv_;
   std::vector<FiberFrame> point_frames_;   // per my cell, per quadrature point (with options.fibers)
   std::vector<std::int64_t> my_index_;     // cell -> its position in dofs.my_cells (-1: not mine)
   bool porosity_failed_ = false;

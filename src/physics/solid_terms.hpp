@@ -46,11 +46,15 @@ inline void add_pressure_stress(const PointKinematics& k, double p, bool tangent
 
 // Divergence of the stress (Bonet & Wood eqs. 9.15, 9.44): with the point weight w (quadrature
 // weight times reference volume),
-//   R_a += w B_a^T S,   K_ab += w [B_a^T D B_b + (Grad N_a . S Grad N_b) I].
+//   R_a += w B_a^T S = w F S Grad N_a,   K_ab += w [B_a^T D B_b + (Grad N_a . S Grad N_b) I].
+// The residual is taken in its first-Piola form (F S Grad N_a, 9 products per node), which needs
+// no B: k.B is only read (and only computed) for the tangent.
 inline void stress_divergence(const PointKinematics& k, const TissueResponse& stress, double w, int ncomp,
                               bool tangent, SolidCellOutput& out) {
   const int n = static_cast<int>(k.grad.rows()), nu = n * ncomp;
-  out.R.head(nu).noalias() += w * (k.B.transpose() * detail::to_voigt(stress.S));
+  const Mat3 P = w * k.F * stress.S;
+  Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(out.R.data(), n, ncomp) +=
+      (k.grad * P.transpose()).leftCols(ncomp);
   if (!tangent) return;
   StrainMatrix DB(6, nu);
   DB.noalias() = w * stress.dS_dE * k.B;

@@ -2,15 +2,15 @@
 """Old binary against new binary on the same machine, in one benchmark run (issue 16: a refactor
 must not make the engine slower). Runs each case with each binary, alternating (old, new, old,
 new, ...), one process at a time, and records summary.json's wall time, Newton iterations and
-assembly / solve times, and whether the probes agree (largest relative difference of the final
-probe values).
+assembly / solve times, and whether the probes agree (largest difference of a final probe value, relative to
+that probe's largest component).
 
     tools/bench/binaries.py OLD_EXE NEW_EXE [--repeats N] [--out tools/bench/results/binaries]
                             [--cases porous_heart_quick,land_p2_h1.4]
 
 Cases: the quick porous heart (configs/porous_heart.yaml as shipped) and Land P2 at h = 1.4
 (configs/benchmarks/land_p2.yaml as shipped) by default; also land_p1 and land_p3 (their configs as
-shipped) and land_p1_N40 (its config at N = 40). Results: OUT.json and OUT.md.
+shipped), land_p1_N40 (its config at N = 40) and land_p2_h3 (its config at h = 3). Results: OUT.json and OUT.md.
 """
 import argparse
 import json
@@ -23,17 +23,26 @@ import common  # noqa: E402
 CASES = {  # config, settings
     "porous_heart_quick": (os.path.join(common.ROOT, "configs", "porous_heart.yaml"), []),
     "land_p2_h1.4": (common.config_path("land_p2"), []),
+    "land_p2_h3": (common.config_path("land_p2"), ["mesh.parameters.h=3.0"]),
     "land_p1": (common.config_path("land_p1"), []),
     "land_p1_N40": (common.config_path("land_p1"), ["mesh.parameters.N=40"]),
     "land_p3": (common.config_path("land_p3"), []),
 }
 
 
-def flat_probes(s):
-    out = []
-    for v in s.get("probes", {}).values():
-        out.extend(v if isinstance(v, list) else [v])
-    return out
+def probe_values(s):
+    """The final values of each probe, a list per probe."""
+    return [v if isinstance(v, list) else [v] for v in s.get("probes", {}).values()]
+
+
+def probe_difference(old, new):
+    """The largest difference of a probe's values between the binaries, relative to the probe's
+    largest value (a component that is zero to round-off does not count as a relative change)."""
+    diff = 0.0
+    for a, b in zip(old, new):
+        scale = max(max(abs(x) for x in a + b), 1e-300)
+        diff = max(diff, max(abs(x - y) for x, y in zip(a, b)) / scale)
+    return diff
 
 
 def main():
@@ -64,13 +73,13 @@ def main():
                              "residual_assemblies": s.get("assemblies", {}).get("residual"),
                              "jacobian_assembly_s": round(t.get("jacobian_assembly", float("nan")), 3),
                              "jacobian_assemblies": s.get("assemblies", {}).get("jacobian"),
-                             "probes": flat_probes(s)})
+                             "probes": probe_values(s)})
                 print(f"{case:20s} {label}  {s['wall_time_s']:8.2f} s  newton {s['newton_iterations']}", flush=True)
     summary = {}
     for case in cases:
         by = {b: [r for r in rows if r["case"] == case and r["binary"] == b] for b in ("old", "new")}
         old_p, new_p = by["old"][0]["probes"], by["new"][0]["probes"]
-        diff = max((abs(a - b) / max(abs(a), abs(b), 1e-300) for a, b in zip(old_p, new_p)), default=0.0)
+        diff = probe_difference(old_p, new_p)
         summary[case] = {b: {"wall_time_s_min": min(r["wall_time_s"] for r in by[b]),
                              "wall_time_s": [r["wall_time_s"] for r in by[b]],
                              "assembly_s_min": min(r["assembly_s"] for r in by[b]),
