@@ -15,12 +15,15 @@ set(BENCH ${CMAKE_SOURCE_DIR}/configs/benchmarks)
 set(VOUT ${CMAKE_CURRENT_BINARY_DIR}/verification)
 # land_p1.yaml keeps the LU as GMRES's preconditioner (solver.linear.refactor_after): fewer LU
 # factorisations than Newton iterations, and more Krylov than Newton iterations (the LU is not
-# refreshed behind the count's back), at the published tip. This and land_p1_ldlt_unsymmetric run
+# refreshed behind the count's back), at the published tip; GMRES works on the Jacobian's action by
+# a difference of residuals (solver.linear.operator: matrix_free), so fewer Jacobians are assembled
+# than Newton iterations are taken. This and land_p1_ldlt_unsymmetric run
 # on Tet10 with the 4-point rule (the config's mesh before Hex27), where the strategies were measured.
 set(LAND_P1_TET10 --set mesh.parameters.hexahedra=0 --set solid.quadrature_degree=2)
 add_test(NAME land_p1_coarse COMMAND ${CHECK_RUN} expect $<TARGET_FILE:poroheart> ${BENCH}/land_p1.yaml
          ${VOUT}/land_p1_coarse --set mesh.parameters.N=20 ${LAND_P1_TET10} --expect tip.z=4.17:0.05
-         --fewer factorisations newton_iterations --fewer newton_iterations linear_iterations)
+         --fewer factorisations newton_iterations --fewer newton_iterations linear_iterations
+         --fewer assemblies.jacobian newton_iterations)
 # land_p2.yaml factorises by LDL^T (solver.linear.factorization): its Jacobian is symmetric (a
 # pressure on a surface whose rim is held), so the check before each factorisation keeps it.
 add_test(NAME land_p2_coarse COMMAND ${CHECK_RUN} expect $<TARGET_FILE:poroheart> ${BENCH}/land_p2.yaml
@@ -30,7 +33,7 @@ add_test(NAME land_p2_coarse COMMAND ${CHECK_RUN} expect $<TARGET_FILE:poroheart
 # (no GMRES around it) must find that and factorise by LU, reaching the published tip.
 add_test(NAME land_p1_ldlt_unsymmetric COMMAND ${CHECK_RUN} expect $<TARGET_FILE:poroheart> ${BENCH}/land_p1.yaml
          ${VOUT}/land_p1_ldlt_unsymmetric --set mesh.parameters.N=20 ${LAND_P1_TET10} --set solver.linear.refactor_after=0
-         --set solver.linear.factorization=ldlt --expect tip.z=4.17:0.05 --summary factorization=lu)
+         --set solver.linear.operator=assembled --set solver.linear.factorization=ldlt --expect tip.z=4.17:0.05 --summary factorization=lu)
 add_test(NAME land_p1 COMMAND ${CHECK_RUN} expect $<TARGET_FILE:poroheart> ${BENCH}/land_p1.yaml
          ${VOUT}/land_p1 --expect tip.z=4.17:0.00834)
 add_test(NAME land_p2 COMMAND ${CHECK_RUN} expect $<TARGET_FILE:poroheart> ${BENCH}/land_p2.yaml

@@ -37,7 +37,11 @@ solver:
   # unsymmetric, but GMRES works on the whole of it; on Tet10 N = 60 29 Krylov iterations instead
   # of 20, the same tip, 7.6 s instead of 8.7 s and 544 MB instead of 809 MB
   # (tools/bench/factorization.py, results/factorization.md, 2026-12-24).
-  linear: {type: direct, refactor_after: 6, rtol: 1.0e-3, factorization: ldlt}
+  # GMRES on the Jacobian's action by a difference of residuals, preconditioned by the kept LDL^T
+  # (assembled Jacobians only to be factorised): at N = 40 2 Jacobians instead of 7, the same tip,
+  # 1.90 s instead of 2.37 s (tools/bench/newton_reuse.py --matrix-free,
+  # results/matrix_free_newton.md, 2026-12-24).
+  linear: {type: direct, refactor_after: 6, rtol: 1.0e-3, factorization: ldlt, operator: matrix_free}
 output:
   directory: out/land_p1
   every: 8

@@ -18,14 +18,15 @@ boundary_conditions:
   - {surface: endo, type: pressure, value: 10.0, scale: linear}
 time: {t_end: 1.0, dt: 0.1}
 solver:
-  # Modified Newton: keep the Jacobian and its LU while each step cuts the residual 3.3x. Same
-  # result to 1e-6 mm, 34.7 s instead of 59.6 s (20 LU instead of 43; tools/bench/newton_reuse.py,
-  # results/newton_reuse.md, 2026-12-22: 0.1 gives 41.5 s, 0.5 47.2 s).
-  newton: {rtol: 1.0e-9, atol: 1.0e-10, max_iterations: 20, jacobian_reuse: 0.3}
-  # LDL^T: the Jacobian is symmetric (the pressure's surface has its rim held), so MUMPS factorises
-  # its upper triangle: same result, 28.9 s instead of 33.8 s, 378 MB instead of 513 MB
-  # (tools/bench/factorization.py, results/factorization.md, 2026-12-24).
-  linear: {type: direct, factorization: ldlt}
+  newton: {rtol: 1.0e-9, atol: 1.0e-10, max_iterations: 20}
+  # Newton-Krylov: GMRES (rtol 1e-2) on the Jacobian's action by a difference of residuals,
+  # preconditioned by a kept LDL^T (the Jacobian is symmetric: the pressure's surface has its rim
+  # held), assembled and factorised anew after a solve of more than 3 Krylov iterations: 9
+  # factorisations instead of the 20 of modified Newton (jacobian_reuse 0.3, 24.09 s), the same
+  # result, 17.28 s (tools/bench/newton_reuse.py --matrix-free, results/matrix_free_newton.md,
+  # 2026-12-24; modified Newton against Newton proper: results/newton_reuse.md; LDL^T against LU:
+  # results/factorization.md).
+  linear: {type: direct, refactor_after: 3, rtol: 1.0e-2, factorization: ldlt, operator: matrix_free}
 output:
   directory: out/land_p2
   every: 10

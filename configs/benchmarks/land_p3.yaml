@@ -29,8 +29,11 @@ solver:
   # modified Newton (jacobian_reuse 0.1: 45 LU) and 60.8 s with an LU per iteration; 9 LU
   # (tools/bench/newton_reuse.py --kept-lu, results/newton_strategies.md, 2026-12-23).
   newton: {rtol: 1.0e-9, atol: 1.0e-10, max_iterations: 20}
-  # The kept factorisation by LDL^T (results/factorization.md, 2026-12-24).
-  linear: {type: direct, refactor_after: 6, rtol: 1.0e-3, factorization: ldlt}
+  # The kept factorisation by LDL^T (results/factorization.md, 2026-12-24), preconditioning GMRES
+  # on the Jacobian's action by a difference of residuals: 10 Jacobians instead of 61, the same
+  # result, 19.07 s instead of 21.18 s (tools/bench/newton_reuse.py --matrix-free,
+  # results/matrix_free_newton.md, 2026-12-24).
+  linear: {type: direct, refactor_after: 6, rtol: 1.0e-3, factorization: ldlt, operator: matrix_free}
 output:
   directory: out/land_p3
   every: 10

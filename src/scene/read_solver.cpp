@@ -24,6 +24,10 @@ void read_solver(const ConfigNode& node, Scene& scene) {
       l->child("factorization").fail("factorization chooses the direct solver's: it needs type direct");
     if (scene.linear.refactor_after > 0 && scene.linear.type != "direct")
       l->child("refactor_after").fail("refactor_after keeps an LU factorisation: it needs type direct");
+    scene.linear.matrix_free = l->choice("operator", "assembled", {"assembled", "matrix_free"}) == "matrix_free";
+    if (scene.linear.matrix_free && scene.linear.refactor_after == 0)
+      l->child("operator").fail("operator matrix_free preconditions GMRES by a kept factorisation: it needs "
+                                "type direct and refactor_after > 0");
     if (scene.linear.type == "fieldsplit" && !scene.solid.has_pressure())
       l->child("type").fail("fieldsplit needs a pressure field to split off (the mixed formulation or perfusion)");
     if (scene.linear.type == "gamg" && scene.solid.has_pressure())

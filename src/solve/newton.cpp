@@ -52,6 +52,9 @@ void NewtonSolver::configure_linear_solver(const LinearSolverOptions& linear) {
   PH_PETSC(KSPGetPC(ksp, &pc));
   if (linear.type == "direct") {
     refactor_after_ = linear.refactor_after;
+    matrix_free_ = linear.matrix_free && refactor_after_ > 0;
+    // The Krylov operator a difference of residuals, the assembled Jacobian the preconditioner's.
+    if (matrix_free_) PH_PETSC(SNESSetUseMatrixFree(snes_, PETSC_TRUE, PETSC_FALSE));
     if (refactor_after_ > 0) {
       // GMRES preconditioned by a kept LU; past 3x the refactoring threshold the direction found
       // so far is taken (the line search judges it) and the next Jacobian is factorised.
@@ -119,8 +122,20 @@ PetscErrorCode NewtonSolver::form_residual(SNES snes, Vec x, Vec f, void* ctx) {
   return 0;
 }
 
-PetscErrorCode NewtonSolver::form_jacobian(SNES snes, Vec x, Mat, Mat P, void* ctx) {
+PetscErrorCode NewtonSolver::form_jacobian(SNES snes, Vec x, Mat A, Mat P, void* ctx) {
   auto* self = static_cast<NewtonSolver*>(ctx);
+  if (self->matrix_free_) {
+    // The matrix-free operator's base point becomes x; a slow last linear solve retires P.
+    PetscCall(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY));
+    PetscCall(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY));
+    KSP ksp;
+    PetscInt its = 0;
+    KSPConvergedReason reason;
+    PetscCall(SNESGetKSP(snes, &ksp));
+    PetscCall(KSPGetIterationNumber(ksp, &its));
+    PetscCall(KSPGetConvergedReason(ksp, &reason));
+    if (reason < 0 || its > self->refactor_after_) self->jacobian_valid_ = false;
+  }
   if (self->keep_jacobian()) return 0;  // P untouched: the PC keeps its factorisation too
   try {
     self->problem_.jacobian(x, self->t_, P);
@@ -140,7 +155,7 @@ void NewtonSolver::choose_factorisation(SNES snes, Mat P) {
   KSP ksp;
   PH_PETSC(SNESGetKSP(snes, &ksp));
   bool keep = false;
-  if (refactor_after_ > 0 && !factor_stale_) {
+  if (refactor_after_ > 0 && !factor_stale_ && !matrix_free_) {  // matrix-free: P is new only to be factorised
     PetscInt its = 0;
     KSPConvergedReason reason;
     PH_PETSC(KSPGetIterationNumber(ksp, &its));
@@ -190,7 +205,8 @@ PetscErrorCode NewtonSolver::monitor(SNES, PetscInt, PetscReal norm, void* ctx) 
   auto* self = static_cast<NewtonSolver*>(ctx);
   std::vector<double>& h = self->history_;
   h.push_back(norm);
-  if (h.size() >= 2 && h[h.size() - 1] > self->reuse_ratio_ * h[h.size() - 2]) self->jacobian_valid_ = false;
+  if (self->reuse_ratio_ > 0.0 && h.size() >= 2 && h[h.size() - 1] > self->reuse_ratio_ * h[h.size() - 2])
+    self->jacobian_valid_ = false;
   return 0;
 }
 
@@ -216,7 +232,7 @@ PetscErrorCode NewtonSolver::converged(SNES snes, PetscInt it, PetscReal xnorm, 
 }
 
 bool NewtonSolver::keep_jacobian() const {
-  return reuse_ratio_ > 0.0 && jacobian_valid_ && jacobian_parameter_ == problem_.jacobian_parameter();
+  return (reuse_ratio_ > 0.0 || matrix_free_) && jacobian_valid_ && jacobian_parameter_ == problem_.jacobian_parameter();
 }
 
 void NewtonSolver::multiply_kept_jacobian(Vec x, Vec y) const {

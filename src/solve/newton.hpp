@@ -51,6 +51,14 @@ struct LinearSolverOptions {
   // is only nearly symmetric (a follower load) still gives Newton's steps. Config key
   // solver.linear.factorization.
   std::string factorization = "lu";
+  // With type direct and refactor_after: GMRES works on the Jacobian's action by a difference of
+  // residuals, J v = (R(U + h v) - R(U)) / h (PETSc's MatMFFD; Jacobian-free Newton-Krylov, Knoll
+  // & Keyes 2004 sec. 2.2 and 3.1), one residual per Krylov iteration, and the assembled Jacobian
+  // is only its preconditioner's: kept with its factorisation until a linear solve takes more than
+  // refactor_after Krylov iterations or fails (or, with jacobian_reuse, a Newton step reduces ||R||
+  // by less than that factor), then assembled and factorised anew. Config key
+  // solver.linear.operator: matrix_free (default assembled).
+  bool matrix_free = false;
 };
 
 struct NewtonResult {
@@ -115,6 +123,7 @@ class NewtonSolver {
   bool keep_jacobian() const;
   // solver.linear.refactor_after, and whether the kept factorisation must go (a failed solve).
   int refactor_after_ = 0;
+  bool matrix_free_ = false;
   bool factor_stale_ = true;
   long long factorisations_ = 0;
   void choose_factorisation(SNES snes, Mat P);

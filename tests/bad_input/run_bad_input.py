@@ -642,6 +642,12 @@ def make_cases(base, geo, order2_mesh, sphere_geo, boxes_geo, squares_geo):
     add(Case("refactor_after_negative", edited(B, ("solver.linear.refactor_after", -1)),
              err=["value -1 is out of range: expected in [0, 1000]"],
              at=("solver.linear.refactor_after", r"refactor_after: -1")))
+    add(Case("matrix_free_without_refactor_after", edited(B, ("solver.linear.operator", "matrix_free")),
+             err=["operator matrix_free preconditions GMRES by a kept factorisation",
+                  "needs type direct and refactor_after > 0"],
+             at=("solver.linear.operator", r"operator: matrix_free")))
+    add(Case("linear_operator_unknown", edited(B, ("solver.linear.operator", "jfnk")),
+             err=["unknown value 'jfnk'", "assembled, matrix_free"], at=("solver.linear.operator", r"operator: jfnk")))
     add(Case("linear_unknown_type", edited(B, ("solver.linear.type", "lu")),
              err=["unknown value 'lu'", "direct, gamg, hypre, fieldsplit"], at=("solver.linear.type", r"type: lu")))
 

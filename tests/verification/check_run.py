@@ -3,7 +3,7 @@
 
   check_run.py expect   EXE CONFIG OUT [--set k=v ...] --expect tip.z=4.17:0.02 ...
       each probe component must lie within the absolute tolerance of the value; --fewer A B and
-      --summary KEY=VALUE check summary.json's counts and entries (KEY: a.b for entry b of a).
+      --summary KEY=VALUE check summary.json's counts and entries (A, B, KEY: a.b for entry b of a).
   check_run.py parallel EXE CONFIG OUT [--set k=v ...] --np 2 --rtol 1e-8
       runs on 1 and on N ranks; every probe component must agree to rtol (relative to
       the largest magnitude of that probe, so components near zero are compared fairly).
@@ -15,6 +15,14 @@ import subprocess
 import sys
 
 COMPONENTS = {"x": 0, "y": 1, "z": 2}
+
+
+def summary_entry(s, key):
+    """summary.json's entry KEY; a.b: entry b of entry a (mesh.cell_type, assemblies.jacobian)."""
+    got = s
+    for part in key.split("."):
+        got = got.get(part) if isinstance(got, dict) else None
+    return got
 
 
 def run(exe, config, out, sets, np=1):
@@ -86,14 +94,13 @@ def main():
             print(f"{'ok  ' if ok else 'FAIL'} {name} = {got:.6f} (reference {ref} +- {tol}); "
                   f"{s['dofs']['total']} dofs, {s['wall_time_s']:.1f} s")
         for smaller, larger in a.fewer:
-            ok = s[smaller] < s[larger]
+            ok = summary_entry(s, smaller) < summary_entry(s, larger)
             failed += not ok
-            print(f"{'ok  ' if ok else 'FAIL'} {smaller} = {s[smaller]} < {larger} = {s[larger]}")
+            print(f"{'ok  ' if ok else 'FAIL'} {smaller} = {summary_entry(s, smaller)} < {larger} = "
+                  f"{summary_entry(s, larger)}")
         for entry in a.summary:
             key, _, value = entry.partition("=")
-            got = s
-            for part in key.split("."):  # mesh.cell_type: an entry of an entry
-                got = got.get(part) if isinstance(got, dict) else None
+            got = summary_entry(s, key)
             ok = str(got) == value
             failed += not ok
             print(f"{'ok  ' if ok else 'FAIL'} {key} = {got} (expected {value})")

@@ -24,9 +24,11 @@ from restart import close, csv_rows, rows
 RTOL = 1e-10
 CASES = {
     "land_p1": ("benchmarks/land_p1.yaml", ["mesh.parameters.N=20", "mesh.parameters.hexahedra=0", "solid.quadrature_degree=2",
-                                            "time.dt=0.25", "solver.linear.refactor_after=0"]),
+                                            "time.dt=0.25", "solver.linear.refactor_after=0",
+                                            "solver.linear.operator=assembled"]),
     "land_p2": ("benchmarks/land_p2.yaml", ["mesh.parameters.h=3", "solver.newton.jacobian_reuse=0",
-                                                 "solver.linear.factorization=lu"]),
+                                                 "solver.linear.factorization=lu", "solver.linear.refactor_after=0",
+                                                 "solver.linear.operator=assembled"]),
     "terzaghi": ("benchmarks/terzaghi.yaml", ["mesh.parameters.ny=20", "time.t_end=20"]),
     "mandel": ("benchmarks/mandel.yaml", ["mesh.parameters.nx=16", "mesh.parameters.ny=4", "mesh.order=1"]),
     "niederer": ("benchmarks/niederer.yaml", ["mesh.parameters.h=0.5", "time.t_end=0.04"]),

@@ -193,7 +193,7 @@ def fastest_to_target(rows, method_key, error_key, target, time_key="wall_time_s
 
 
 def machine_info():
-    """Date, CPU model, cores, kernel and load average of this machine."""
+    """Date, CPU model, cores, kernel, load average and OPENBLAS_* settings of this machine."""
     info = {"date": time.strftime("%Y-%m-%d %H:%M %Z"), "uname": " ".join(platform.uname()[:3] + (platform.uname()[4],))}
     try:
         out = subprocess.run(["lscpu"], capture_output=True, text=True).stdout
@@ -204,6 +204,11 @@ def machine_info():
     except OSError:
         pass
     info["load_average"] = load_average()
+    # The BLAS's kernel choice where the environment forces one (OpenBLAS reads it at load): every
+    # process of a benchmark, the peers' included, runs with it.
+    blas = {k: v for k, v in os.environ.items() if k.startswith("OPENBLAS_")}
+    if blas:
+        info["blas_environment"] = " ".join(f"{k}={v}" for k, v in sorted(blas.items()))
     return info
 
 

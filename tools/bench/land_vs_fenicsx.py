@@ -55,15 +55,22 @@ def ensure_fenicsx():
     subprocess.run(sudo + ["apt-get", "install", "-y", "-q", "python3-dolfinx", "python3-gmsh"], check=True, env=env)
 
 
+# Problems whose Jacobian is symmetric: P2's pressure acts on a surface whose rim is held (poroheart's
+# LDL^T alone checks each Jacobian it factorises and keeps LDL^T there). P1's and P3's follower
+# pressures make theirs unsymmetric: poroheart's LDL^T only preconditions GMRES on them, which the
+# peer does not do, so the peer factorises those by LU.
+SYMMETRIC_JACOBIAN = {"land_p2"}
+
+
 def config_settings(problem):
     """The shipped config's quadrature degree (Tet10's default 4 where it sets none), load steps, and
-    the peer's factorisation: LDL^T where the config factorises by LDL^T alone (a symmetric Jacobian;
-    with refactor_after poroheart's LDL^T only preconditions GMRES, which the peer does not do), else LU."""
+    the peer's factorisation: LDL^T where the config factorises by LDL^T and the Jacobian is
+    symmetric, else LU."""
     import yaml
     with open(common.config_path(problem)) as f:
         c = yaml.safe_load(f)
     linear = c.get("solver", {}).get("linear", {})
-    ldlt = linear.get("factorization") == "ldlt" and not linear.get("refactor_after")
+    ldlt = linear.get("factorization") == "ldlt" and problem in SYMMETRIC_JACOBIAN
     return (c.get("solid", {}).get("quadrature_degree", 4), round(c["time"]["t_end"] / c["time"]["dt"]),
             "ldlt" if ldlt else "lu")
 
@@ -143,7 +150,8 @@ def plot(rows, problem, out):
 
 def report(rows, out, info):
     lines = [f"# poroheart against FEniCSx on the Land benchmarks ({info['date']}, {info.get('Model name', '?')}, "
-             f"1 process each, load at start {info['load_average']})", "",
+             f"1 process each, load at start {info['load_average']}"
+             f"{', ' + info['blas_environment'] if 'blas_environment' in info else ''})", "",
              "Made by tools/bench/land_vs_fenicsx.py: the same Gmsh file, quadrature degree and load steps for "
              "both; wall and CPU time of the whole process (FEniCSx after its form compilation is cached). "
              "Errors against the published references (Land et al. 2015: P1 tip z 4.17; P2 apex z -26.612 / "

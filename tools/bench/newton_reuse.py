@@ -6,13 +6,17 @@ process, one run each, one after the other, with
   - with --kept-lu: Newton proper with the LU kept as GMRES's preconditioner
     (solver.linear.refactor_after 6, Krylov rtol 1e-3), at the shipped load steps and in one
     load step (time.dt = 1), with the shipped modified Newton and with Newton proper,
-    and each shipped config as it is.
+    and each shipped config as it is;
+  - with --matrix-free: each shipped config (P1 at N = 40) against GMRES on the Jacobian's action
+    by a difference of residuals (solver.linear.operator matrix_free) preconditioned by the kept
+    factorisation, refactorised after refactor_after 6 or 3 Krylov iterations (rtol 1e-3 or 1e-2),
+    without and with jacobian_reuse 0.3.
 Records wall time, Newton and Krylov iterations, Jacobians, residuals and factorisations, the
 assembly and solve times, and the results against Land et al. 2015's references (P1 tip z 4.17;
 P2 endo / epi apex z -26.612 / -28.279; P3 -12.347 / -15.452).
 
     tools/bench/newton_reuse.py [--exe build/poroheart] [--out tools/bench/results/newton_reuse]
-                                [--values 0,0.1,0.3,0.5] [--kept-lu]
+                                [--values 0,0.1,0.3,0.5] [--kept-lu | --matrix-free]
 
 Results: OUT.csv and OUT.md.
 """
@@ -29,8 +33,17 @@ RESULTS = common.LAND_REFERENCES
 KEPT_LU = ["solver.linear.refactor_after=6", "solver.linear.rtol=1e-3"]
 
 
+MATRIX_FREE = ["solver.linear.operator=matrix_free"]
+
+
 def variants(args):
     """(label, --set list) per run."""
+    if args.matrix_free:
+        return [("shipped", [])] + [
+            (f"matrix-free, refactor after {r}, Krylov rtol {t}, reuse {u}",
+             MATRIX_FREE + [f"solver.linear.refactor_after={r}", f"solver.linear.rtol={t}",
+                            f"solver.newton.jacobian_reuse={u}"])
+            for r, t, u in [(6, "1e-3", 0), (3, "1e-2", 0), (6, "1e-3", 0.3), (3, "1e-2", 0.3)]]
     if not args.kept_lu:
         return [(f"jacobian_reuse {v}", [f"solver.newton.jacobian_reuse={v}"]) for v in args.values.split(",")]
     proper = ["solver.newton.jacobian_reuse=0", "solver.linear.refactor_after=0"]
@@ -48,13 +61,16 @@ def main():
     ap.add_argument("--out", default=os.path.join(common.ROOT, "tools", "bench", "results", "newton_reuse"))
     ap.add_argument("--values", default="0,0.1,0.3,0.5")
     ap.add_argument("--kept-lu", action="store_true", help="the kept-LU variants instead of the reuse factors")
+    ap.add_argument("--matrix-free", action="store_true",
+                    help="the shipped configs against matrix-free Newton-Krylov variants (P1 at N = 40)")
     args = ap.parse_args()
     work = os.path.join(common.ROOT, "out", "bench_newton_reuse")
     rows = []
+    extra = {"land_p1": ["mesh.parameters.N=40"]} if args.matrix_free else {}
     for problem, results in RESULTS.items():
         for k, (label, sets) in enumerate(variants(args)):
             run = common.run_poroheart(args.exe, common.config_path(problem), os.path.join(work, f"{problem}_{k}"),
-                                       sets + ["output.vtu=false"])
+                                       sets + ["output.vtu=false"] + extra.get(problem, []))
             if run["rc"] != 0 or not run["summary"]:
                 sys.exit(f"{problem} with {label} failed: {common.first_line(run['stderr'])}")
             s = run["summary"]
