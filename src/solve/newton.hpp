@@ -40,9 +40,10 @@ struct LinearSolverOptions {
   // With type direct: keep the LU factorisation of an earlier Jacobian as the preconditioner of
   // GMRES on the current Jacobian (Newton-Krylov, Knoll & Keyes 2004 sec. 3.1, "lagging" the
   // preconditioner), and factorise anew only after a linear solve that took more than this many
-  // Krylov iterations or failed. The Jacobian is still assembled every iteration, so Newton's
-  // convergence stays that of Newton proper to the Krylov tolerance rtol. 0: factorise every
-  // Jacobian (preonly). Config key solver.linear.refactor_after.
+  // Krylov iterations or failed. With the assembled operator the Jacobian is still assembled every
+  // iteration (matrix_free: below), so Newton's convergence stays that of Newton proper to the
+  // Krylov tolerance rtol. 0: factorise every Jacobian (preonly). Config key
+  // solver.linear.refactor_after.
   int refactor_after = 0;
   // With type direct: "lu", or "ldlt", MUMPS's symmetric indefinite LDL^T (sym = 2) of the upper
   // triangle, about half LU's flops and memory. Alone (preonly) it needs a symmetric Jacobian:

@@ -30,7 +30,9 @@ import common  # noqa: E402
 RESULTS = common.LAND_REFERENCES
 
 
-KEPT_LU = ["solver.linear.refactor_after=6", "solver.linear.rtol=1e-3"]
+# The strategies on the assembled Jacobian (the configs' matrix-free operator needs refactor_after).
+ASSEMBLED = ["solver.linear.operator=assembled"]
+KEPT_LU = ASSEMBLED + ["solver.linear.refactor_after=6", "solver.linear.rtol=1e-3"]
 
 
 MATRIX_FREE = ["solver.linear.operator=matrix_free"]
@@ -45,8 +47,9 @@ def variants(args):
                             f"solver.newton.jacobian_reuse={u}"])
             for r, t, u in [(6, "1e-3", 0), (3, "1e-2", 0), (6, "1e-3", 0.3), (3, "1e-2", 0.3)]]
     if not args.kept_lu:
-        return [(f"jacobian_reuse {v}", [f"solver.newton.jacobian_reuse={v}"]) for v in args.values.split(",")]
-    proper = ["solver.newton.jacobian_reuse=0", "solver.linear.refactor_after=0"]
+        return [(f"jacobian_reuse {v}", ASSEMBLED + [f"solver.newton.jacobian_reuse={v}"])
+                for v in args.values.split(",")]
+    proper = ASSEMBLED + ["solver.newton.jacobian_reuse=0", "solver.linear.refactor_after=0"]
     return [("shipped", []),
             ("Newton, LU each iteration", proper),
             ("Newton, LU each iteration, 1 step", proper + ["time.dt=1"]),

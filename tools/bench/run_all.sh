@@ -60,6 +60,8 @@ fi
 # side by side with FEniCSx 0.5 (installs python3-dolfinx; about 13 min, quick: one mesh each).
 if [ -z "$quick" ]; then
   step newton_strategies $py "$root/tools/bench/newton_reuse.py" --kept-lu --exe "$exe" --out "$out/newton_strategies"
+  # The shipped Land configs against matrix-free Newton-Krylov variants (about 4 min; full runs only).
+  step matrix_free_newton $py "$root/tools/bench/newton_reuse.py" --matrix-free --exe "$exe" --out "$out/matrix_free_newton"
   # LU against LDL^T on the Land configs and the heart (about 5 min; full runs only).
   step factorization $py "$root/tools/bench/factorization.py" --exe "$exe" --out "$out/factorization"
   # The step predictor and Newton's rtol on the quick heart (about 6 min; full runs only).
